@@ -28,7 +28,7 @@ add_custom_target(theo_version
   BYPRODUCTS ${THEO_VERSION_HEADER} VERBATIM)
 
 # engine/: physics, integration, events, trajectory, sweep, analysis. No I/O.
-file(GLOB_RECURSE THEO_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+file(GLOB_RECURSE THEO_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)  # layers: core, models, integrators, flight, sweep, analysis
 add_library(theo_engine STATIC ${THEO_ENGINE_SOURCES})
 target_include_directories(theo_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(theo_engine PUBLIC Eigen3::Eigen TBB::tbb)

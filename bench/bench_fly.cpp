@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/flight.hpp"
-#include "engine/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/core/units.hpp"
 #include "io/study.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 /// columns are ignored. Example: studies/atmosphere/us76_1976.csv.
 #include <filesystem>
 
-#include "engine/atmosphere_table.hpp"
+#include "engine/models/atmosphere_table.hpp"
 
 namespace theo {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/csv_table.hpp"
 #include "io/toml_section.hpp"
 

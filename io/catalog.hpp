@@ -6,7 +6,7 @@
 #include <string>
 #include <toml++/toml.h>
 
-#include "engine/propulsion.hpp"
+#include "engine/models/propulsion.hpp"
 
 namespace theo {
 

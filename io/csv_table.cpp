@@ -6,7 +6,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 
 namespace theo {
 namespace {

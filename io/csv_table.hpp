@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/table1d.hpp"
+#include "engine/core/table1d.hpp"
 
 namespace theo {
 

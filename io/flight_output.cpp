@@ -6,8 +6,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "engine/config_error.hpp"
-#include "engine/flight_result_columns.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight_result_columns.hpp"
 #include "theo/version.hpp"
 
 namespace theo {

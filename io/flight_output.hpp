@@ -1,12 +1,12 @@
 #pragma once
 /// Writers for one flown trajectory: the time history and burnout record to HDF5 (the modern
 /// mav.out) and the time history to CSV. Column names, units and descriptions come from
-/// engine/flight_history.hpp and engine/flight_result_columns.hpp.
+/// engine/flight/flight_history.hpp and engine/flight/flight_result_columns.hpp.
 #include <filesystem>
 #include <string>
 
-#include "engine/flight_history.hpp"
-#include "engine/flight_result.hpp"
+#include "engine/flight/flight_history.hpp"
+#include "engine/flight/flight_result.hpp"
 #include "io/hdf5.hpp"
 #include "io/study.hpp"
 

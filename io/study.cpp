@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/atmosphere_csv.hpp"
 #include "io/catalog.hpp"
 #include "io/csv_table.hpp"

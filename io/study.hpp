@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "engine/flight_config.hpp"
+#include "engine/flight/flight_config.hpp"
 
 namespace theo {
 

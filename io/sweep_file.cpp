@@ -12,10 +12,11 @@
 #include <iomanip>
 #include <sstream>
 
-#include "engine/config_error.hpp"
-#include "engine/flight_result_columns.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight_result_columns.hpp"
 #include "io/chunk_compressor.hpp"
 #include "io/flight_output.hpp"
+#include "engine/sweep/design_parameters.hpp"
 #include "io/sweep_spec.hpp"
 #include "theo/version.hpp"
 
@@ -380,7 +381,7 @@ void order_sweep_axes(toml::table& root, const io::File& file) {
   for (std::string name; std::getline(is, name);) {
     for (auto&& [key, node] : *axes) {
       const std::string k(key.str());
-      if (canonical_sweep_key(k) != name) continue;
+      if (canonical_design_key(k) != name) continue;
       if (k.find_first_of("\"\\\n") != std::string::npos) return;  // not a sweepable key anyway
       text += "\"" + k + "\" = 0\n";
       ++found;

@@ -9,7 +9,7 @@
 ///                     start_utc (and end_utc, completed, wall_time_s once finished)
 ///   /grid/<axis>      the values of each axis (axis order in attribute "axis_order")
 ///   /cases/<column>   one row per case in grid-index order: case_index, each axis value, then
-///                     every per-flight record (engine/flight_result_columns.hpp); chunked,
+///                     every per-flight record (engine/flight/flight_result_columns.hpp); chunked,
 ///                     shuffle + deflate, each with `units` and `description`
 ///   /filter, /top     written after the sweep (io/sweep_filter_output.hpp)
 ///
@@ -25,8 +25,8 @@
 
 #include <oneapi/tbb/task_group.h>
 
-#include "engine/sweep_grid.hpp"
-#include "engine/sweep_runner.hpp"
+#include "engine/sweep/sweep_grid.hpp"
+#include "engine/sweep/sweep_runner.hpp"
 #include "io/hdf5.hpp"
 #include "io/study.hpp"
 

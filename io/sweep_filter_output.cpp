@@ -2,9 +2,9 @@
 
 #include <hdf5.h>
 
-#include "engine/flight.hpp"
-#include "engine/target_check.hpp"
-#include "engine/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/target_check.hpp"
+#include "engine/core/units.hpp"
 #include "io/flight_output.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_spec.hpp"

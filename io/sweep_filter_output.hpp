@@ -9,8 +9,8 @@
 ///                                  case_index; absent when there is no such case
 #include <filesystem>
 
-#include "engine/mission.hpp"
-#include "engine/sweep_filter.hpp"
+#include "engine/models/mission.hpp"
+#include "engine/sweep/sweep_filter.hpp"
 
 namespace theo {
 

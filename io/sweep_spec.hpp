@@ -9,7 +9,7 @@
 ///   "vehicle.boosters.count" = { values = [2, 3] }
 ///   "vehicle.stage2.propellant_mass_kg" = 500000.0   # a single value is a fixed axis
 ///
-/// Axis keys are study key paths (see `sweepable_parameters()`); the thesis's five variables
+/// Axis keys are study key paths (the design-parameter registry, engine/sweep/design_parameters.hpp); the thesis's five variables
 /// also have the short aliases pitch_start_s, pitch_length_s, pitch_rate_deg_s,
 /// stage1_propellant_kg, stage2_propellant_kg. Every value is validated up front against the same
 /// constraint the study loader applies to that key.
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/sweep_grid.hpp"
-#include "engine/sweep_runner.hpp"
+#include "engine/sweep/sweep_grid.hpp"
+#include "engine/sweep/sweep_runner.hpp"
 #include "io/study.hpp"
 
 namespace theo {
@@ -32,10 +32,5 @@ struct SweepSpec {
 /// Reads the study's `[sweep]` table; throws ConfigError (file, key path, value, expectation).
 SweepSpec read_sweep_spec(const Study& study);
 
-/// The key paths that can be swept, with their units, for messages and documentation.
-std::vector<std::string> sweepable_parameters();
-
-/// The study key path an axis key names (the five aliases resolved; other keys unchanged).
-std::string canonical_sweep_key(const std::string& key);
 
 }  // namespace theo

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 
 namespace theo {
 
@@ -31,10 +32,8 @@ std::string TomlSection::value_text(const std::string& key) const {
     os << "[...]";
   } else if (n->is_floating_point()) {
     // Shortest text that reads back as the same double (0.1, not 0.10000000000000001).
-    char buf[64];
     const double v = n->value<double>().value();
-    const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    std::string t(buf, res.ptr);
+    std::string t = number_text(v);
     if (std::isfinite(v) && t.find_first_of(".e") == std::string::npos) t += ".0";
     os << t;
   } else {

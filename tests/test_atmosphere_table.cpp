@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/atmosphere_table.hpp"
-#include "engine/atmosphere_us76.hpp"
-#include "engine/config_error.hpp"
+#include "engine/models/atmosphere_table.hpp"
+#include "engine/models/atmosphere_us76.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/atmosphere_csv.hpp"
 #include "io/csv_table.hpp"
 

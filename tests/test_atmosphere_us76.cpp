@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "engine/atmosphere_us76.hpp"
-#include "engine/us76_constants.hpp"
+#include "engine/models/atmosphere_us76.hpp"
+#include "engine/models/us76_constants.hpp"
 
 namespace {
 

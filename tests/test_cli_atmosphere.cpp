@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/atmosphere_us76.hpp"
+#include "engine/models/atmosphere_us76.hpp"
 #include "io/atmosphere_csv.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/csv_table.hpp"
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/ode.hpp"
+#include "engine/integrators/ode.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/ode.hpp"
-#include "engine/planet.hpp"
+#include "engine/integrators/ode.hpp"
+#include "engine/models/planet.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 
 #include "engine/analysis/optimal_staging.hpp"
 #include "engine/analysis/velocity_budget.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 
 using namespace theo::analysis;
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/local_frame.hpp"
-#include "engine/orbit_elements.hpp"
-#include "engine/planet.hpp"
+#include "engine/models/local_frame.hpp"
+#include "engine/models/orbit_elements.hpp"
+#include "engine/models/planet.hpp"
 
 namespace {
 
@@ -187,7 +187,7 @@ TEST_CASE("planet: J2 gravity is minus the gradient of the J2 potential", "[plan
     const double rn = r.norm(), s = r.z() / rn;
     return -mu / rn * (1.0 - J2 * (R / rn) * (R / rn) * 0.5 * (3 * s * s - 1));
   };
-  for (const Eigen::Vector3d r : {Eigen::Vector3d(6378137.0, 0, 0), Eigen::Vector3d(0, 0, 6356752.0),
+  for (const Eigen::Vector3d& r : {Eigen::Vector3d(6378137.0, 0, 0), Eigen::Vector3d(0, 0, 6356752.0),
                                   Eigen::Vector3d(3.1e6, -4.2e6, 3.9e6), Eigen::Vector3d(-5.0e6, 2.0e6, -4.4e6),
                                   Eigen::Vector3d(2.0e7, 1.0e7, 1.5e7)}) {
     // Central differences, step 10 m: truncation ~ g (h/r)^2 ~ 1e-11 m/s^2; rounding

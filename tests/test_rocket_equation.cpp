@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "engine/ode.hpp"
-#include "engine/propulsion.hpp"
-#include "engine/units.hpp"
+#include "engine/integrators/ode.hpp"
+#include "engine/models/propulsion.hpp"
+#include "engine/core/units.hpp"
 
 namespace {
 

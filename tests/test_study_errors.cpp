@@ -210,7 +210,7 @@ TEST_CASE("study: theo fly succeeds, writes an HDF5 history and JSON", "[study]"
   CHECK(time.front() == 0.0);
   // Increasing, except that every event instant (pitch-event edges, thrust-curve breakpoints,
   // separations, jettison, burnout) is recorded just before and just after the event (by design,
-  // engine/flight.cpp), and may coincide with a regular 1 s sample: a time repeats at most 3 times.
+  // engine/flight/flight.cpp), and may coincide with a regular 1 s sample: a time repeats at most 3 times.
   std::size_t repeats = 0, run = 1;
   bool non_decreasing = true, short_runs = true;
   for (std::size_t i = 1; i < time.size(); ++i) {

@@ -18,10 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/config_error.hpp"
-#include "engine/flight.hpp"
-#include "engine/sweep_grid.hpp"
-#include "engine/units.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/sweep/design_parameters.hpp"
+#include "engine/sweep/sweep_grid.hpp"
+#include "engine/core/units.hpp"
 #include "io/study.hpp"
 #include "io/sweep_spec.hpp"
 
@@ -331,8 +332,8 @@ TEST_CASE("read_sweep_spec: unknown keys and constraint violations", "[sweep][gr
     const std::string e = err("unknown", "\"vehicle.stage1.colour\" = { values = [1, 2] }");
     CHECK_THAT(e, Catch::Contains("unknown.toml"));
     CHECK_THAT(e, Catch::Contains("sweep.axes.vehicle.stage1.colour"));
-    CHECK_THAT(e, Catch::Contains("not a sweepable parameter"));
-    for (const std::string& p : theo::sweepable_parameters()) CHECK_THAT(e, Catch::Contains(p));
+    CHECK_THAT(e, Catch::Contains("not a design parameter"));
+    for (const std::string& p : theo::design_parameter_list()) CHECK_THAT(e, Catch::Contains(p));
     CHECK_THAT(e, Catch::Contains("pitch_start_s"));
     CHECK_THAT(e, Catch::Contains("stage2_propellant_kg"));
   }

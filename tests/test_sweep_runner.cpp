@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/flight.hpp"
-#include "engine/flight_result_columns.hpp"
-#include "engine/sweep_runner.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+#include "engine/sweep/sweep_runner.hpp"
 #include "io/study.hpp"
 #include "io/sweep_spec.hpp"
 

@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "engine/config_error.hpp"
-#include "engine/table1d.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/core/table1d.hpp"
 
 using theo::ConfigError;
 using theo::Table1D;

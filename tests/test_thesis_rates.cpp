@@ -39,8 +39,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/atmosphere_us76.hpp"
-#include "engine/flight_dynamics.hpp"
+#include "engine/models/atmosphere_us76.hpp"
+#include "engine/flight/flight_dynamics.hpp"
 
 namespace {
 

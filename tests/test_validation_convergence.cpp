@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "engine/flight.hpp"
-#include "engine/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/core/units.hpp"
 #include "io/study.hpp"
 
 namespace {

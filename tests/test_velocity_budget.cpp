@@ -6,7 +6,7 @@
 
 #include "engine/analysis/half_stage_budget.hpp"
 #include "engine/analysis/velocity_budget.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 
 using namespace theo::analysis;
 
@@ -126,7 +126,7 @@ TEST_CASE("infeasible region: ε exp(ΔV / V_e) >= 1 gives no stage, just below 
     budget.total_delta_v_m_s = 30000.0;
     CHECK_THROWS_WITH(two_stage_minimum(budget),
                       // 9.81 (300 ln(1/0.06) + 448 ln(1/0.08)) = 19380.142 m/s
-                      Catch::Contains("30000 m/s") && Catch::Contains("19380.14204 m/s"));
+                      Catch::Contains("30000 m/s") && Catch::Contains("19380.14204372"));
   }
 }
 

@@ -7,9 +7,9 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/config_error.hpp"
-#include "engine/flight_result.hpp"
-#include "engine/units.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "engine/core/units.hpp"
 #include "io/hdf5.hpp"
 #include "io/sweep_file.hpp"
 

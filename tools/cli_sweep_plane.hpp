@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "engine/analysis/poly_surface.hpp"
-#include "engine/mission.hpp"
+#include "engine/models/mission.hpp"
 
 namespace theo::cli {
 

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/atmosphere.hpp"
-#include "engine/config_error.hpp"
+#include "engine/models/atmosphere.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/atmosphere_csv.hpp"
 #include "theo/version.hpp"
 #include "tools/cli_commands.hpp"
@@ -107,7 +107,7 @@ int run(const AtmosphereOptions& o) {
   } else if (o.csv) {
     out += "# Tabular atmosphere written by theo " + std::string(kEngineVersion) + ": " +
            (o.table.empty() ? std::string("U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), "
-                                          "THEO's Us76Atmosphere model (engine/atmosphere_us76.cpp)")
+                                          "THEO's Us76Atmosphere model (engine/models/atmosphere_us76.cpp)")
                             : "tabular atmosphere " + o.table) +
            "\n# Command: theo atmosphere" + altitude_args + " --csv" +
            (o.table.empty() ? "" : " --table " + o.table) +

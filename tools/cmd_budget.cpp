@@ -19,8 +19,8 @@
 
 #include "engine/analysis/half_stage_budget.hpp"
 #include "engine/analysis/velocity_budget.hpp"
-#include "engine/config_error.hpp"
-#include "engine/units.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "io/study.hpp"
 #include "tools/cli_commands.hpp"

@@ -5,11 +5,11 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/flight.hpp"
-#include "engine/flight_result_columns.hpp"
-#include "engine/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+#include "engine/core/units.hpp"
 #include "io/flight_output.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/study.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_spec.hpp"

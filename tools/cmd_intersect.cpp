@@ -32,8 +32,8 @@
 
 #include "engine/analysis/intersection_curves.hpp"
 #include "engine/analysis/poly_surface.hpp"
-#include "engine/config_error.hpp"
-#include "engine/units.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"

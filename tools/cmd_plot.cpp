@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/hdf5_error.hpp"
 #include "io/hdf5_file.hpp"
 #include "tools/cli_commands.hpp"

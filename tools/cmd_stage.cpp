@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "engine/analysis/optimal_staging.hpp"
-#include "engine/config_error.hpp"
-#include "engine/units.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/core/units.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_validators.hpp"
 

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "engine/analysis/poly_surface.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "theo/version.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"

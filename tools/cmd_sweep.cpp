@@ -16,9 +16,9 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/config_error.hpp"
-#include "engine/flight.hpp"
-#include "engine/flight_result_columns.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_filter_output.hpp"
 #include "io/sweep_spec.hpp"

@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "engine/config_error.hpp"
+#include "engine/core/config_error.hpp"
 #include "io/hdf5_error.hpp"
 #include "tools/cli_commands.hpp"
 #include "theo/version.hpp"

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "engine/analysis/velocity_budget.hpp"
-#include "engine/units.hpp"
+#include "engine/core/units.hpp"
 
 namespace theo::analysis {
 

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "engine/analysis/bracketed_search.hpp"
-#include "engine/analysis/number_text.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/number_text.hpp"
+#include "engine/core/config_error.hpp"
 
 namespace theo::analysis {
 namespace {

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/analysis/number_text.hpp"
-#include "engine/config_error.hpp"
+#include "engine/core/number_text.hpp"
+#include "engine/core/config_error.hpp"
 
 namespace theo::analysis {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/analysis/bracketed_search.hpp"
-#include "engine/units.hpp"
+#include "engine/core/units.hpp"
 
 namespace theo::analysis {
 

@@ -26,7 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# Exact definitions, as engine/units.hpp: 1 lbf = 4.4482216152605 N, 1 ft = 0.3048 m.
+# Exact definitions, as engine/core/units.hpp: 1 lbf = 4.4482216152605 N, 1 ft = 0.3048 m.
 PA_PER_PSF = 4.4482216152605 / (0.3048 * 0.3048)
 DEG_PER_RAD = 180.0 / math.pi
 

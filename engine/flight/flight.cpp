@@ -1,0 +1,365 @@
+#include "engine/flight/flight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "engine/models/orbit_elements.hpp"
+#include "engine/flight/peak_tracker.hpp"
+#include "engine/flight/target_check.hpp"
+
+namespace theo {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Time events in the order they are applied when simultaneous.
+enum class TimeEventKind : int {
+  BoosterBreakpoint, BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd,
+  PitchStart, TimeLimit,
+};
+struct TimeEvent {
+  double t_s;
+  TimeEventKind kind;
+  int index;
+};
+
+enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kWitnessCount = 3 };
+
+/// Mutable state of one flight plus the callbacks the integrator needs.
+class FlightRun {
+ public:
+  FlightRun(const FlightConfig& c, FlightHistory* history)
+      : c_(c), dyn_(c), history_(history), pitch_events_(c.pitch.events()) {}
+
+  FlightResult run();
+
+ private:
+  const FlightPoint& point(double t, const FlightStateVector& y) {
+    if (!(cache_valid_ && t == cache_t_ && y == cache_y_)) {
+      dyn_.evaluate(t, y, mode_, cursors_, cache_);
+      cache_t_ = t;
+      cache_y_ = y;
+      cache_valid_ = true;
+    }
+    return cache_;
+  }
+  /// The right-hand side changed discontinuously: drop the cached point and derivative.
+  void set_mode_changed() {
+    ++mode_version_;
+    cache_valid_ = false;
+    stepper_.derivative_valid = false;
+  }
+  std::vector<TimeEvent> time_events() const;
+  void sample(double t, const FlightStateVector& y);
+  void track_extremes(const FlightPoint& p);
+  void apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
+             FlightResult& out);
+  void finish(double t, const FlightStateVector& y, FlightResult& out);
+
+  const FlightConfig& c_;
+  FlightDynamics dyn_;
+  FlightHistory* history_;
+  const std::vector<PitchEvent> pitch_events_;  ///< primary first, in time order
+  FlightMode mode_;
+  FlightCursors cursors_;
+  FlightPoint cache_;
+  double cache_t_ = 0;
+  FlightStateVector cache_y_;
+  bool cache_valid_ = false;
+  ode::StepperState<kStateSize> stepper_;
+  PeakTracker max_q_, max_alpha_, max_q_alpha_, max_heating_;
+  double next_sample_t_ = 0;
+  int mode_version_ = 0;            ///< counts discrete changes, so each instant is sampled once per mode
+  int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
+};
+
+std::vector<TimeEvent> FlightRun::time_events() const {
+  const Vehicle& veh = c_.vehicle;
+  std::vector<TimeEvent> ev;
+  if (veh.boosters) {
+    const double t_end = veh.boosters->burn_time_s();
+    for (double t : veh.boosters->breakpoints_s()) {
+      if (t > 0 && t < t_end) ev.push_back({t, TimeEventKind::BoosterBreakpoint, 0});
+    }
+    ev.push_back({t_end, TimeEventKind::BoosterBurnout, 0});
+  }
+  if (veh.stage1) ev.push_back({veh.stage1->burn_time_s(), TimeEventKind::Stage1Burnout, 0});
+  if (veh.stage2) {
+    const double t_ign = veh.stage2_ignition_s();
+    if (t_ign > 0) ev.push_back({t_ign, TimeEventKind::Stage2Ignition, 0});
+    ev.push_back({t_ign + veh.stage2->burn_time_s(), TimeEventKind::Stage2Burnout, 0});
+  }
+  for (int i = 0; i < static_cast<int>(pitch_events_.size()); ++i) {
+    ev.push_back({pitch_events_[i].start_s, TimeEventKind::PitchStart, i});
+    ev.push_back({pitch_events_[i].end_s(), TimeEventKind::PitchEnd, i});
+  }
+  ev.push_back({c_.max_flight_time_s, TimeEventKind::TimeLimit, 0});
+  std::stable_sort(ev.begin(), ev.end(), [](const TimeEvent& a, const TimeEvent& b) {
+    return a.t_s < b.t_s || (a.t_s == b.t_s && a.kind < b.kind);
+  });
+  return ev;
+}
+
+void FlightRun::sample(double t, const FlightStateVector& y) {
+  if (!history_) return;
+  // One sample per instant and mode: a discontinuity gives exactly two rows (before, after).
+  if (!history_->samples.empty() && history_->samples.back().time_s == t &&
+      sampled_mode_version_ == mode_version_) {
+    return;
+  }
+  sampled_mode_version_ = mode_version_;
+  const FlightPoint& p = point(t, y);
+  history_->samples.push_back(make_sample(p, y, mode_, c_.planet.rotation_rate_rad_s() * t));
+}
+
+void FlightRun::track_extremes(const FlightPoint& p) {
+  if (!mode_.lifted_off) return;
+  const double abs_alpha = std::abs(p.alpha_rad);
+  max_q_.add(p.t_s, p.dynamic_pressure_pa);
+  max_alpha_.add(p.t_s, p.altitude_m < c_.limits.angle_of_attack_ceiling_m ? abs_alpha : 0.0);
+  max_q_alpha_.add(p.t_s, p.dynamic_pressure_pa * abs_alpha);
+  max_heating_.add(p.t_s, p.heating_w_m2);
+}
+
+void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
+                      FlightResult& out) {
+  const Vehicle& veh = c_.vehicle;
+  switch (e.kind) {
+    case TimeEventKind::BoosterBreakpoint: return;  // thrust is continuous there: nothing changes
+    case TimeEventKind::BoosterBurnout:
+      mode_.boosters_attached = false;
+      y[idx::mass] -= veh.boosters->count * veh.boosters->motor.inert_mass_kg;
+      out.booster_separation_s = t;
+      break;
+    case TimeEventKind::Stage1Burnout:
+      mode_.stage1_burning = false;
+      y[idx::mass] -= veh.stage1->inert_mass_kg;
+      out.stage_separation_s = t;
+      break;
+    case TimeEventKind::Stage2Ignition: mode_.stage2_burning = true; break;
+    case TimeEventKind::Stage2Burnout: mode_.stage2_burning = false; break;
+    case TimeEventKind::PitchEnd:
+      mode_.attitude = Attitude::GravityTurn;
+      if (e.index == 0) {
+        mode_.pitch_in_launch_plane = false;
+        out.primary_pitch_end_s = t;
+      }
+      break;
+    case TimeEventKind::PitchStart: {
+      const PitchEvent& ev = pitch_events_[e.index];
+      mode_.attitude = Attitude::Pitching;
+      mode_.pitch_start_s = t;
+      mode_.pitch_start_rad = pitch_now_rad;  // delta is continuous at an event start
+      mode_.pitch_rate_rad_s = ev.rate_rad_s;
+      if (e.index == 0) out.primary_pitch_start_s = t;
+      break;
+    }
+    case TimeEventKind::TimeLimit: break;
+  }
+  set_mode_changed();
+}
+
+FlightResult FlightRun::run() {
+  const Vehicle& veh = c_.vehicle;
+  FlightResult out;
+  out.glow_kg = veh.glow_kg();
+  out.liftoff_time_s = out.primary_pitch_start_s = out.primary_pitch_end_s = kNaN;
+  out.booster_separation_s = out.stage_separation_s = out.shroud_jettison_s = kNaN;
+  for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) *tr = PeakTracker{};
+
+  mode_.boosters_attached = veh.boosters.has_value();
+  mode_.stage1_burning = veh.stage1.has_value();
+  mode_.stage2_burning = veh.stage2 && !(veh.stage2_ignition_s() > 0);
+  mode_.shroud_attached = veh.shroud_mass_kg > 0;
+
+  FlightStateVector y = FlightStateVector::Zero();
+  const Eigen::Vector3d r0 = pad_position(c_);
+  y.segment<3>(idx::r) = r0;
+  y.segment<3>(idx::v) = c_.planet.angular_velocity().cross(r0);
+  y[idx::mass] = out.glow_kg;
+  double t = 0.0;
+  if (dyn_.pad_weight_minus_thrust_n(point(t, y)) <= 0.0) {
+    mode_.lifted_off = true;
+    out.liftoff_time_s = 0.0;
+    set_mode_changed();
+  }
+  if (history_) next_sample_t_ = 0.0;
+  sample(t, y);
+  if (history_) next_sample_t_ = history_->interval_s;
+
+  const IntegratorOptions& opt = c_.integrator;
+  ode::ErrorControl<kStateSize> ec;
+  ec.rtol = opt.relative_tolerance;
+  ec.atol.setConstant(1.0);
+  ec.atol.segment<3>(idx::r).setConstant(opt.position_tolerance_m);
+  ec.atol.segment<3>(idx::v).setConstant(opt.velocity_tolerance_m_s);
+  ec.atol[idx::mass] = opt.mass_tolerance_kg;
+  ec.controlled.setZero();
+  ec.controlled.head<7>().setOnes();  // the budget quadratures ride along uncontrolled
+  ode::StepperState<kStateSize>& st = stepper_;
+
+  auto rhs = [this](double tt, const FlightStateVector& yy, FlightStateVector& dydt) {
+    dyn_.derivative(point(tt, yy), mode_, dydt);
+  };
+  auto witness = [this](double tt, const FlightStateVector& yy, std::array<double, kWitnessCount>& g) {
+    const FlightPoint& p = point(tt, yy);
+    g[kLiftoff] = mode_.lifted_off ? 1.0 : dyn_.pad_weight_minus_thrust_n(p);
+    g[kJettison] = (mode_.lifted_off && mode_.shroud_attached)
+                       ? p.heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
+    g[kGroundImpact] = mode_.lifted_off ? p.altitude_m + 0.01 : 1.0;  // 1 cm below the pad
+  };
+  auto on_step = [this](const ode::DenseStep<kStateSize>& d) {
+    if (history_) {
+      while (next_sample_t_ <= d.t_end) {
+        if (next_sample_t_ > d.t_begin) sample(next_sample_t_, d.at(next_sample_t_));
+        next_sample_t_ += history_->interval_s;
+      }
+    }
+    track_extremes(point(d.t_end, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end)));
+  };
+
+  const std::vector<TimeEvent> events = time_events();
+  std::size_t next = 0;
+  out.status = FlightStatus::Burnout;
+  bool done = false;
+  while (!done) {
+    const double t_target = events[next].t_s;
+    for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) tr->new_segment();
+    const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
+                                                                       t_target, opt, ec, st);
+    switch (seg.end) {
+      case ode::SegmentEnd::NonFinite: out.status = FlightStatus::NonFinite; done = true; continue;
+      case ode::SegmentEnd::StepFailure:
+        out.status = FlightStatus::IntegratorFailure;
+        done = true;
+        continue;
+      case ode::SegmentEnd::StateEvent:
+        sample(t, y);
+        if (seg.event == kLiftoff) {
+          mode_.lifted_off = true;
+          out.liftoff_time_s = t;
+        } else if (seg.event == kJettison) {
+          mode_.shroud_attached = false;
+          y[idx::mass] -= veh.shroud_mass_kg;
+          out.shroud_jettison_s = t;
+        } else {
+          out.status = FlightStatus::GroundImpact;
+          done = true;
+        }
+        set_mode_changed();
+        sample(t, y);
+        continue;
+      case ode::SegmentEnd::ReachedEnd: break;
+    }
+    // Apply every time event at this instant, in kind order.
+    sample(t, y);
+    const double pitch_now = pitch_angle_rad(point(t, y));
+    while (next < events.size() && events[next].t_s <= t) {
+      const TimeEvent& e = events[next++];
+      if (!mode_.lifted_off && e.kind != TimeEventKind::BoosterBreakpoint) {
+        out.status = e.kind == TimeEventKind::PitchStart ? FlightStatus::PitchBeforeLiftoff
+                                                         : FlightStatus::NoLiftoff;
+        done = true;
+        break;
+      }
+      if (e.kind == TimeEventKind::TimeLimit) {
+        out.status = FlightStatus::TimeLimit;
+        done = true;
+        break;
+      }
+      apply(e, t, y, pitch_now, out);
+    }
+    if (done) break;
+    const bool propulsion_left = mode_.boosters_attached || mode_.stage1_burning ||
+                                 mode_.stage2_burning ||
+                                 (veh.stage2 && t < veh.stage2_ignition_s());
+    if (!propulsion_left) done = true;  // final burnout
+    sample(t, y);
+  }
+  out.rhs_evaluations = st.rhs_evaluations;
+  out.steps = st.accepted_steps;
+  finish(t, y, out);
+  return out;
+}
+
+void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) {
+  const FlightPoint& p = point(t, y);
+  const FlightSample s = make_sample(p, y, mode_, c_.planet.rotation_rate_rad_s() * t);
+  out.time_s = t;
+  out.altitude_m = s.altitude_m;
+  out.latitude_rad = s.latitude_rad;
+  out.longitude_rad = s.longitude_rad;
+  out.relative_speed_m_s = s.relative_speed_m_s;
+  out.inertial_speed_m_s = s.inertial_speed_m_s;
+  out.relative_fpa_rad = s.relative_fpa_rad;
+  out.inertial_fpa_rad = s.inertial_fpa_rad;
+  out.relative_azimuth_rad = s.relative_azimuth_rad;
+  out.mass_kg = p.mass_kg;
+
+  const double gm = c_.planet.gm_m3_s2();
+  const OrbitElements el = orbit_elements(p.r, p.v, gm);
+  const double req = c_.planet.constants().equatorial_radius_m;
+  out.semi_major_axis_m = el.semi_major_axis_m;
+  out.eccentricity = el.eccentricity;
+  out.inclination_rad = el.inclination_rad;
+  out.perigee_altitude_m = el.periapsis_radius_m - req;
+  out.apogee_altitude_m = el.apoapsis_radius_m - req;
+
+  out.max_dynamic_pressure_pa = max_q_.value();
+  out.max_dynamic_pressure_time_s = max_q_.time();
+  out.max_alpha_rad = max_alpha_.value();
+  out.max_alpha_time_s = max_alpha_.time();
+  out.max_q_alpha_pa_rad = max_q_alpha_.value();
+  out.max_q_alpha_time_s = max_q_alpha_.time();
+  out.max_heating_w_m2 = max_heating_.value();
+  out.max_heating_time_s = max_heating_.time();
+
+  const StructuralLimits& lim = c_.limits;
+  out.dynamic_pressure_ok = out.max_dynamic_pressure_pa <= lim.max_dynamic_pressure_pa;
+  out.alpha_ok = out.max_alpha_rad <= lim.max_angle_of_attack_rad;
+  out.q_alpha_ok = out.max_q_alpha_pa_rad <= lim.max_q_alpha_pa_rad;
+
+  // Target (thesis §2.5.1): altitude, circular speed at the target altitude, zero inertial FPA.
+  const double r_target = c_.planet.surface_radius_m(p.r.z() / p.r.norm()) + c_.target.altitude_m;
+  out.target_altitude_m = c_.target.altitude_m;
+  out.target_speed_m_s = circular_speed_m_s(gm, r_target);
+  out.altitude_miss_m = out.altitude_m - out.target_altitude_m;
+  out.speed_miss_m_s = out.inertial_speed_m_s - out.target_speed_m_s;
+  out.fpa_miss_rad = out.inertial_fpa_rad;
+  const TargetMiss miss{out.altitude_miss_m, out.target_altitude_m, out.speed_miss_m_s,
+                        out.target_speed_m_s, out.fpa_miss_rad};
+  out.normalized_miss = normalized_miss(miss, c_.tolerances);
+  out.target_class = classify_target(miss, out.status, c_.tolerances);
+
+  // Velocity budget (thesis Eq. 4.13–4.14). Along the Earth-relative velocity,
+  //   dV/dt = T cos(alpha)/m - D/m + g . v_hat + (centrifugal) . v_hat   (lift, Coriolis: normal),
+  // so  dV_prop = V_rel + steering + drag + gravity - centrifugal gain.  Writing V_rel = V_inertial +
+  // (V_rel - V_inertial), the Earth-rotation term that closes the budget exactly is
+  //   rotation = (V_rel - V_inertial) - centrifugal gain   (negative for an eastward launch).
+  out.dv_propellant_m_s = y[idx::dv_prop];
+  out.dv_steering_m_s = y[idx::dv_steer];
+  out.dv_drag_m_s = y[idx::dv_drag];
+  out.dv_gravity_m_s = y[idx::dv_gravity];
+  out.dv_rotation_m_s = (out.relative_speed_m_s - out.inertial_speed_m_s) - y[idx::dv_centrifugal];
+  out.dv_orbit_m_s = out.target_speed_m_s;
+  out.dv_required_m_s = out.dv_orbit_m_s + out.dv_steering_m_s + out.dv_drag_m_s +
+                        out.dv_gravity_m_s + out.dv_rotation_m_s;
+}
+
+}  // namespace
+
+Eigen::Vector3d pad_position(const FlightConfig& c) {
+  const double lat = c.site.geocentric_latitude_rad, lon = c.site.longitude_rad;
+  const double r0 = c.planet.surface_radius_m(std::sin(lat));
+  return r0 * Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+}
+
+FlightResult fly(const FlightConfig& config, FlightHistory* history) {
+  FlightRun run(config, history);
+  return run.run();
+}
+
+}  // namespace theo

@@ -1,0 +1,20 @@
+#pragma once
+/// Flies one trajectory from ignition on the pad to final-stage burnout (or a failure), locating
+/// every event exactly: lift-off (thrust = apparent weight), pitch-event edges, thrust-curve
+/// breakpoints, booster separation, staging, shroud jettison (heating falls to its threshold),
+/// ground impact. Never throws for physical outcomes: they end the flight with a status.
+#include "engine/flight/flight_config.hpp"
+#include "engine/flight/flight_history.hpp"
+#include "engine/flight/flight_result.hpp"
+
+namespace theo {
+
+/// Flies `config`. If `history` is given, appends samples every history->interval_s and at every
+/// event instant (twice at discontinuities: just before and just after).
+FlightResult fly(const FlightConfig& config, FlightHistory* history = nullptr);
+
+/// ECI position [m] of the pad at ignition (t = 0): on the ellipsoid at the site's geocentric
+/// latitude and longitude.
+Eigen::Vector3d pad_position(const FlightConfig& config);
+
+}  // namespace theo

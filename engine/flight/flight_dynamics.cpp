@@ -1,0 +1,142 @@
+#include "engine/flight/flight_dynamics.hpp"
+
+#include <cmath>
+
+#include "engine/core/units.hpp"
+
+namespace theo {
+
+namespace {
+
+/// Unit horizontal vector along compass heading `azimuth` [rad] at position r.
+Eigen::Vector3d horizontal(const Eigen::Vector3d& r, double azimuth_rad) {
+  const LocalFrame f = local_frame(r);
+  return std::cos(azimuth_rad) * f.north + std::sin(azimuth_rad) * f.east;
+}
+
+}  // namespace
+
+double pitch_angle_rad(const FlightPoint& p) {
+  return std::asin(std::clamp(p.body_axis.dot(p.up), -1.0, 1.0));
+}
+
+void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,
+                              FlightCursors& cur, FlightPoint& p) const {
+  const Vehicle& veh = c_.vehicle;
+  p.t_s = t;
+  p.r = y.segment<3>(idx::r);
+  p.v = y.segment<3>(idx::v);
+  p.mass_kg = y[idx::mass];
+  const double r_norm = p.r.norm();
+  p.up = p.r / r_norm;
+  p.altitude_m = r_norm - c_.planet.surface_radius_m(p.r.z() / r_norm);
+  p.v_rel = relative_velocity(p.r, p.v, c_.planet.rotation_rate_rad_s());
+  p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
+  p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
+  p.mach = p.air.speed_of_sound_m_s > 0 ? p.speed_rel_m_s / p.air.speed_of_sound_m_s : 0.0;
+  p.dynamic_pressure_pa = 0.5 * p.air.density_kg_m3 * p.speed_rel_m_s * p.speed_rel_m_s;
+  p.heating_w_m2 = c_.heating_k_factor * p.dynamic_pressure_pa * p.speed_rel_m_s;
+
+  // Propulsion.
+  double thrust = 0, flow = 0;
+  if (mode.boosters_attached) {
+    const BoosterOutput b = veh.boosters->output(t, p.air.pressure_pa, cur.booster_thrust, cur.booster_flow);
+    thrust += b.thrust_n;
+    flow += b.mass_flow_kg_s;
+  }
+  if (mode.stage1_burning) {
+    thrust += veh.stage1->engines.thrust_n(p.air.pressure_pa);
+    flow += veh.stage1->engines.mass_flow_kg_s();
+  }
+  if (mode.stage2_burning) {
+    thrust += veh.stage2->engines.thrust_n(p.air.pressure_pa);
+    flow += veh.stage2->engines.mass_flow_kg_s();
+  }
+  p.thrust_n = thrust;
+  p.mass_flow_kg_s = flow;
+
+  // Attitude: body axis from the pitch law.
+  const bool moving = p.speed_rel_m_s > 1e-9;
+  const Eigen::Vector3d& up = p.up;
+  switch (mode.attitude) {
+    case Attitude::Vertical:
+      p.body_axis = up;
+      break;
+    case Attitude::GravityTurn:
+      p.body_axis = moving ? Eigen::Vector3d(p.v_rel / p.speed_rel_m_s) : up;
+      break;
+    case Attitude::Pitching: {
+      const double delta = mode.pitch_start_rad + mode.pitch_rate_rad_s * (t - mode.pitch_start_s);
+      Eigen::Vector3d h;
+      const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
+      const double v_hn = v_h.norm();
+      if (mode.pitch_in_launch_plane || v_hn < 1e-9) {
+        h = horizontal(p.r, c_.site.azimuth_rad);
+      } else {
+        h = v_h / v_hn;
+      }
+      p.body_axis = std::cos(delta) * h + std::sin(delta) * up;
+      break;
+    }
+  }
+  p.v_rel_hat = moving ? Eigen::Vector3d(p.v_rel / p.speed_rel_m_s) : p.body_axis;
+
+  // Angle of attack: total angle between body axis and relative velocity, signed by which of the
+  // two is higher above the horizon (the thesis's alpha = delta - gamma within the pitch plane).
+  const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;
+  const double sin_a = normal.norm();
+  const double cos_a = p.body_axis.dot(p.v_rel_hat);
+  const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
+  p.alpha_rad = sign * std::atan2(sin_a, cos_a);
+
+  // Aerodynamics.
+  p.reference_area_m2 =
+      veh.core_reference_area_m2() + (mode.boosters_attached ? veh.booster_reference_area_m2() : 0.0);
+  const double qa = p.dynamic_pressure_pa * p.reference_area_m2;
+  p.drag_coefficient = c_.aerodynamics.drag_coefficient(p.mach, cur.aero);
+  p.drag_n = p.drag_coefficient * qa;
+  Eigen::Vector3d aero = -p.drag_n * p.v_rel_hat;
+  if (c_.aerodynamics.lift_model() != LiftModelKind::None && sin_a > 1e-12) {
+    p.lift_coefficient = c_.aerodynamics.lift_coefficient(p.mach, p.alpha_rad, cur.aero);
+    p.lift_n = p.lift_coefficient * qa;
+    // Positive CL lifts toward increasing flight-path angle: the upward normal of v_rel in the
+    // plane of v_rel and the body axis.
+    aero += (p.lift_n * sign / sin_a) * normal;
+  }
+
+  p.gravity = c_.planet.gravity(p.r);
+  if (mode.lifted_off) {
+    p.acceleration = p.gravity + (thrust * p.body_axis + aero) / p.mass_kg;
+  } else {
+    // On the pad: carried round by the Earth (v = omega x r), the pad reacting the rest.
+    const Eigen::Vector3d w = c_.planet.angular_velocity();
+    p.acceleration = w.cross(w.cross(p.r));
+  }
+}
+
+void FlightDynamics::derivative(const FlightPoint& p, const FlightMode& mode,
+                                FlightStateVector& dydt) const {
+  dydt.segment<3>(idx::r) = p.v;
+  dydt.segment<3>(idx::v) = p.acceleration;
+  dydt[idx::mass] = -p.mass_flow_kg_s;
+  if (!mode.lifted_off) {
+    dydt.tail<5>().setZero();
+    return;
+  }
+  const double t_over_m = p.thrust_n / p.mass_kg;
+  const Eigen::Vector3d w = c_.planet.angular_velocity();
+  dydt[idx::dv_prop] = t_over_m;
+  dydt[idx::dv_steer] = t_over_m * (1.0 - p.body_axis.dot(p.v_rel_hat));
+  dydt[idx::dv_drag] = p.drag_n / p.mass_kg;
+  dydt[idx::dv_gravity] = -p.gravity.dot(p.v_rel_hat);
+  dydt[idx::dv_centrifugal] = -(w.cross(w.cross(p.r))).dot(p.v_rel_hat);
+}
+
+double FlightDynamics::pad_weight_minus_thrust_n(const FlightPoint& p) const {
+  const Eigen::Vector3d w = c_.planet.angular_velocity();
+  const Eigen::Vector3d pad_accel = w.cross(w.cross(p.r));
+  const double apparent_weight = p.mass_kg * (pad_accel - p.gravity).dot(p.up);
+  return apparent_weight - p.thrust_n;
+}
+
+}  // namespace theo

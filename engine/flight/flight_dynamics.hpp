@@ -1,0 +1,99 @@
+#pragma once
+/// The 3-DOF point-mass dynamics in the ECI frame: position, velocity, mass, plus five budget
+/// quadratures. `FlightDynamics` is const and shared; `FlightMode` (discrete phase) and
+/// `FlightCursors` (table hints) belong to one flight.
+///
+/// Thrust acts along the body axis at pitch angle delta above the local horizontal, in the
+/// vertical plane of the Earth-relative velocity (of the launch azimuth during the vertical rise
+/// and the primary pitch event, when that velocity is still vertical). Lift acts normal to the
+/// relative velocity in the plane it shares with the body axis; drag against it. No spherical
+/// equations of motion are integrated, so there is no gamma = 90 deg or V = 0 singularity (the
+/// thesis's §2.4.11 work-arounds are not needed): the thesis's V, gamma, azimuth are derived.
+#include <Eigen/Core>
+
+#include "engine/models/aerodynamics.hpp"
+#include "engine/models/atmosphere_state.hpp"
+#include "engine/flight/flight_config.hpp"
+#include "engine/models/local_frame.hpp"
+#include "engine/integrators/ode.hpp"
+
+namespace theo {
+
+/// State layout: r (0-2) [m], v (3-5) [m/s] in ECI, mass (6) [kg], then budget integrals [m/s]:
+/// propellant dV, steering loss, drag loss, gravity loss, centrifugal gain along v_rel.
+inline constexpr int kStateSize = 12;
+using FlightStateVector = ode::Vec<kStateSize>;
+namespace idx {
+inline constexpr int r = 0, v = 3, mass = 6, dv_prop = 7, dv_steer = 8, dv_drag = 9,
+                     dv_gravity = 10, dv_centrifugal = 11;
+}
+
+enum class Attitude : std::int8_t { Vertical, Pitching, GravityTurn };
+
+/// The discrete phase of one flight, changed only at located events.
+struct FlightMode {
+  bool lifted_off = false;
+  bool boosters_attached = false;
+  bool stage1_burning = false;
+  bool stage2_burning = false;
+  double stage2_ignition_s = 0.0;
+  bool shroud_attached = true;
+  Attitude attitude = Attitude::Vertical;
+  bool pitch_in_launch_plane = true;  ///< pitch plane from launch azimuth (until primary ends)
+  double pitch_start_s = 0.0;         ///< current pitch event start [s]
+  double pitch_start_rad = 0.0;       ///< delta at the event start [rad]
+  double pitch_rate_rad_s = 0.0;      ///< current pitch rate [rad/s]
+};
+
+struct FlightCursors {
+  std::size_t atmosphere = 0, booster_thrust = 0, booster_flow = 0;
+  AeroCursor aero;
+};
+
+/// Every quantity at one instant; shared by the right-hand side, witnesses, extremes and history.
+struct FlightPoint {
+  double t_s = 0;
+  Eigen::Vector3d r, v;          ///< ECI [m], [m/s]
+  double mass_kg = 0;
+  Eigen::Vector3d up;            ///< local vertical (geocentric radial) unit vector
+  double altitude_m = 0;
+  Eigen::Vector3d v_rel;         ///< Earth-relative velocity, ECI axes [m/s]
+  double speed_rel_m_s = 0;
+  Eigen::Vector3d v_rel_hat;     ///< unit v_rel (the body axis when v_rel = 0) [-]
+  AtmosphereState air;
+  double mach = 0;
+  double dynamic_pressure_pa = 0;
+  double heating_w_m2 = 0;       ///< k * q * V (thesis Eq. 3.5 in consistent units)
+  double thrust_n = 0;
+  double mass_flow_kg_s = 0;
+  Eigen::Vector3d body_axis;     ///< unit thrust direction [-]
+  double alpha_rad = 0;          ///< signed angle of attack (body axis above velocity: > 0)
+  double reference_area_m2 = 0;
+  double drag_coefficient = 0, lift_coefficient = 0;
+  double drag_n = 0, lift_n = 0;
+  Eigen::Vector3d gravity;       ///< gravitational acceleration [m/s^2]
+  Eigen::Vector3d acceleration;  ///< total inertial acceleration [m/s^2]
+};
+
+/// Pitch angle delta [rad]: body-axis elevation above the local horizontal.
+double pitch_angle_rad(const FlightPoint& p);
+
+class FlightDynamics {
+ public:
+  explicit FlightDynamics(const FlightConfig& config) : c_(config) {}
+
+  /// All quantities at (t, y) in `mode`, written into `p` (no allocation, no copy).
+  void evaluate(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
+                FlightPoint& p) const;
+  /// dy/dt at (t, y) in `mode`.
+  void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
+  const FlightConfig& config() const { return c_; }
+
+  /// Apparent weight on the pad minus thrust [N]: lift-off when it reaches zero.
+  double pad_weight_minus_thrust_n(const FlightPoint& p) const;
+
+ private:
+  const FlightConfig& c_;
+};
+
+}  // namespace theo

@@ -1,0 +1,43 @@
+#pragma once
+/// The full time history of one flight (the modern mav.out): one sample per output instant with
+/// every state and derived quantity. Columns are described once, here, for every writer.
+#include <span>
+#include <vector>
+
+#include "engine/flight/flight_dynamics.hpp"
+
+namespace theo {
+
+struct FlightSample {
+  double time_s, altitude_m, latitude_rad, longitude_rad;
+  double relative_speed_m_s, inertial_speed_m_s, relative_fpa_rad, inertial_fpa_rad,
+      relative_azimuth_rad;
+  double mass_kg, thrust_n, mass_flow_kg_s;
+  double pitch_rad, alpha_rad, dynamic_pressure_pa, q_alpha_pa_rad, heating_w_m2, mach;
+  double drag_coefficient, lift_coefficient, drag_n, lift_n, reference_area_m2;
+  double sensed_acceleration_m_s2;
+  double density_kg_m3, pressure_pa, temperature_k;
+  double dv_propellant_m_s, dv_steering_m_s, dv_drag_m_s, dv_gravity_m_s;
+  double x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s;
+  double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn
+};
+
+/// Builds a sample from a flight point and its state vector.
+FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const FlightMode& mode,
+                         double earth_rotation_angle_rad);
+
+/// One column of the history: name, units, description, accessor.
+struct HistoryColumn {
+  const char* name;
+  const char* units;
+  const char* description;
+  double FlightSample::*member;
+};
+std::span<const HistoryColumn> history_columns();
+
+struct FlightHistory {
+  double interval_s = 1.0;  ///< output spacing [s]; event instants are always added
+  std::vector<FlightSample> samples;
+};
+
+}  // namespace theo

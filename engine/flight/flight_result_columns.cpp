@@ -1,0 +1,77 @@
+#include "engine/flight/flight_result_columns.hpp"
+
+#include <array>
+
+namespace theo {
+
+#define THEO_REAL(field, units, text) \
+  {#field, units, text, ColumnKind::Real, [](const FlightResult& r) { return r.field; }}
+#define THEO_INT(field, units, text) \
+  {#field, units, text, ColumnKind::Integer, [](const FlightResult& r) { return double(r.field); }}
+#define THEO_FLAG(field, text) \
+  {#field, "1", text, ColumnKind::Flag, [](const FlightResult& r) { return r.field ? 1.0 : 0.0; }}
+
+std::span<const ResultColumn> result_columns() {
+  static const std::array columns = std::to_array<ResultColumn>({
+      {"status", "1", "0 burnout, 1 no_liftoff, 2 ground_impact, 3 time_limit, 4 non_finite, "
+                      "5 pitch_before_liftoff, 6 integrator_failure",
+       ColumnKind::Integer, [](const FlightResult& r) { return double(r.status); }},
+      {"target_class", "1", "0 fail, 1 partial, 2 success (thesis 2.5.1 tolerances)",
+       ColumnKind::Integer, [](const FlightResult& r) { return double(r.target_class); }},
+      THEO_REAL(time_s, "s", "burnout (end-of-flight) mission time"),
+      THEO_REAL(altitude_m, "m", "burnout altitude above the ellipsoid"),
+      THEO_REAL(latitude_rad, "rad", "burnout geocentric latitude"),
+      THEO_REAL(longitude_rad, "rad", "burnout longitude, east positive"),
+      THEO_REAL(relative_speed_m_s, "m/s", "burnout Earth-relative speed"),
+      THEO_REAL(inertial_speed_m_s, "m/s", "burnout inertial speed"),
+      THEO_REAL(relative_fpa_rad, "rad", "burnout Earth-relative flight-path angle"),
+      THEO_REAL(inertial_fpa_rad, "rad", "burnout inertial flight-path angle"),
+      THEO_REAL(relative_azimuth_rad, "rad", "burnout velocity azimuth (compass heading)"),
+      THEO_REAL(mass_kg, "kg", "burnout mass"),
+      THEO_REAL(semi_major_axis_m, "m", "osculating semi-major axis at burnout"),
+      THEO_REAL(eccentricity, "1", "osculating eccentricity at burnout"),
+      THEO_REAL(inclination_rad, "rad", "osculating inclination at burnout"),
+      THEO_REAL(perigee_altitude_m, "m", "perigee radius minus equatorial radius"),
+      THEO_REAL(apogee_altitude_m, "m", "apogee radius minus equatorial radius (inf if unbound)"),
+      THEO_REAL(glow_kg, "kg", "gross lift-off mass"),
+      THEO_REAL(max_dynamic_pressure_pa, "Pa", "maximum dynamic pressure"),
+      THEO_REAL(max_dynamic_pressure_time_s, "s", "time of maximum dynamic pressure"),
+      THEO_REAL(max_alpha_rad, "rad", "maximum |angle of attack| below the alpha-limit ceiling"),
+      THEO_REAL(max_alpha_time_s, "s", "time of maximum |alpha|"),
+      THEO_REAL(max_q_alpha_pa_rad, "Pa rad", "maximum q*|alpha|"),
+      THEO_REAL(max_q_alpha_time_s, "s", "time of maximum q*|alpha|"),
+      THEO_REAL(max_heating_w_m2, "W/m^2", "maximum heating rate (thesis Eq. 3.5)"),
+      THEO_REAL(max_heating_time_s, "s", "time of maximum heating rate"),
+      THEO_REAL(liftoff_time_s, "s", "lift-off time (NaN: never)"),
+      THEO_REAL(primary_pitch_start_s, "s", "primary pitch event start"),
+      THEO_REAL(primary_pitch_end_s, "s", "primary pitch event end"),
+      THEO_REAL(booster_separation_s, "s", "booster separation (NaN: none)"),
+      THEO_REAL(stage_separation_s, "s", "stage 1 separation (NaN: none)"),
+      THEO_REAL(shroud_jettison_s, "s", "shroud jettison (NaN: never)"),
+      THEO_REAL(dv_orbit_m_s, "m/s", "velocity budget: circular speed at the target altitude"),
+      THEO_REAL(dv_steering_m_s, "m/s", "velocity budget: steering loss"),
+      THEO_REAL(dv_drag_m_s, "m/s", "velocity budget: drag loss"),
+      THEO_REAL(dv_gravity_m_s, "m/s", "velocity budget: gravity loss"),
+      THEO_REAL(dv_rotation_m_s, "m/s", "velocity budget: Earth-rotation term"),
+      THEO_REAL(dv_required_m_s, "m/s", "velocity budget: required (sum)"),
+      THEO_REAL(dv_propellant_m_s, "m/s", "velocity budget: delivered by the propellant"),
+      THEO_FLAG(dynamic_pressure_ok, "max dynamic pressure within its limit"),
+      THEO_FLAG(alpha_ok, "max alpha within its limit"),
+      THEO_FLAG(q_alpha_ok, "max q*alpha within its limit"),
+      THEO_REAL(target_altitude_m, "m", "target altitude"),
+      THEO_REAL(target_speed_m_s, "m/s", "circular speed at the target altitude"),
+      THEO_REAL(altitude_miss_m, "m", "burnout altitude minus target"),
+      THEO_REAL(speed_miss_m_s, "m/s", "burnout inertial speed minus circular speed"),
+      THEO_REAL(fpa_miss_rad, "rad", "burnout inertial flight-path angle minus 0"),
+      THEO_REAL(normalized_miss, "1", "RSS of the misses divided by their success tolerances"),
+      THEO_INT(rhs_evaluations, "1", "right-hand-side evaluations"),
+      THEO_INT(steps, "1", "accepted integration steps"),
+  });
+  return columns;
+}
+
+#undef THEO_REAL
+#undef THEO_INT
+#undef THEO_FLAG
+
+}  // namespace theo

@@ -1,0 +1,60 @@
+#pragma once
+/// Aerodynamic coefficients of the vehicle: drag coefficient vs Mach (clamped linear table) and
+/// lift from CL_alpha(Mach)*alpha, from a CL(Mach, alpha) table, or none (thesis §2.4.9, §3.5:
+/// lift matters little, but the validation case flies with it). Forces use the Earth-relative
+/// velocity and the current reference area (core plus attached boosters). Immutable.
+#include <cstddef>
+#include <vector>
+
+#include "engine/core/table1d.hpp"
+
+namespace theo {
+
+/// Lift coefficient on a rectangular (Mach, alpha) grid, bilinear, clamped at the edges.
+class LiftTable2D {
+ public:
+  LiftTable2D() = default;
+  /// `cl` is row-major: cl[i * alpha_deg.size() + j] at (mach[i], alpha_deg[j]). Throws
+  /// ConfigError naming `what` unless both axes are strictly increasing and all values finite.
+  LiftTable2D(std::vector<double> mach, std::vector<double> alpha_deg, std::vector<double> cl,
+              const std::string& what);
+  /// CL at Mach number and angle of attack [deg].
+  double at(double mach, double alpha_deg) const;
+
+ private:
+  std::vector<double> mach_, alpha_deg_, cl_;
+};
+
+enum class LiftModelKind { None, ClAlpha, Table };
+
+/// Per-flight cursors into the aero tables.
+struct AeroCursor {
+  std::size_t drag = 0;
+  std::size_t lift = 0;
+};
+
+class Aerodynamics {
+ public:
+  Aerodynamics() = default;
+  /// Drag only.
+  explicit Aerodynamics(Table1D cd_vs_mach);
+  /// Drag plus lift slope CL_alpha [1/deg] vs Mach.
+  Aerodynamics(Table1D cd_vs_mach, Table1D cl_alpha_per_deg_vs_mach);
+  /// Drag plus a CL(Mach, alpha) table.
+  Aerodynamics(Table1D cd_vs_mach, LiftTable2D cl_table);
+
+  /// Drag coefficient at Mach number [-].
+  double drag_coefficient(double mach, AeroCursor& c) const { return cd_.at(mach, c.drag); }
+  /// Lift coefficient at Mach and angle of attack alpha [rad] (signed; lift acts toward the body
+  /// axis side of the velocity for positive CL).
+  double lift_coefficient(double mach, double alpha_rad, AeroCursor& c) const;
+  LiftModelKind lift_model() const { return lift_; }
+
+ private:
+  Table1D cd_;
+  LiftModelKind lift_ = LiftModelKind::None;
+  Table1D cl_alpha_per_deg_;
+  LiftTable2D cl_table_;
+};
+
+}  // namespace theo

@@ -1,0 +1,28 @@
+#pragma once
+/// Atmosphere models: the state of the air at a geometric altitude above the ellipsoid.
+/// Each model is a small const type; `AtmosphereModel` holds one of them. Lookups are thread-safe:
+/// the only mutable thing is the caller-owned `hint` (a table cursor, ignored by analytic models).
+#include <cstddef>
+#include <variant>
+
+#include "engine/models/atmosphere_table.hpp"
+#include "engine/models/atmosphere_us76.hpp"
+
+namespace theo {
+
+class AtmosphereModel {
+ public:
+  AtmosphereModel() : model_(Us76Atmosphere{}) {}
+  explicit AtmosphereModel(Us76Atmosphere m) : model_(std::move(m)) {}
+  explicit AtmosphereModel(TableAtmosphere m) : model_(std::move(m)) {}
+
+  /// Air at geometric altitude `altitude_m` [m]. `hint` is a per-flight cursor (start it at 0).
+  AtmosphereState at(double altitude_m, std::size_t& hint) const {
+    return std::visit([&](const auto& m) { return m.at(altitude_m, hint); }, model_);
+  }
+
+ private:
+  std::variant<Us76Atmosphere, TableAtmosphere> model_;
+};
+
+}  // namespace theo

@@ -1,0 +1,24 @@
+#pragma once
+/// U.S. Standard Atmosphere 1976 (NOAA/NASA/USAF, NOAA-S/T 76-1562).
+/// Below 86 km geometric: the standard's defining formulas (geopotential altitude, seven layers with
+/// linear molecular-scale-temperature gradients, hydrostatic pressure). 86–1000 km: the standard's
+/// tabulated data, interpolated so that pressure and density stay continuous (the thesis's model,
+/// Appendix A, sets them to zero above 120 km; we do not). Above 1000 km: see the .cpp.
+#include <cstddef>
+
+#include "engine/models/atmosphere_state.hpp"
+
+namespace theo {
+
+class Us76Atmosphere {
+ public:
+  /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (analytic).
+  AtmosphereState at(double altitude_m, std::size_t& hint) const;
+  /// Same, without a cursor.
+  AtmosphereState at(double altitude_m) const {
+    std::size_t hint = 0;
+    return at(altitude_m, hint);
+  }
+};
+
+}  // namespace theo

@@ -1,0 +1,35 @@
+#pragma once
+/// Where the vehicle launches from, where it must go, how close counts as success, and the
+/// structural limits it must respect. SI units; thesis defaults noted per field.
+#include "engine/core/units.hpp"
+
+namespace theo {
+
+struct LaunchSite {
+  double geocentric_latitude_rad = 0.0;  ///< pad geocentric latitude [rad] (thesis EOM convention)
+  double longitude_rad = 0.0;            ///< pad longitude, east positive [rad]
+  double azimuth_rad = 0.5 * units::kPi; ///< launch azimuth, compass heading (0 north, pi/2 east) [rad]
+};
+
+struct TargetOrbit {
+  double altitude_m = 400000.0;  ///< target burnout altitude above the ellipsoid [m] (thesis: 400 km)
+};
+
+/// Success and partial-success tolerances (thesis §2.5.1).
+struct SuccessTolerances {
+  double altitude_fraction = 0.005;            ///< |h - h_t| <= f * h_t
+  double velocity_fraction = 0.005;            ///< |v_i - v_c| <= f * v_c
+  double flight_path_angle_rad = 0.5 * units::kRadPerDeg;  ///< |gamma_i| <= this
+  double partial_fpa_min_rad = -2.0 * units::kRadPerDeg;   ///< partial: gamma_i in [min, max]
+  double partial_fpa_max_rad = 5.0 * units::kRadPerDeg;
+};
+
+/// Structural limits (thesis §3.2.3): 800 psf, 6 deg (below 100 km), 4800 deg*psf.
+struct StructuralLimits {
+  double max_dynamic_pressure_pa = 800.0 * units::kPascalPerPsf;
+  double max_angle_of_attack_rad = 6.0 * units::kRadPerDeg;
+  double angle_of_attack_ceiling_m = 100000.0;  ///< alpha limit applies below this altitude [m]
+  double max_q_alpha_pa_rad = 4800.0 * units::kPascalPerPsf * units::kRadPerDeg;
+};
+
+}  // namespace theo

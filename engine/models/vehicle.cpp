@@ -1,0 +1,53 @@
+#include "engine/models/vehicle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/units.hpp"
+
+namespace theo {
+
+double inert_mass_from_fraction_kg(double inert_fraction, double propellant_mass_kg) {
+  return inert_fraction * propellant_mass_kg / (1.0 - inert_fraction);
+}
+
+void CoreStage::set_propellant_mass(double propellant_kg) {
+  propellant_mass_kg = propellant_kg;
+  if (inert_fraction) inert_mass_kg = inert_mass_from_fraction_kg(*inert_fraction, propellant_kg);
+}
+
+double Vehicle::glow_kg() const {
+  double m = payload_mass_kg + shroud_mass_kg;
+  if (boosters) m += boosters->loaded_mass_kg();
+  for (const auto* s : {&stage1, &stage2}) {
+    if (*s) m += (*s)->propellant_mass_kg + (*s)->inert_mass_kg;
+  }
+  return m;
+}
+
+double Vehicle::core_reference_area_m2() const {
+  return 0.25 * units::kPi * core_diameter_m * core_diameter_m;
+}
+
+double Vehicle::booster_reference_area_m2() const {
+  if (!boosters) return 0.0;
+  const double d = boosters->motor.diameter_m;
+  return boosters->count * 0.25 * units::kPi * d * d;
+}
+
+double Vehicle::stage2_ignition_s() const {
+  if (!stage2) return std::numeric_limits<double>::quiet_NaN();
+  if (stage1) return stage1->burn_time_s();
+  return boosters ? boosters->burn_time_s() : 0.0;
+}
+
+double Vehicle::final_burnout_s() const {
+  double t = 0.0;
+  if (boosters) t = std::max(t, boosters->burn_time_s());
+  if (stage1) t = std::max(t, stage1->burn_time_s());
+  if (stage2) t = std::max(t, stage2_ignition_s() + stage2->burn_time_s());
+  return t;
+}
+
+}  // namespace theo

@@ -1,0 +1,52 @@
+#pragma once
+/// The launch vehicle: optional strap-on boosters and up to two liquid core stages, payload and
+/// shroud. Covers the thesis's Table 7.1 classes: 2.5-stage (boosters + stage 1 + stage 2),
+/// 2-stage (stage 1 + stage 2), 1.5-stage (boosters + stage 1), and booster-as-first-stage
+/// (boosters + stage 2, no stage 1). Immutable configuration.
+#include <optional>
+
+#include "engine/models/propulsion.hpp"
+
+namespace theo {
+
+/// A liquid core stage.
+struct CoreStage {
+  LiquidCluster engines;
+  double propellant_mass_kg = 0.0;  ///< usable propellant [kg]
+  double inert_mass_kg = 0.0;       ///< structure + engines, dropped at separation [kg]
+  /// If set, inert mass follows the propellant: m_i = eps m_p / (1 - eps) (thesis §7.2.2).
+  std::optional<double> inert_fraction;
+
+  /// Sets the propellant and, if the inert mass is given as a fraction, the inert mass with it.
+  void set_propellant_mass(double propellant_kg);
+
+  /// Burn duration at constant throttle [s].
+  double burn_time_s() const { return propellant_mass_kg / engines.mass_flow_kg_s(); }
+};
+
+/// Inert mass from an inert-mass fraction eps = m_i / (m_i + m_p) (thesis Eq. 7.1):
+/// m_i = eps * m_p / (1 - eps). The thesis's Eq. 7.2 is misprinted as eps*m_p/(1 - m_p).
+double inert_mass_from_fraction_kg(double inert_fraction, double propellant_mass_kg);
+
+struct Vehicle {
+  std::optional<BoosterSet> boosters;
+  std::optional<CoreStage> stage1;  ///< fires from ignition (t = 0) with the boosters
+  std::optional<CoreStage> stage2;  ///< ignites when stage 1 (or, without one, the boosters) is spent
+  double payload_mass_kg = 0.0;
+  double shroud_mass_kg = 0.0;      ///< jettisoned when aerodynamic heating has fallen off
+  double core_diameter_m = 0.0;     ///< core cross-section for the reference area [m]
+
+  /// Gross lift-off weight (mass) [kg]: propellant + inert + payload + shroud + booster masses
+  /// (thesis §7.2.3).
+  double glow_kg() const;
+  /// Core cross-section [m^2].
+  double core_reference_area_m2() const;
+  /// Cross-section of all attached boosters [m^2].
+  double booster_reference_area_m2() const;
+  /// Mission time [s] at which stage 2 ignites (NaN without a stage 2).
+  double stage2_ignition_s() const;
+  /// Mission time [s] of final burnout: when every propulsion element is exhausted.
+  double final_burnout_s() const;
+};
+
+}  // namespace theo

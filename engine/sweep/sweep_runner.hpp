@@ -1,0 +1,43 @@
+#pragma once
+/// Task-parallel Cartesian sweeps (oneTBB). The case index range is cut into chunks that worker
+/// threads take as they free up; each chunk's results flow to one sink call, in index order,
+/// through a bounded pipeline (memory does not grow with the grid). Each case depends only on its
+/// index, so results are bitwise identical for any thread count and any run order.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "engine/flight/flight_config.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "engine/sweep/sweep_grid.hpp"
+
+namespace theo {
+
+/// Sets the swept parameters of `config` to `values` (one per grid axis, in axis order). Must set
+/// every swept field absolutely (not relative to the current value): configs are reused.
+using CaseConfigurer = std::function<void(FlightConfig& config, const std::vector<double>& values)>;
+
+struct SweepBlock {
+  std::uint64_t first_case = 0;        ///< index of results[0]
+  std::vector<FlightResult> results;   ///< consecutive cases
+};
+
+struct SweepRunOptions {
+  std::uint64_t begin = 0, end = 0;  ///< case index range [begin, end)
+  std::size_t chunk_cases = 256;     ///< cases per task (and per sink call)
+  std::size_t max_blocks_in_flight = 0;  ///< pipeline bound; 0: 4 x worker threads
+  const std::atomic<bool>* stop = nullptr;  ///< when set, no new chunk starts (clean interrupt)
+};
+
+/// Flies cases [begin, end) of `grid` on the current oneTBB arena (limit threads with
+/// tbb::global_control). Calls `sink` serially, in index order. Returns the index one past the
+/// last case handed to the sink (== end unless stopped or the sink threw).
+std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
+                        const SweepRunOptions& options, const std::function<void(const SweepBlock&)>& sink);
+
+/// The configuration of one case (for re-flying a row).
+FlightConfig case_config(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
+                         std::uint64_t case_index);
+
+}  // namespace theo
