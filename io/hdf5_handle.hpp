@@ -33,6 +33,7 @@ class Handle {
   herr_t close() noexcept;
 
  private:
+  static herr_t close_id(hid_t id) noexcept;
   hid_t id_ = H5I_INVALID_HID;
 };
 

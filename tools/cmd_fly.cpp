@@ -1,13 +1,17 @@
-/// `theo fly STUDY.toml [--set key=value ...] [--json] [-o flight.h5] [--csv flight.csv]`
+/// `theo fly STUDY.toml [--set key=value ...] [--json] [-o flight.h5] [--csv flight.csv] [--overwrite]`
+/// Outputs follow io/atomic_output.hpp: written beside, renamed into place; an existing file is
+/// replaced only with --overwrite; an input (the study, --from) is never written.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "engine/core/units.hpp"
+#include "io/atomic_output.hpp"
 #include "io/flight_output.hpp"
 #include "engine/core/config_error.hpp"
 #include "io/study.hpp"
@@ -27,6 +31,7 @@ struct FlyArgs {
   std::string hdf5, csv;
   std::string from;        ///< sweep results file whose case to re-fly
   long long case_index = -1;
+  bool overwrite = false;
 };
 
 void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
@@ -104,6 +109,16 @@ Study fly_study(const FlyArgs& a) {
 }
 
 int run_fly(const FlyArgs& a) {
+  // Outputs are checked and locked before anything is flown.
+  const std::vector<std::filesystem::path> inputs{a.study, a.from};
+  std::optional<io::AtomicOutput> hdf5_out, csv_out;
+  if (!a.hdf5.empty()) hdf5_out.emplace(a.hdf5, io::OutputRule{a.overwrite, inputs, "-o"});
+  if (!a.csv.empty()) {
+    if (!a.hdf5.empty() && std::filesystem::absolute(a.hdf5) == std::filesystem::absolute(a.csv)) {
+      throw ConfigError("-o and --csv name the same file '" + a.csv + "'");
+    }
+    csv_out.emplace(a.csv, io::OutputRule{a.overwrite, inputs, "--csv"});
+  }
   Study st = fly_study(a);
   if (a.case_index >= 0) {
     const SweepSpec spec = read_sweep_spec(st);
@@ -123,8 +138,14 @@ int run_fly(const FlyArgs& a) {
   } else {
     print_summary(std::cout, st, r);
   }
-  if (!a.hdf5.empty()) write_flight_hdf5(a.hdf5, st, history, r);
-  if (!a.csv.empty()) write_history_csv(a.csv, history);
+  if (hdf5_out) {
+    write_flight_hdf5(hdf5_out->temp_path(), st, history, r);
+    hdf5_out->commit();
+  }
+  if (csv_out) {
+    write_history_csv(csv_out->temp_path(), history);
+    csv_out->commit();
+  }
   return 0;
 }
 
@@ -141,6 +162,7 @@ void register_fly(CLI::App& app, Action& action) {
   cmd->add_flag("--json", args->json, "print the burnout record as JSON");
   cmd->add_option("-o,--output", args->hdf5, "write the full time history to this HDF5 file");
   cmd->add_option("--csv", args->csv, "write the full time history to this CSV file");
+  cmd->add_flag("--overwrite", args->overwrite, "replace existing -o / --csv files");
   cmd->callback([args, &action] { action = [args] { return run_fly(*args); }; });
 }
 

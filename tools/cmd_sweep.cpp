@@ -19,6 +19,7 @@
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
+#include "io/atomic_output.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_filter_output.hpp"
 #include "io/sweep_spec.hpp"
@@ -205,10 +206,11 @@ int run_filter_command(const FilterArgs& a) {
 
 struct ExportArgs {
   std::string file, csv;
-  bool successful = false;
+  bool successful = false, overwrite = false;
 };
 
 int run_export_command(const ExportArgs& a) {
+  io::AtomicOutput csv(a.csv, {a.overwrite, {a.file}, "--csv"});
   io::File f = io::File::open(a.file, io::FileMode::read_only);
   require_sweep_file(f, a.file);
   const std::vector<std::string> names = sweep_column_names(f);
@@ -218,7 +220,7 @@ int run_export_command(const ExportArgs& a) {
     if (!f.contains("filter/successful_index")) throw ConfigError(a.file + ": no /filter group: run theo filter first");
     for (auto i : io::Dataset::open(f, "filter/successful_index").read<std::int64_t>()) pick.push_back(std::uint64_t(i));
   }
-  std::ofstream out(a.csv);
+  std::ofstream out(csv.temp_path());
   if (!out) throw ConfigError(a.csv + ": cannot open for writing");
   for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << names[k];
   out << "\n" << std::setprecision(17);
@@ -240,7 +242,9 @@ int run_export_command(const ExportArgs& a) {
       ++written;
     }
   }
+  out.close();
   if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
+  csv.commit();
   std::cout << "wrote " << written << " rows to " << a.csv << "\n";
   return 0;
 }
@@ -274,6 +278,7 @@ void register_sweep(CLI::App& app, Action& action) {
   exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
   exp->add_option("--csv", ea->csv, "CSV file to write")->required();
   exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
+  exp->add_flag("--overwrite", ea->overwrite, "replace an existing CSV file");
   exp->callback([ea, &action] { action = [ea] { return run_export_command(*ea); }; });
 }
 
