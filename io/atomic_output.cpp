@@ -10,6 +10,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 #include <utility>
 
@@ -142,10 +143,19 @@ fs::path AtomicOutput::temp_path_for(const fs::path& target) {
 }
 
 AtomicOutput::AtomicOutput(fs::path target, OutputRule rule)
-    : target_(std::move(target)), temp_(temp_path_for(target_)), rule_(std::move(rule)),
-      lock_((check_output(target_, rule_), target_)) {
+    : target_(std::move(target)), temp_(temp_path_for(target_)), rule_(std::move(rule)) {
+  check_output(target_, rule_);
+  lock_.emplace(target_);
   std::error_code ec;
   fs::remove(temp_, ec);  // left by a killed writer of the same target (we hold its lock)
+}
+
+AtomicOutput::AtomicOutput(fs::path target, OutputRule rule, const WriteLock& held)
+    : target_(std::move(target)), temp_(temp_path_for(target_)), rule_(std::move(rule)) {
+  if (!held.locks(target_)) throw std::logic_error("AtomicOutput: the lock held is not the one of " + target_.string());
+  check_output(target_, rule_);
+  std::error_code ec;
+  fs::remove(temp_, ec);
 }
 
 AtomicOutput::~AtomicOutput() {
@@ -177,15 +187,17 @@ void AtomicOutput::commit() {
   fsync_path(dir);
 }
 
+void write_text_file(const fs::path& path, std::string_view text, const std::string& what) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw ConfigError(what + ": cannot open " + quoted(path) + " for writing");
+  f.write(text.data(), static_cast<std::streamsize>(text.size()));
+  f.close();
+  if (!f) throw ConfigError(what + ": writing " + quoted(path) + " failed (disk full?)");
+}
+
 void write_text_atomically(const fs::path& target, std::string_view text, const OutputRule& rule) {
   AtomicOutput out(target, rule);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    if (!f) throw ConfigError(rule.option + " " + quoted(target) + ": cannot open for writing");
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    f.close();
-    if (!f) throw ConfigError(rule.option + " " + quoted(target) + ": write failed (disk full?)");
-  }
+  write_text_file(out.temp_path(), text, rule.option + " " + quoted(target));
   out.commit();
 }
 

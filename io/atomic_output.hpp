@@ -23,6 +23,7 @@
 /// Not for files updated in place while others read them (the live sweep file): those take a
 /// WriteLock and follow their own journaled rules (io/sweep_file.hpp).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,8 @@ class WriteLock {
   ~WriteLock();
   /// The lock file of `target` ("<target>.lock").
   static std::filesystem::path lock_path(const std::filesystem::path& target);
+  /// True if this lock is the one of `target`.
+  bool locks(const std::filesystem::path& target) const { return lock_path(target) == lock_path_; }
 
  private:
   std::filesystem::path lock_path_;
@@ -65,6 +68,9 @@ class AtomicOutput {
  public:
   /// Checks `target` against `rule`, takes its WriteLock and removes a stale temporary file.
   AtomicOutput(std::filesystem::path target, OutputRule rule);
+  /// The same for a command that already holds `held`, the WriteLock of `target` (a sweep that
+  /// locked its results file for the whole run and now writes its completed version).
+  AtomicOutput(std::filesystem::path target, OutputRule rule, const WriteLock& held);
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
   /// Removes the temporary file unless committed.
@@ -85,9 +91,13 @@ class AtomicOutput {
  private:
   std::filesystem::path target_, temp_;
   OutputRule rule_;
-  WriteLock lock_;
+  std::optional<WriteLock> lock_;  ///< empty when the caller holds the lock
   bool committed_ = false;
 };
+
+/// Writes `text` to `path` (a temporary path of an AtomicOutput); throws ConfigError naming
+/// `what` if it cannot (e.g. disk full).
+void write_text_file(const std::filesystem::path& path, std::string_view text, const std::string& what);
 
 /// Writes `text` to `target` by the rule (for CSV and other small text outputs).
 void write_text_atomically(const std::filesystem::path& target, std::string_view text, const OutputRule& rule);

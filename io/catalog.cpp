@@ -4,14 +4,14 @@
 
 #include "engine/core/config_error.hpp"
 #include "io/csv_table.hpp"
+#include "io/input_path.hpp"
 #include "io/toml_section.hpp"
 
 namespace theo {
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ConfigError(file.string() + ": cannot read: no such file");
+  if (const std::string why = io::unreadable_reason(file); !why.empty()) {
+    throw ConfigError(file.string() + ": cannot read: " + why);
   }
   try {
     return toml::parse_file(file.string());
@@ -54,6 +54,10 @@ std::map<std::string, SolidMotorSpec> read_booster_catalog(const std::filesystem
     m.name = std::string(name.str());
     const auto curve_file = b.existing_file("thrust_curve");
     const CsvTable curve = read_csv(curve_file, {"time_s", "vacuum_thrust_n"});
+    if (const std::size_t rows = curve.column("time_s").size(); rows < 2) {
+      throw ConfigError(curve_file.string() + ": a thrust curve needs at least two rows (ignition and burnout), got " +
+                        std::to_string(rows));
+    }
     m.vacuum_thrust_n = Table1D(curve.column("time_s"), curve.column("vacuum_thrust_n"),
                                 curve_file.string());
     for (double v : curve.column("vacuum_thrust_n")) {

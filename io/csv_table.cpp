@@ -1,5 +1,7 @@
 #include "io/csv_table.hpp"
 
+#include "io/input_path.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -72,10 +74,8 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
 }
 
 CsvTable read_csv(const std::filesystem::path& file, const std::vector<std::string>& required_columns) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ConfigError(file.string() + ": cannot read table: " +
-                      (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
+  if (const std::string why = io::unreadable_reason(file); !why.empty()) {
+    throw ConfigError(file.string() + ": cannot read table: " + why);
   }
   std::ifstream in(file);
   if (!in) throw ConfigError(file.string() + ": cannot read table: cannot open the file");

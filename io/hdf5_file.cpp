@@ -29,7 +29,6 @@ const char* describe(FileMode mode) {
     case FileMode::read_write: return "open file for writing";
     case FileMode::swmr_read: return "open file for SWMR reading";
     case FileMode::recover_write: return "open file for writing after an interrupted run";
-    case FileMode::update_beside_readers: return "open file for writing beside its readers";
   }
   return "open file";
 }
@@ -49,8 +48,7 @@ File File::create(const std::filesystem::path& path) {
 File File::open(const std::filesystem::path& path, FileMode mode) {
   detail::quiet_hdf5_errors();
   const std::string name = path.string();
-  const bool write = mode == FileMode::read_write || mode == FileMode::recover_write ||
-                     mode == FileMode::update_beside_readers;
+  const bool write = mode == FileMode::read_write || mode == FileMode::recover_write;
   const unsigned flags = write                         ? H5F_ACC_RDWR
                          : mode == FileMode::swmr_read ? H5F_ACC_RDONLY | H5F_ACC_SWMR_READ
                                                        : H5F_ACC_RDONLY;
@@ -62,9 +60,6 @@ File File::open(const std::filesystem::path& path, FileMode mode) {
         H5Pset(fapl.get(), "clear_status_flags", &clear) < 0) {
       detail::throw_h5_error(name, "/", "set clear_status_flags for recovery");
     }
-  }
-  if (mode == FileMode::update_beside_readers && H5Pset_file_locking(fapl.get(), 0, 1) < 0) {
-    detail::throw_h5_error(name, "/", "disable file locking");
   }
   Handle file(H5Fopen(name.c_str(), flags, fapl.get()));
   if (!file) detail::throw_h5_error(name, "/", describe(mode));

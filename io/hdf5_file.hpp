@@ -26,10 +26,6 @@ enum class FileMode {
   /// read_write on a file whose writer died (kill -9, power loss): clears the superblock's
   /// "open for writing" status flag first, as `h5clear -s` does, so the file can be resumed.
   recover_write,
-  /// read_write without HDF5's file lock: for the bookkeeping a finished sweep adds after its SWMR
-  /// session closes (completion, /filter, /top) while SWMR readers may still hold the file open.
-  /// Such a reader keeps its consistent (earlier) view; it must not be used for concurrent writers.
-  update_beside_readers,
 };
 
 class File : public Location {

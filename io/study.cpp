@@ -1,5 +1,7 @@
 #include "io/study.hpp"
 
+#include "io/input_path.hpp"
+
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -131,6 +133,10 @@ BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
 Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   Vehicle v;
   v.payload_mass_kg = s.number_where("payload_mass_kg", is_non_negative, ">= 0");
+  const auto require_final_mass = [&] {
+    if (v.final_stage_inert_mass_kg() + v.payload_mass_kg > 0) return;
+    s.fail("payload_mass_kg", "must be > 0 when the last stage's inert mass is 0 (the vehicle would burn out with no mass left)");
+  };
   v.shroud_mass_kg = s.number_where("shroud_mass_kg", is_non_negative, ">= 0");
   v.core_diameter_m = s.number_where("core_diameter_m", is_positive, "> 0");
   if (auto b = s.optional_section("boosters")) v.boosters = read_boosters(*b, cat);
@@ -139,6 +145,7 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   if (!v.boosters && !v.stage1 && !v.stage2) {
     throw ConfigError(s.file().string() + ": vehicle: needs at least one of boosters, stage1, stage2");
   }
+  require_final_mass();
   s.finish();
   return v;
 }
@@ -193,6 +200,7 @@ void apply_override(toml::table& table, const std::string& assignment, const std
   };
   if (eq == std::string::npos || eq == 0) bad("expected key.path=value");
   const std::string path = assignment.substr(0, eq);
+  if (path == "study.base") bad("the base study cannot be set with --set (bases are merged before overrides): edit [study] base");
   const std::string value_text = assignment.substr(eq + 1);
   // Parse the value as TOML; a bare word that is not TOML becomes a string.
   toml::table parsed;
@@ -356,10 +364,17 @@ toml::table read_with_bases(const std::filesystem::path& file, int depth) {
   // messages show the user's text) and resolve relative to the study file.
   if (depth > 0) absolutize_paths(table, file);
   const toml::table* meta = table["study"].as_table();
-  const auto base = meta ? (*meta)["base"].value<std::string>() : std::nullopt;
-  if (!base) return table;
+  const toml::node* base_node = meta ? meta->get("base") : nullptr;
+  if (!base_node) return table;
+  const auto base = base_node->value<std::string>();
+  if (!base_node->is_string() || base->empty()) {
+    throw ConfigError(file.string() + ": study.base: expected the path of a base study file (a non-empty string)");
+  }
   if (depth >= 8) throw ConfigError(file.string() + ": study.base: more than 8 levels of base studies (a cycle?)");
   const std::filesystem::path base_file = file.parent_path() / *base;
+  if (const std::string why = io::unreadable_reason(base_file); !why.empty()) {
+    throw ConfigError(file.string() + ": study.base = \"" + *base + "\": " + base_file.string() + " " + why);
+  }
   toml::table merged = read_with_bases(base_file, depth + 1);
   merge_into(merged, table);
   merged["study"].as_table()->erase("base");

@@ -9,11 +9,14 @@
 #include <algorithm>
 #include <ctime>
 #include <functional>
+#include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight_result_columns.hpp"
+#include "io/atomic_output.hpp"
 #include "io/chunk_compressor.hpp"
 #include "io/flight_output.hpp"
 #include "engine/sweep/design_parameters.hpp"
@@ -61,14 +64,6 @@ std::string grid_text(const SweepGrid& grid) {
     os << '\n';
   }
   return os.str();
-}
-
-/// Reopens `path` after close to add attributes (SWMR forbids new attributes while writing).
-void set_root_attributes(const std::filesystem::path& path,
-                         const std::function<void(const io::File&)>& write) {
-  io::File f = io::File::open(path, io::FileMode::update_beside_readers);
-  write(f);
-  f.close();
 }
 
 }  // namespace
@@ -125,7 +120,10 @@ SweepWriter::SweepWriter(std::filesystem::path path, io::File file, io::ColumnTa
 SweepWriter SweepWriter::create(const std::filesystem::path& path, const Study& study, const SweepGrid& grid,
                                 const std::string& options_given, const std::string& options_used,
                                 int threads) {
-  io::File f = io::File::create(path);
+  // Created beside `path` and renamed onto it once in SWMR mode (everything but rows flushed): a
+  // kill while creating leaves no half-made file at `path`.
+  const std::filesystem::path fresh = io::AtomicOutput::temp_path_for(path);
+  io::File f = io::File::create(fresh);
   write_provenance(f, study);
   f.set_attribute("file_kind", std::string_view("sweep"));
   f.set_attribute("format_version", kSweepFormatVersion);
@@ -147,6 +145,10 @@ SweepWriter SweepWriter::create(const std::filesystem::path& path, const Study& 
   const std::vector<io::ColumnSpec> cols = sweep_columns(grid);
   io::ColumnTable table = io::ColumnTable::create(f, "cases", cols, io::Chunking{kFlushRows, kDeflateLevel, true});
   f.start_swmr_write();
+  io::fsync_path(fresh);
+  std::error_code ec;
+  std::filesystem::rename(fresh, path, ec);
+  if (ec) throw ConfigError(path.string() + ": cannot move the new results file into place: " + ec.message());
   return SweepWriter(path, std::move(f), std::move(table), grid, 0);
 }
 
@@ -157,11 +159,30 @@ void require_sweep_file(const io::File& f, const std::string& context) {
   if (!is("creator", "THEO") || !is("file_kind", "sweep")) throw ConfigError(context + ": not a THEO sweep file");
 }
 
-SweepWriter SweepWriter::resume(const std::filesystem::path& path, const Study& study, const SweepGrid& grid) {
-  const std::string p = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(p + ": --resume: no such file");
-  io::File f = io::File::open(path, io::FileMode::recover_write);
+namespace {
+
+/// The file opened without modifying it: read-only if it was closed, SWMR-read if its writer was
+/// killed while SWMR writing; nothing if neither works (not HDF5, or killed outside SWMR mode).
+std::optional<io::File> open_unmodified(const std::filesystem::path& path) {
+  for (io::FileMode mode : {io::FileMode::read_only, io::FileMode::swmr_read}) {
+    try {
+      return io::File::open(path, mode);
+    } catch (const io::H5Error&) {
+    }
+  }
+  return std::nullopt;
+}
+
+/// True if `path` starts with the HDF5 signature (THEO writes the superblock at offset 0).
+bool has_hdf5_signature(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, sizeof sig);
+  return in && std::string_view(sig, sizeof sig) == std::string_view("\x89HDF\r\n\x1a\n", 8);
+}
+
+/// Throws ConfigError unless `f` is an unfinished THEO sweep of `study` and `grid`.
+void require_resumable(const io::File& f, const std::string& p, const Study& study, const SweepGrid& grid) {
   require_sweep_file(f, p + ": --resume");
   const auto attr = [&](const char* name) { return f.attribute<std::string>(name); };
   const std::int64_t version = f.attribute<std::int64_t>("format_version");
@@ -176,6 +197,26 @@ SweepWriter SweepWriter::resume(const std::filesystem::path& path, const Study& 
   if (f.attribute<std::int64_t>("completed") != 0) {
     throw ConfigError(p + ": --resume: the sweep is already complete");
   }
+}
+
+}  // namespace
+
+SweepWriter SweepWriter::resume(const std::filesystem::path& path, const Study& study, const SweepGrid& grid) {
+  const std::string p = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(p + ": --resume: " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  }
+  // Checked before anything is written: a refused --resume leaves the file as it was. (The
+  // SWMR-read view of a killed writer's file may be stale, an HDF5 error: then the checks run
+  // again after recovery.)
+  if (!has_hdf5_signature(path)) throw ConfigError(p + ": --resume: not an HDF5 file");
+  try {
+    if (const std::optional<io::File> unmodified = open_unmodified(path)) require_resumable(*unmodified, p, study, grid);
+  } catch (const io::H5Error&) {
+  }
+  io::File f = io::File::open(path, io::FileMode::recover_write);
+  require_resumable(f, p, study, grid);
   io::ColumnTable table = io::ColumnTable::open(f, "cases", sweep_columns(grid));
   // Committed rows: the prefix of case_index that reads 0, 1, 2, ... (written last per block).
   const std::vector<std::int64_t> index = table.column(kCaseIndex).read<std::int64_t>();
@@ -303,16 +344,17 @@ void SweepWriter::sync_if_due() {
   last_sync_ = std::chrono::steady_clock::now();
 }
 
-void SweepWriter::finish(bool completed, double wall_time_s) {
+void SweepWriter::finish() {
   flush();
   table_.reset();
   file_->close();
   file_.reset();
-  set_root_attributes(path_, [&](const io::File& f) {
-    f.set_attribute("end_utc", std::string_view(utc_now()));
-    f.set_attribute("completed", std::int64_t{completed ? 1 : 0});
-    f.set_attribute("wall_time_s", wall_time_s);
-  });
+}
+
+void record_sweep_completion(const io::File& file, double wall_time_s) {
+  file.set_attribute("end_utc", std::string_view(utc_now()));
+  file.set_attribute("completed", std::int64_t{1});
+  file.set_attribute("wall_time_s", wall_time_s);
 }
 
 const std::vector<double>& SweepRows::column(const std::string& name) const {
@@ -336,8 +378,14 @@ std::vector<std::string> sweep_column_names(const io::File& file) {
 
 std::uint64_t sweep_row_count(const io::File& file) {
   const io::Group g = io::Group::open(file, "cases");
-  std::uint64_t n = UINT64_MAX;
-  for (const std::string& name : sweep_column_names(file)) n = std::min<std::uint64_t>(n, io::Dataset::open(g, name).size());
+  const std::uint64_t n = io::Dataset::open(g, kCaseIndex).size();
+  for (const std::string& name : sweep_column_names(file)) {
+    const std::uint64_t rows = io::Dataset::open(g, name).size();
+    if (rows != n) {
+      throw ConfigError(file.file_path() + ": /cases/" + name + " has " + std::to_string(rows) + " rows, /cases/" +
+                        kCaseIndex + " " + std::to_string(n) + ": the file is damaged");
+    }
+  }
   return n;
 }
 

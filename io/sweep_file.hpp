@@ -6,7 +6,7 @@
 ///   /                 attributes: creator = "THEO", file_kind = "sweep", format_version,
 ///                     engine_version, study_name, study_file, study_text, resolved_study, overrides,
 ///                     fingerprint, grid, case_count, threads, options_given, options_used,
-///                     start_utc (and end_utc, completed, wall_time_s once finished)
+///                     start_utc, completed (0; 1 with end_utc, wall_time_s once finished)
 ///   /grid/<axis>      the values of each axis (axis order in attribute "axis_order")
 ///   /cases/<column>   one row per case in grid-index order: case_index, each axis value, then
 ///                     every per-flight record (engine/flight/flight_result_columns.hpp); chunked,
@@ -45,11 +45,16 @@ class SweepWriter {
   SweepWriter(SweepWriter&&) = default;
   /// Waits for a chunk still being compressed (its rows are simply not committed).
   ~SweepWriter();
-  /// Creates `path` (replacing it) with provenance and empty columns, then starts SWMR writing.
+  /// Creates `path` (replacing it) with provenance and empty columns, then starts SWMR writing;
+  /// the file is made beside `path` and renamed onto it in SWMR mode, so a kill while creating
+  /// leaves no half-made file at `path`.
   static SweepWriter create(const std::filesystem::path& path, const Study& study, const SweepGrid& grid,
                             const std::string& options_given, const std::string& options_used, int threads);
   /// Opens an interrupted sweep of the same study and grid; throws ConfigError if the file is not
   /// a THEO sweep file, is of another format version, study or grid, or is already complete.
+  /// Recovers every state a kill can leave: the superblock's "open for writing" flag and a stale
+  /// end of allocation are cleared (FileMode::recover_write), uncommitted rows dropped. The checks
+  /// run on an unmodified (read-only or SWMR-read) view first: a refused resume changes nothing.
   static SweepWriter resume(const std::filesystem::path& path, const Study& study, const SweepGrid& grid);
 
   /// Rows committed so far (the next case index to fly).
@@ -59,8 +64,9 @@ class SweepWriter {
   void append(const SweepBlock& block);
   /// Writes and flushes everything buffered (the submitted chunk, then the partial one).
   void flush();
-  /// Flushes, closes, and records end time and completion in the root attributes.
-  void finish(bool completed, double wall_time_s);
+  /// Flushes and closes: every appended row is committed. Completion (attributes, /filter, /top)
+  /// is recorded afterwards, atomically (io/sweep_output.hpp).
+  void finish();
   /// Seconds spent inside HDF5 writes and flushes so far.
   double write_seconds() const { return write_seconds_; }
   const std::filesystem::path& path() const { return path_; }
@@ -108,8 +114,11 @@ struct SweepRows {
 };
 /// The /cases column names in file order (axes, burnout record, case_index).
 std::vector<std::string> sweep_column_names(const io::File& file);
-/// Rows complete in every /cases column.
+/// Rows of /cases; throws ConfigError if its columns differ in length (a damaged file).
 std::uint64_t sweep_row_count(const io::File& file);
+
+/// Records end time, completed = 1 and wall_time_s in the root attributes of a (copied) sweep file.
+void record_sweep_completion(const io::File& file, double wall_time_s);
 /// Rows [offset, offset + count) of the columns `names` (as doubles): read big files in blocks.
 SweepRows read_sweep_rows(const io::File& file, const std::vector<std::string>& names, std::uint64_t offset,
                           std::uint64_t count);

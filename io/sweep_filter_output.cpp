@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include "engine/core/config_error.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/target_check.hpp"
 #include "engine/core/units.hpp"
@@ -26,8 +27,17 @@ std::vector<std::int64_t> as_int64(const std::vector<std::uint64_t>& v) {
 
 }  // namespace
 
-FilterSelection write_sweep_filter(const std::filesystem::path& path, const SuccessTolerances& tol) {
-  io::File f = io::File::open(path, io::FileMode::update_beside_readers);
+FilterSelection write_sweep_filter(const std::filesystem::path& source, const std::filesystem::path& target,
+                                   const SuccessTolerances& tol, const io::WriteLock& held,
+                                   const std::function<void(const io::File&)>& also) {
+  io::AtomicOutput out(target, {.overwrite = true, .inputs = {}, .option = "results file"}, held);
+  try {
+    std::filesystem::copy_file(source, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw ConfigError(target.string() + ": cannot copy " + source.string() + " beside it for the update: " +
+                      e.code().message());
+  }
+  io::File f = io::File::open(out.temp_path(), io::FileMode::read_write);
   const std::uint64_t n = sweep_row_count(f);
   // Filter in blocks, so memory does not grow with the grid.
   const std::vector<std::string> needed{"status", "altitude_miss_m", "target_altitude_m", "speed_miss_m_s",
@@ -109,7 +119,9 @@ FilterSelection write_sweep_filter(const std::filesystem::path& path, const Succ
     write_flight_group(top, name, history, r);
     io::Group::open(top, name).set_attribute("case_index", static_cast<std::int64_t>(*index));
   }
+  if (also) also(f);
   f.close();
+  out.commit();
   return sel;
 }
 

@@ -8,14 +8,25 @@
 ///   /top/best_miss, /top/min_glow  a `theo fly` group each (history + result) with attribute
 ///                                  case_index; absent when there is no such case
 #include <filesystem>
+#include <functional>
 
 #include "engine/models/mission.hpp"
 #include "engine/sweep/sweep_filter.hpp"
+#include "io/atomic_output.hpp"
+#include "io/hdf5.hpp"
 
 namespace theo {
 
-/// Filters `path` (a closed, finished or interrupted sweep file) with `tol`, writes /filter and
-/// /top, and returns the selection.
-FilterSelection write_sweep_filter(const std::filesystem::path& path, const SuccessTolerances& tol);
+/// Filters the sweep file `source` (closed: finished, or interrupted and not killed) with `tol`
+/// and returns the selection. The result goes to `target` by the atomic rule
+/// (io/atomic_output.hpp): `source` is copied beside `target`, the copy gets /filter and /top
+/// (replacing older ones) and whatever `also` writes (the completion attributes), and is renamed
+/// onto `target`. A kill, a full disk or a damaged chunk at any instant leaves `source` and
+/// `target` as they were, or `target` completely updated. `source` may be `target` (theo filter).
+/// The caller holds `held`, the WriteLock of `target`. Costs one copy of the file (disk space
+/// and time, see bench/README.md).
+FilterSelection write_sweep_filter(const std::filesystem::path& source, const std::filesystem::path& target,
+                                   const SuccessTolerances& tol, const io::WriteLock& held,
+                                   const std::function<void(const io::File&)>& also = {});
 
 }  // namespace theo

@@ -1,5 +1,7 @@
 #include "io/toml_section.hpp"
 
+#include "io/input_path.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -121,8 +123,7 @@ std::string TomlSection::choice(const std::string& key, const std::vector<std::s
 
 std::filesystem::path TomlSection::existing_file(const std::string& key) const {
   const std::filesystem::path p = file_.parent_path() / string(key);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) fail(key, "file " + p.string() + " does not exist");
+  if (const std::string why = io::unreadable_reason(p); !why.empty()) fail(key, "file " + p.string() + " " + why);
   return p;
 }
 

@@ -97,7 +97,7 @@ TEST_CASE("cli atmosphere: bad input exits 2 with a precise message") {
       {"--altitude 0:1:nan", "STEP 'nan' is not a finite number"},
       {"--altitude 0:1000", "expected MIN:MAX:STEP or a single altitude"},
       {"--altitude 0:1e9:1e-3", "expected at most 10000000"},
-      {"--altitude 0 --table /nonexistent/atm.csv", "/nonexistent/atm.csv: cannot read table: no such file"},
+      {"--altitude 0 --table /nonexistent/atm.csv", "/nonexistent/atm.csv: cannot read table: does not exist"},
       {"--altitude 0 --json --csv", "excludes"},
       {"", "--altitude is required"},
   };

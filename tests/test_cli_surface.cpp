@@ -266,7 +266,7 @@ TEST_CASE("theo intersect: curves lie on the synthetic surfaces, candidate at th
     const Run tight = run_theo("intersect " + fx.file.string() + kPlane +
                                " --group-by start_s --fix stage1.propellant_mass_kg=1.5e6 --fpa-tol-deg 0.01"
                                " --altitude-tol 0.0005 --velocity-tol 0.0005"
-                               " --candidates " + cands);
+                               " --candidates " + cands + " --overwrite");
     REQUIRE(tight.exit_code == 0);
     CHECK_THAT(tight.output, Catch::Contains("overridden on the command line"));
     CHECK_THAT(tight.output, Catch::Contains("no candidate; closest approach"));

@@ -47,9 +47,9 @@ TEST_CASE("csv: comments, blank lines, whitespace, CRLF, BOM, signs and extra co
 
 TEST_CASE("csv: missing file and directory") {
   const fs::path missing = fs::temp_directory_path() / "theo_test_csv_table" / "nope.csv";
-  CHECK_THROWS_WITH(read_csv(missing, {}), Catch::Contains(missing.string()) && Catch::Contains("no such file"));
+  CHECK_THROWS_WITH(read_csv(missing, {}), Catch::Contains(missing.string()) && Catch::Contains("does not exist"));
   const fs::path dir = write_file("x.csv", "a\n1\n").parent_path();
-  CHECK_THROWS_WITH(read_csv(dir, {}), Catch::Contains("not a regular file"));
+  CHECK_THROWS_WITH(read_csv(dir, {}), Catch::Contains("is a directory"));
 }
 
 TEST_CASE("csv: header errors name the file, line and column") {

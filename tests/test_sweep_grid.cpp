@@ -207,7 +207,7 @@ TEST_CASE("range_values: min == max and bad steps", "[sweep][grid]") {
   CHECK_THAT(error_of([] { range_values(0.0, std::numeric_limits<double>::infinity(), 1.0, "k"); }),
              Catch::Contains("finite"));
   CHECK_THAT(error_of([] { range_values(std::nan(""), 1.0, 1.0, "k"); }), Catch::Contains("finite"));
-  CHECK_THAT(error_of([] { range_values(0.0, 1e6, 1e-6, "k"); }), Catch::Contains("1e9"));
+  CHECK_THAT(error_of([] { range_values(0.0, 1e6, 1e-6, "k"); }), Catch::Contains("at most 1000000 per axis"));
 }
 
 TEST_CASE("SweepGrid: first axis outermost, product count, index round trip", "[sweep][grid]") {

@@ -23,6 +23,8 @@
 #include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "io/study.hpp"
+#include "io/atomic_output.hpp"
+#include "tools/cli_outputs.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_python_plot.hpp"
 #include "tools/cli_validators.hpp"
@@ -43,6 +45,7 @@ struct BudgetOptions {
   std::optional<double> f1;
   std::string csv_path;
   std::string plot_path;
+  bool overwrite = false;
   // 2.5-stage
   int boosters = 0;
   double booster_propellant_kg = 0.0;
@@ -97,29 +100,23 @@ void require_pair(const std::vector<double>& values, const std::string& option,
   }
 }
 
-/// CSV destination: --csv, else (for --plot only) a temporary file next to the PNG.
-std::string curve_path(const BudgetOptions& o) {
-  return o.csv_path.empty() ? o.plot_path + ".csv" : o.csv_path;
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw ConfigError("--csv '" + path + "': cannot write the file");
-}
-
-/// Writes the CSV when asked, renders the plot when asked (removing a temporary CSV).
+/// Writes the CSV when asked, renders the plot when asked (from the CSV, or a scratch copy of it
+/// beside the plot), both by the rule of io/atomic_output.hpp.
 void emit_outputs(const BudgetOptions& o, const std::string& csv,
                   const std::vector<std::string>& marks) {
-  if (o.csv_path.empty() && o.plot_path.empty()) return;
-  const std::string path = curve_path(o);
-  write_file(path, csv);
-  if (!o.plot_path.empty()) {
-    std::vector<std::string> arguments{path, o.plot_path};
+  CommandOutputs outputs(o.overwrite, {o.study});
+  io::AtomicOutput* csv_out = outputs.claim(o.csv_path, "--csv");
+  io::AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
+  if (!csv_out && !plot_out) return;
+  const ScratchFile scratch(csv_out ? std::filesystem::path() : std::filesystem::path(plot_out->temp_path().string() + ".csv"));
+  const std::filesystem::path path = csv_out ? csv_out->temp_path() : scratch.path();
+  io::write_text_file(path, csv, csv_out ? "--csv '" + o.csv_path + "'" : "--plot '" + o.plot_path + "'");
+  if (plot_out) {
+    std::vector<std::string> arguments{path.string(), plot_out->temp_path().string()};
     arguments.insert(arguments.end(), marks.begin(), marks.end());
     run_plot_script("plot_budget.py", arguments);
-    if (o.csv_path.empty()) std::filesystem::remove(path);
   }
+  outputs.commit_all();
 }
 
 std::string csv_header(const BudgetOptions& o, const std::string& kind) {
@@ -314,6 +311,7 @@ void register_budget(CLI::App& app, Action& action) {
       ->check(fraction);
   cmd->add_option("--csv", o->csv_path, "Write the curve / surface as CSV to this file");
   cmd->add_option("--plot", o->plot_path, "Render the curve / surface as PNG to this file");
+  cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --plot files");
   CLI::Option* boosters =
       cmd->add_option("--boosters", o->boosters, "2.5-stage: number of strap-on boosters")
           ->check(CLI::Range(1, 1000));

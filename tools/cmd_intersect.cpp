@@ -35,6 +35,8 @@
 #include "engine/core/config_error.hpp"
 #include "engine/core/units.hpp"
 #include "theo/version.hpp"
+#include "io/atomic_output.hpp"
+#include "tools/cli_outputs.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
 #include "tools/cli_python_plot.hpp"
@@ -55,6 +57,7 @@ struct IntersectOptions {
   std::vector<std::string> fixes;
   std::optional<double> altitude_tol, velocity_tol, fpa_tol_deg;
   std::string csv_path, candidates_path, plot_path;
+  bool overwrite = false;
 };
 
 const char* const kQuantity[3] = {"altitude_m", "inertial_speed_m_s", "inertial_fpa_deg"};
@@ -80,13 +83,11 @@ std::string short_number(double v) {
   return buf;
 }
 
-void write_text(const std::string& path, const std::string& text, const std::string& option) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw ConfigError(option + " '" + path + "': cannot write the file");
-}
-
 int run_intersect(const IntersectOptions& o) {
+  CommandOutputs outputs(o.overwrite, {o.file});
+  io::AtomicOutput* curves_out = outputs.claim(o.csv_path, "--csv");
+  io::AtomicOutput* cands_out = outputs.claim(o.candidates_path, "--candidates");
+  io::AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
   const SweepPlaneFile file = read_sweep_plane_file(o.file);
   const std::size_t x = resolve_axis(file, o.x, "--x");
   const std::size_t y = resolve_axis(file, o.y, "--y");
@@ -235,10 +236,14 @@ int run_intersect(const IntersectOptions& o) {
                              "\n# x: " + axis_label(ax) + "\n# y: " + axis_label(ay) + "\n# group: " +
                              (group ? axis_label(file.axes[*group]) : std::string("(none)")) +
                              "\n# fixed: " + describe_fixed(file, fixed_at) + "\n";
-  const bool plot = !o.plot_path.empty();
-  const std::string curves_path = !o.csv_path.empty() ? o.csv_path : plot ? o.plot_path + ".curves.csv" : "";
-  const std::string cands_path =
-      !o.candidates_path.empty() ? o.candidates_path : plot ? o.plot_path + ".candidates.csv" : "";
+  // The plot reads the CSVs: the requested outputs, or scratch files beside the plot.
+  const bool plot = plot_out != nullptr;
+  const std::string scratch_base = plot ? plot_out->temp_path().string() : std::string();
+  const ScratchFile curves_scratch(plot && !curves_out ? scratch_base + ".curves.csv" : "");
+  const ScratchFile cands_scratch(plot && !cands_out ? scratch_base + ".candidates.csv" : "");
+  const ScratchFile missing_scratch(plot ? scratch_base + ".missing.csv" : "");
+  const std::string curves_path = curves_out ? curves_out->temp_path().string() : curves_scratch.path().string();
+  const std::string cands_path = cands_out ? cands_out->temp_path().string() : cands_scratch.path().string();
   if (!curves_path.empty()) {
     std::string csv = "# Intersection curves (zero sets of the localized fits minus their targets)\n" + header +
                       "group,quantity,curve,x,y\n";
@@ -254,7 +259,7 @@ int run_intersect(const IntersectOptions& o) {
         }
       }
     }
-    write_text(curves_path, csv, "--csv");
+    io::write_text_file(curves_path, csv, curves_out ? "--csv '" + o.csv_path + "'" : "--plot '" + o.plot_path + "'");
   }
   if (!cands_path.empty()) {
     std::string csv = "# Candidate solutions: all three fitted burnout conditions within tolerance\n" + header +
@@ -269,29 +274,28 @@ int run_intersect(const IntersectOptions& o) {
         csv += "," + exact_number(k.normalized_miss) + "\n";
       }
     }
-    write_text(cands_path, csv, "--candidates");
+    io::write_text_file(cands_path, csv,
+                        cands_out ? "--candidates '" + o.candidates_path + "'" : "--plot '" + o.plot_path + "'");
   }
   if (plot) {
-    const std::string missing_path = o.plot_path + ".missing.csv";
+    const std::string missing_path = missing_scratch.path().string();
     std::string csv = "group,x,y,reason\n";
     for (const GroupResult& r : groups) {
       for (const MissingNode& m : r.plane.missing) {
         csv += r.label + "," + exact_number(m.x) + "," + exact_number(m.y) + "," + m.reason + "\n";
       }
     }
-    write_text(missing_path, csv, "--plot");
+    io::write_text_file(missing_path, csv, "--plot '" + o.plot_path + "'");
     // "--option=value": a value starting with '-' (a negative number) is not taken for an option.
     const auto range = [](const std::vector<double>& v) { return exact_number(v.front()) + "," + exact_number(v.back()); };
     run_plot_script("plot_intersections.py",
-                    {curves_path, cands_path, missing_path, o.plot_path, "--x-label=" + axis_label(ax),
+                    {curves_path, cands_path, missing_path, plot_out->temp_path().string(), "--x-label=" + axis_label(ax),
                      "--y-label=" + axis_label(ay),
                      "--group-label=" + (group ? axis_label(file.axes[*group]) : std::string()),
                      "--x-range=" + range(first.altitude_m.x), "--y-range=" + range(first.altitude_m.y),
                      "--title=" + describe_fixed(file, fixed_at)});
-    std::filesystem::remove(missing_path);
-    if (o.csv_path.empty()) std::filesystem::remove(curves_path);
-    if (o.candidates_path.empty()) std::filesystem::remove(cands_path);
   }
+  outputs.commit_all();
   return std::cout ? 0 : 1;
 }
 
@@ -325,6 +329,7 @@ void register_intersect(CLI::App& app, Action& action) {
   cmd->add_option("--csv", o->csv_path, "Write the curves as CSV (group,quantity,curve,x,y)");
   cmd->add_option("--candidates", o->candidates_path, "Write the candidate solutions as CSV");
   cmd->add_option("--plot", o->plot_path, "Render all groups' curves and candidates as PNG");
+  cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --candidates / --plot files");
   cmd->callback([o, &action] { action = [o] { return run_intersect(*o); }; });
 }
 

@@ -16,6 +16,8 @@
 #include "engine/core/config_error.hpp"
 #include "io/hdf5_error.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/atomic_output.hpp"
+#include "tools/cli_outputs.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_python_plot.hpp"
 
@@ -28,6 +30,7 @@ struct PlotArgs {
   std::string csv;
   std::vector<std::string> panels;
   std::string units = "si";
+  bool overwrite = false;
 };
 
 struct Panel {
@@ -60,13 +63,6 @@ const Panel& find_panel(const std::string& name) {
     if (name == p.name) return p;
   }
   throw ConfigError("--panels: unknown panel '" + name + "' (choose from " + panel_names() + ")");
-}
-
-void require_output_directory(const std::string& option, const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-    throw ConfigError(option + " '" + path + "': directory " + parent.string() + " does not exist");
-  }
 }
 
 /// Throws ConfigError unless `path` is a THEO flight file holding every column the panels need.
@@ -116,16 +112,18 @@ int run_plot(const PlotArgs& a) {
     }
     panels.push_back(&p);
   }
-  if (!a.png.empty()) require_output_directory("-o", a.png);
-  if (!a.csv.empty()) require_output_directory("--csv", a.csv);
   check_flight_file(a.flight, panels);
+  CommandOutputs outputs(a.overwrite, {a.flight});
+  io::AtomicOutput* png_out = outputs.claim(a.png, "-o");
+  io::AtomicOutput* csv_out = outputs.claim(a.csv, "--csv");
 
   std::string panel_list;
   for (const Panel* p : panels) panel_list += (panel_list.empty() ? "" : ",") + std::string(p->name);
   std::vector<std::string> arguments{a.flight, "--panels", panel_list, "--units", a.units};
-  if (!a.png.empty()) arguments.insert(arguments.end(), {"--png", a.png});
-  if (!a.csv.empty()) arguments.insert(arguments.end(), {"--csv", a.csv});
+  if (png_out) arguments.insert(arguments.end(), {"--png", png_out->temp_path().string()});
+  if (csv_out) arguments.insert(arguments.end(), {"--csv", csv_out->temp_path().string()});
   run_plot_script("plot_flight.py", arguments);
+  outputs.commit_all();
   return 0;
 }
 
@@ -148,6 +146,7 @@ void register_plot(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("-o,--output", a->png, "write the figure to this PNG file");
   cmd->add_option("--csv", a->csv, "write the plotted numbers to this CSV file");
+  cmd->add_flag("--overwrite", a->overwrite, "replace existing -o / --csv files");
   cmd->add_option("--panels", a->panels, "comma-separated panels, in plot order")->delimiter(',');
   cmd->add_option("--units", a->units, "q and q*alpha units: si (kPa) or thesis (psf)")
       ->capture_default_str()

@@ -23,6 +23,8 @@
 #include "engine/analysis/poly_surface.hpp"
 #include "engine/core/config_error.hpp"
 #include "theo/version.hpp"
+#include "io/atomic_output.hpp"
+#include "tools/cli_outputs.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
 #include "tools/cli_python_plot.hpp"
@@ -36,6 +38,7 @@ struct SurfaceOptions {
   std::string x, y;
   std::vector<std::string> fixes;
   std::string csv_path, plot_path;
+  bool overwrite = false;
 };
 
 std::string cell(double v) { return std::isfinite(v) ? exact_number(v) : ""; }
@@ -51,6 +54,9 @@ void print_missing(const Plane& p, std::size_t limit) {
 }
 
 int run_surface(const SurfaceOptions& o) {
+  CommandOutputs outputs(o.overwrite, {o.file});
+  io::AtomicOutput* csv_out = outputs.claim(o.csv_path, "--csv");
+  io::AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
   const SweepPlaneFile file = read_sweep_plane_file(o.file);
   const std::size_t x = resolve_axis(file, o.x, "--x");
   const std::size_t y = resolve_axis(file, o.y, "--y");
@@ -107,21 +113,19 @@ int run_surface(const SurfaceOptions& o) {
            cell(p.raw_altitude_m[node]) + "," + cell(p.raw_speed_m_s[node]) + "," + cell(p.raw_fpa_deg[node]) +
            "," + (p.status[node] == -1 ? std::string() : std::to_string(p.status[node])) + "\n";
   }
-  const std::string path = o.csv_path.empty() ? o.plot_path + ".csv" : o.csv_path;
-  {
-    std::ofstream out(path);
-    out << csv;
-    if (!out) throw ConfigError("--csv '" + path + "': cannot write the file");
-  }
-  if (!o.plot_path.empty()) {
+  // The plot reads the CSV: the --csv output, or a scratch file beside the plot.
+  const ScratchFile scratch(csv_out ? std::filesystem::path() : std::filesystem::path(plot_out->temp_path().string() + ".csv"));
+  const std::filesystem::path path = csv_out ? csv_out->temp_path() : scratch.path();
+  io::write_text_file(path, csv, csv_out ? "--csv '" + o.csv_path + "'" : "--plot '" + o.plot_path + "'");
+  if (plot_out) {
     // "--option=value": a value starting with '-' (a negative number) is not taken for an option.
     run_plot_script("plot_surface.py",
-                    {path, o.plot_path, "--x-label=" + axis_label(ax), "--y-label=" + axis_label(ay),
+                    {path.string(), plot_out->temp_path().string(), "--x-label=" + axis_label(ax), "--y-label=" + axis_label(ay),
                      "--title=" + describe_fixed(file, fixed_at),
                      "--target-altitude=" + exact_number(p.target_altitude_m),
                      "--target-speed=" + exact_number(p.target_speed_m_s)});
-    if (o.csv_path.empty()) std::filesystem::remove(path);
   }
+  outputs.commit_all();
   return std::cout ? 0 : 1;
 }
 
@@ -144,6 +148,7 @@ void register_surface(CLI::App& app, Action& action) {
   cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
   cmd->add_option("--csv", o->csv_path, "Write the plane as CSV (long format) to this file");
   cmd->add_option("--plot", o->plot_path, "Render the three surfaces as PNG to this file");
+  cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --plot files");
   cmd->callback([o, &action] { action = [o] { return run_surface(*o); }; });
 }
 

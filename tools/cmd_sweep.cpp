@@ -22,6 +22,7 @@
 #include "io/atomic_output.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_filter_output.hpp"
+#include "io/sweep_output.hpp"
 #include "io/sweep_spec.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
@@ -71,6 +72,25 @@ std::string given_text(const SweepArgs& a) {
   return os.str();
 }
 
+/// A shell word: quoted unless it is plain.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+                        std::string::npos) {
+    return w;
+  }
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The command that continues this sweep: the same study, output and overrides, with --resume.
+std::string resume_command(const SweepArgs& a) {
+  std::string c = "theo sweep " + shell_word(a.study) + " -o " + shell_word(a.output);
+  for (const std::string& s : a.sets) c += " --set " + shell_word(s);
+  if (a.yes) c += " --yes";
+  return c + " --resume";
+}
+
 void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
   io::File f = io::File::open(path, io::FileMode::read_only);
   const std::vector<std::string> shown{"glow_kg", "altitude_m", "inertial_speed_m_s", "inertial_fpa_rad",
@@ -105,15 +125,14 @@ int run_sweep_command(const SweepArgs& a) {
     throw ConfigError(st.file.string() + ": sweep: " + std::to_string(n) + " cases exceed sweep.case_limit = " +
                       std::to_string(spec.case_limit) + ": raise the limit or confirm with --yes");
   }
-  std::error_code ec;
-  const bool exists = std::filesystem::exists(a.output, ec);
-  if (exists && !a.resume && !a.overwrite) {
-    throw ConfigError(a.output + ": exists: use --resume to continue it or --overwrite to replace it");
+  SweepOutput output(a.output, a.resume, a.overwrite, {a.study});  // locked until the command ends
+  if (output.live_path() != output.target()) {
+    std::cout << (a.resume ? "resuming " : "writing ") << output.live_path().string() << "; " << a.output
+              << " keeps its old results until this sweep is complete\n";
   }
-  if (a.resume && a.overwrite) throw ConfigError("--resume and --overwrite exclude each other");
-
-  SweepWriter writer = a.resume ? SweepWriter::resume(a.output, st, spec.grid)
-                                : SweepWriter::create(a.output, st, spec.grid, given_text(a), options_text(a, threads), threads);
+  SweepWriter writer = a.resume ? SweepWriter::resume(output.live_path(), st, spec.grid)
+                                : SweepWriter::create(output.live_path(), st, spec.grid, given_text(a),
+                                                      options_text(a, threads), threads);
   const std::uint64_t start = writer.committed_rows();
   const double per_case = sample_seconds_per_case(st, spec);
   std::size_t row_bytes = 0;
@@ -147,16 +166,16 @@ int run_sweep_command(const SweepArgs& a) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const double write_s = writer.write_seconds();
-  writer.finish(done == n, wall);
+  writer.finish();
   std::cout << "flew " << (done - start) << " cases in " << format_duration(wall) << " ("
             << fixed(double(done - start) / std::max(wall, 1e-9), 0) << " traj/s, writing " << fixed(100 * write_s / std::max(wall, 1e-9), 1)
             << "% of wall time)\n";
   if (done < n) {
     std::cout << "interrupted after " << done << " of " << n << " cases; everything written is valid. Continue with:\n"
-              << "  theo sweep " << a.study << " -o " << a.output << " --resume\n";
+              << "  " << resume_command(a) << "\n";
     return 130;
   }
-  const FilterSelection sel = write_sweep_filter(a.output, st.flight.tolerances);
+  const FilterSelection sel = output.complete(st.flight.tolerances, wall);
   print_top(a.output, sel);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -172,6 +191,7 @@ struct FilterArgs {
 };
 
 int run_filter_command(const FilterArgs& a) {
+  const io::WriteLock lock(a.file);  // no sweep or filter may write it meanwhile
   SuccessTolerances tol;
   {
     io::File f = io::File::open(a.file, io::FileMode::read_only);
@@ -199,7 +219,7 @@ int run_filter_command(const FilterArgs& a) {
     tol.partial_fpa_min_rad = lo * units::kRadPerDeg;
     tol.partial_fpa_max_rad = hi * units::kRadPerDeg;
   }
-  const FilterSelection sel = write_sweep_filter(a.file, tol);
+  const FilterSelection sel = write_sweep_filter(a.file, a.file, tol, lock);
   print_top(a.file, sel);
   return 0;
 }

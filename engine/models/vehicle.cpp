@@ -50,4 +50,10 @@ double Vehicle::final_burnout_s() const {
   return t;
 }
 
+double Vehicle::final_stage_inert_mass_kg() const {
+  if (stage2) return stage2->inert_mass_kg;
+  if (stage1) return stage1->inert_mass_kg;
+  return boosters ? boosters->count * boosters->motor.inert_mass_kg : 0.0;
+}
+
 }  // namespace theo

@@ -47,6 +47,9 @@ struct Vehicle {
   double stage2_ignition_s() const;
   /// Mission time [s] of final burnout: when every propulsion element is exhausted.
   double final_burnout_s() const;
+  /// Inert mass [kg] of the element that burns last (stage 2, else stage 1, else the boosters):
+  /// with the payload, the least mass the vehicle can have at burnout (the shroud may be gone).
+  double final_stage_inert_mass_kg() const;
 };
 
 }  // namespace theo

@@ -24,7 +24,11 @@ std::vector<double> range_values(double min, double max, double step, const std:
   }
   const double span = (max - min) / step;  // >= 0
   const double steps = std::floor(span + 1e-9);
-  if (steps > 1e9) fail("more than 1e9 values: step too small for the range");
+  // Counted before anything is allocated: a huge range is refused, not materialized.
+  if (steps + 1 > double(kMaxAxisValues)) {
+    fail("step = " + number_text(step) + " gives " + number_text(steps + 1) + " values from " + number_text(min) +
+         " to " + number_text(max) + ": at most " + std::to_string(kMaxAxisValues) + " per axis");
+  }
   // Decimal inputs (0.05, -0.35) give decimal values: with d the fewest decimals that make min
   // and step integers, compute (m + k s) / 10^d exactly in integers, so -0.35 - 2 * 0.05 is the
   // double nearest -0.45, not -0.44999999999999996.

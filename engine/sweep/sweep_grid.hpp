@@ -14,6 +14,9 @@ struct SweepAxis {
   std::vector<double> values;  ///< in sweep order
 };
 
+/// Most values one axis may have (8 MB of doubles; a grid of them is far above any case_limit).
+inline constexpr std::uint64_t kMaxAxisValues = 1'000'000;
+
 /// Values min, min + step, ..., up to max inclusive within rounding (|residual| <= 1e-9 step).
 /// The step must be finite, non-zero and point from min toward max (a descending range takes a
 /// negative step); min == max gives one value. Throws ConfigError prefixed with `what`.
