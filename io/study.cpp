@@ -317,7 +317,14 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     sh->finish();
   }
   if (auto out = root.optional_section("output")) {
-    st.history_interval_s = out->number_where("history_interval_s", 1.0, is_positive, "> 0");
+    // Bounded so a history stays finite and small: t + interval must advance t, and a flight of
+    // max_flight_time_s gives at most kMaxHistorySamples samples (~40 doubles each).
+    constexpr double kMinHistoryInterval_s = 1e-3;
+    constexpr double kMaxHistorySamples = 1e7;
+    st.history_interval_s = out->number_where("history_interval_s", st.history_interval_s, is_positive, "> 0");
+    if (st.history_interval_s < kMinHistoryInterval_s || fc.max_flight_time_s / st.history_interval_s > kMaxHistorySamples) {
+      out->fail("history_interval_s", "must be >= 1e-3 s and >= integrator.max_flight_time_s / 1e7");
+    }
     out->finish();
   }
   root.optional_section("sweep");  // read by the sweep engine

@@ -161,12 +161,16 @@ void require_sweep_file(const io::File& f, const std::string& context) {
 
 namespace {
 
-/// The file opened without modifying it: read-only if it was closed, SWMR-read if its writer was
-/// killed while SWMR writing; nothing if neither works (not HDF5, or killed outside SWMR mode).
-std::optional<io::File> open_unmodified(const std::filesystem::path& path) {
+/// The file opened without modifying it: read-only if it was closed cleanly (`clean`), SWMR-read
+/// if its writer was killed while SWMR writing; nothing if neither works.
+struct UnmodifiedView {
+  io::File file;
+  bool clean;
+};
+std::optional<UnmodifiedView> open_unmodified(const std::filesystem::path& path) {
   for (io::FileMode mode : {io::FileMode::read_only, io::FileMode::swmr_read}) {
     try {
-      return io::File::open(path, mode);
+      return UnmodifiedView{io::File::open(path, mode), mode == io::FileMode::read_only};
     } catch (const io::H5Error&) {
     }
   }
@@ -181,8 +185,11 @@ bool has_hdf5_signature(const std::filesystem::path& path) {
   return in && std::string_view(sig, sizeof sig) == std::string_view("\x89HDF\r\n\x1a\n", 8);
 }
 
-/// Throws ConfigError unless `f` is an unfinished THEO sweep of `study` and `grid`.
-void require_resumable(const io::File& f, const std::string& p, const Study& study, const SweepGrid& grid) {
+/// Throws ConfigError unless `f` is an unfinished THEO sweep of `study` and `grid`. `check_completed`
+/// is false for the SWMR view of a killed writer's file: such a file cannot be complete (completion
+/// is renamed in closed), and its view may be stale.
+void require_resumable(const io::File& f, const std::string& p, const Study& study, const SweepGrid& grid,
+                       bool check_completed = true) {
   require_sweep_file(f, p + ": --resume");
   const auto attr = [&](const char* name) { return f.attribute<std::string>(name); };
   const std::int64_t version = f.attribute<std::int64_t>("format_version");
@@ -194,7 +201,7 @@ void require_resumable(const io::File& f, const std::string& p, const Study& stu
     throw ConfigError(p + ": --resume: the file belongs to another study or grid (study '" + attr("study_name") +
                       "' from " + attr("study_file") + "); start a new file or use the same study and --set");
   }
-  if (f.attribute<std::int64_t>("completed") != 0) {
+  if (check_completed && f.attribute<std::int64_t>("completed") != 0) {
     throw ConfigError(p + ": --resume: the sweep is already complete");
   }
 }
@@ -212,7 +219,9 @@ SweepWriter SweepWriter::resume(const std::filesystem::path& path, const Study& 
   // again after recovery.)
   if (!has_hdf5_signature(path)) throw ConfigError(p + ": --resume: not an HDF5 file");
   try {
-    if (const std::optional<io::File> unmodified = open_unmodified(path)) require_resumable(*unmodified, p, study, grid);
+    if (const std::optional<UnmodifiedView> view = open_unmodified(path)) {
+      require_resumable(view->file, p, study, grid, view->clean);
+    }
   } catch (const io::H5Error&) {
   }
   io::File f = io::File::open(path, io::FileMode::recover_write);

@@ -3,7 +3,7 @@ asserts the guarantee of README's "Live and crash-safe" section:
 
   (a) kill -9 at random instants of a sweep, then --resume until done: /cases bit-identical to an
       uninterrupted run, /filter and /top identical;
-  (b) kill -9 at the end of a sweep (0-80 ms after the 100 % line): the file opens, --resume
+  (b) kill -9 at the end of a sweep (0-400 ms after the 100 % line: rows closing, completion copy, re-flown top cases): the file opens, --resume
       completes it (completed = 1 with /filter and /top), export and fly --from work;
   (c) kill -9 during `theo filter`: the file opens and holds the old or the new /filter, never a
       mixture; a filter failing on a damaged chunk leaves the file byte-identical;
@@ -163,7 +163,7 @@ def test_kill_at_end_of_sweep(ref, rng):
         out = path(f"end{trial}.h5")
         proc = start(sweep_args(out))
         assert wait_for_output(proc, b"(100.0%)", 120), "no 100 % progress line"
-        delay = rng.uniform(0.0, 0.08)
+        delay = rng.uniform(0.0, 0.4)
         time.sleep(delay)
         proc.send_signal(signal.SIGKILL)
         proc.communicate(timeout=60)
@@ -184,8 +184,11 @@ def test_kill_at_end_of_sweep(ref, rng):
         states.append(f"{delay * 1000:.0f} ms: {'completed' if completed else 'resumable'} ({view})"
                       f"{'' if killed else ' (exited first)'}")
         if not completed:
-            r = resume_until_done(out, f"kill {delay * 1000:.0f} ms after 100 %")
-            assert "resuming after" in r.stdout, r.stdout
+            r = theo(*sweep_args(out, "--resume"))
+            # (The view read right after the kill may lag the completed file: then --resume says
+            # so, and same_results below checks the file is complete.)
+            assert r.returncode == 0 or "already complete" in r.stderr, \
+                f"kill {delay * 1000:.0f} ms after 100 %: --resume exit {r.returncode}: {r.stderr}"
         same_results(out, ref, f"kill {delay * 1000:.0f} ms after the 100 % line")
         expect(0, ["export", out, "--csv", path(f"end{trial}.csv")])
         expect(0, ["fly", "--from", out, "--case", "3", "--json"])
@@ -200,34 +203,34 @@ def test_filter_crash_safe(ref_path, rng):
     # Reference for --altitude-tol 0.01 from an uninterrupted filter.
     tight_ref = path("filter_ref.h5")
     shutil.copy(ref_path, tight_ref)
-    expect(0, ["filter", tight_ref, "--altitude-tol", "0.01"])
+    expect(0, ["filter", tight_ref, "--partial-fpa", "-1:1"])
     old, new = read_all(ref_path), read_all(tight_ref)
-    assert old["filter/successful_index"] != new["filter/successful_index"], "tolerance changes nothing"
+    assert old["filter/partial_index"] != new["filter/partial_index"], "tolerance changes nothing"
     outcomes = []
     for trial in range(5):
         f = path(f"filter{trial}.h5")
         shutil.copy(ref_path, f)
-        proc = start(["filter", f, "--altitude-tol", "0.01"])
+        proc = start(["filter", f, "--partial-fpa", "-1:1"])
         delay = rng.uniform(0.0, 0.25)
         killed = kill_after(proc, delay)
         got = read_all(f)  # opens without h5clear
         which = "old" if got == old else "new" if got == new else None
         assert which, f"kill -9 of filter at {delay:.3f} s: /filter is neither the old nor the new one"
         outcomes.append(f"{delay * 1000:.0f} ms: {which}{'' if killed else ' (exited first)'}")
-        expect(0, ["filter", f, "--altitude-tol", "0.01"])
+        expect(0, ["filter", f, "--partial-fpa", "-1:1"])
         assert read_all(f) == new
         os.remove(f)
     assert leftovers(TMP) == [], leftovers(TMP)
-    # A damaged chunk in a column the filter copies: the filter fails (exit 2), the file is untouched.
+    # A damaged chunk in a column the filter reads: the filter fails (exit 2), the file is untouched.
     damaged = path("damaged.h5")
     shutil.copy(ref_path, damaged)
     with h5py.File(damaged, "r") as fh:
-        info = fh["cases/latitude_rad"].id.get_chunk_info(0)
+        info = fh["cases/altitude_miss_m"].id.get_chunk_info(0)
     with open(damaged, "r+b") as fh:
         fh.seek(info.byte_offset + 16)
         fh.write(b"\xde\xad\xbe\xef" * 64)
     before = digest(damaged)
-    expect(2, ["filter", damaged, "--altitude-tol", "0.01"], damaged)
+    expect(2, ["filter", damaged, "--partial-fpa", "-1:1"], "damaged", "altitude_miss_m")
     assert digest(damaged) == before, "a failed filter changed the file"
     assert leftovers(TMP) == [], leftovers(TMP)
     print(f"(c) kill -9 during filter {outcomes}; damaged chunk: exit 2, file unchanged; {time.time() - t0:.1f} s")
@@ -341,7 +344,7 @@ def test_disk_full(ref, ref_path):
         shutil.copy(ref_path, f)
         before = digest(f)
         filler = fill(mnt, os.path.getsize(f) // 2)
-        r = theo("filter", f, "--altitude-tol", "0.01")
+        r = theo("filter", f, "--partial-fpa", "-1:1")
         assert r.returncode == 2, f"disk full: filter exit {r.returncode}\n{r.stderr}"
         assert digest(f) == before, "disk full: filter changed the file"
         assert sorted(os.listdir(mnt)) == ["filler", "r.h5"], os.listdir(mnt)
