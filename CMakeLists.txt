@@ -75,5 +75,6 @@ foreach(script ${THEO_SCRIPT_TESTS})
   add_test(NAME script.${name} COMMAND /usr/bin/python3 ${script}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(script.${name} PROPERTIES ENVIRONMENT
-    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    SKIP_RETURN_CODE 77)  # exit 77: skipped (e.g. the shared NESC reference data are absent)
 endforeach()

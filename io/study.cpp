@@ -1,6 +1,7 @@
 #include "io/study.hpp"
 
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -25,10 +26,29 @@ bool is_angle_90_deg(double v) { return v > 0.0 && v <= 90.0; }
 Planet read_planet(const std::optional<TomlSection>& s) {
   if (!s) return Planet(wgs84_constants(), GravityModelKind::CentralJ2);
   const std::string constants = s->choice("constants", {"wgs84", "thesis_table_2_2"}, "wgs84");
-  const std::string gravity = s->choice("gravity", {"j2", "thesis_inverse_square"}, "j2");
+  const std::string shape = s->choice("shape", {"ellipsoid", "sphere"}, "ellipsoid");
+  const std::string gravity = s->choice("gravity", {"j2", "inverse_square", "thesis_inverse_square"}, "j2");
+  const bool rotating = s->boolean("rotating", true);
   s->finish();
-  return Planet(constants == "wgs84" ? wgs84_constants() : thesis_table_2_2_constants(),
-                gravity == "j2" ? GravityModelKind::CentralJ2 : GravityModelKind::ThesisInverseSquare);
+  PlanetConstants c = constants == "wgs84" ? wgs84_constants() : thesis_table_2_2_constants();
+  if (shape == "sphere") c = spherical(c);
+  if (gravity == "inverse_square") c = without_j2(c);
+  if (!rotating) c = non_rotating(c);
+  return Planet(c, gravity == "thesis_inverse_square" ? GravityModelKind::ThesisInverseSquare
+                                                      : GravityModelKind::CentralJ2);
+}
+
+InitialState read_initial_state(const TomlSection& s) {
+  InitialState st;
+  st.geodetic_latitude_rad = s.number_where("geodetic_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
+  st.longitude_rad = s.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
+  st.geodetic_altitude_m =
+      s.number_where("geodetic_altitude_m", is_non_negative, ">= 0 (at or above the ellipsoid)");
+  st.velocity_north_m_s = s.number("velocity_north_m_s");
+  st.velocity_east_m_s = s.number("velocity_east_m_s");
+  st.velocity_down_m_s = s.number("velocity_down_m_s");
+  s.finish();
+  return st;
 }
 
 AtmosphereModel read_atmosphere(const std::optional<TomlSection>& s) {
@@ -41,12 +61,26 @@ AtmosphereModel read_atmosphere(const std::optional<TomlSection>& s) {
   return out;
 }
 
-Aerodynamics read_aerodynamics(const TomlSection& s) {
+/// Drag coefficient vs Mach: a CSV `drag_table`, or one constant `drag_coefficient` (a table of
+/// one row, clamped: the same lookup).
+Table1D read_drag(const TomlSection& s) {
+  if (s.has("drag_table") == s.has("drag_coefficient")) {
+    s.fail("drag_table", "give exactly one of drag_table (CSV of cd vs mach) or drag_coefficient");
+  }
+  if (s.has("drag_coefficient")) {
+    return Table1D({0.0}, {s.number_where("drag_coefficient", is_non_negative, ">= 0")},
+                   s.key_path("drag_coefficient"));
+  }
   const auto drag_file = s.existing_file("drag_table");
   Table1D cd = table_from_csv(drag_file, "mach", "cd");
   for (double v : cd.y()) {
     if (v < 0) throw ConfigError(drag_file.string() + ": cd must be >= 0");
   }
+  return cd;
+}
+
+Aerodynamics read_aerodynamics(const TomlSection& s) {
+  Table1D cd = read_drag(s);
   const std::string lift = s.choice("lift", {"none", "cl_alpha", "table"});
   s.ignore("cl_alpha_table");
   s.ignore("lift_table");
@@ -128,7 +162,22 @@ BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
   return b;
 }
 
+/// An unpowered body (`unpowered = true`): mass and reference area only, stored as an all-payload
+/// vehicle whose core cross-section is the reference area.
+Vehicle read_unpowered_body(const TomlSection& s) {
+  for (const char* key : {"payload_mass_kg", "shroud_mass_kg", "core_diameter_m", "boosters", "stage1", "stage2"}) {
+    if (s.has(key)) s.fail(key, "not allowed with unpowered = true (give mass_kg and reference_area_m2)");
+  }
+  Vehicle v;
+  v.payload_mass_kg = s.number_where("mass_kg", is_positive, "> 0");
+  const double area_m2 = s.number_where("reference_area_m2", is_positive, "> 0");
+  v.core_diameter_m = std::sqrt(4.0 * area_m2 / units::kPi);
+  s.finish();
+  return v;
+}
+
 Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
+  if (s.boolean("unpowered", false)) return read_unpowered_body(s);
   Vehicle v;
   v.payload_mass_kg = s.number_where("payload_mass_kg", is_non_negative, ">= 0");
   v.shroud_mass_kg = s.number_where("shroud_mass_kg", is_non_negative, ">= 0");
@@ -137,7 +186,9 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   if (auto st = s.optional_section("stage1")) v.stage1 = read_stage(*st, cat);
   if (auto st = s.optional_section("stage2")) v.stage2 = read_stage(*st, cat);
   if (!v.boosters && !v.stage1 && !v.stage2) {
-    throw ConfigError(s.file().string() + ": vehicle: needs at least one of boosters, stage1, stage2");
+    throw ConfigError(s.file().string() +
+                      ": vehicle: needs at least one of boosters, stage1, stage2 (or unpowered = true "
+                      "for a body without propulsion)");
   }
   s.finish();
   return v;
@@ -252,28 +303,48 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   meta.ignore("base");  // merged by load_study
   meta.finish();
 
-  const TomlSection cat_s = root.section("catalog");
+  // An unpowered body needs no engine catalog and aims at no target; it must start in the air.
+  const TomlSection vehicle_s = root.section("vehicle");
+  const bool unpowered = vehicle_s.boolean("unpowered", false);
   Catalog cat;
-  cat.engines_file = cat_s.existing_file("engines");
-  cat.boosters_file = cat_s.existing_file("boosters");
-  cat_s.finish();
-  cat.engines = read_engine_catalog(cat.engines_file);
-  cat.boosters = read_booster_catalog(cat.boosters_file);
+  if (const auto cat_s = unpowered ? root.optional_section("catalog") : root.section("catalog")) {
+    cat.engines_file = cat_s->existing_file("engines");
+    cat.boosters_file = cat_s->existing_file("boosters");
+    cat_s->finish();
+    cat.engines = read_engine_catalog(cat.engines_file);
+    cat.boosters = read_booster_catalog(cat.boosters_file);
+  }
 
   FlightConfig& fc = st.flight;
   fc.planet = read_planet(root.optional_section("planet"));
   fc.atmosphere = read_atmosphere(root.optional_section("atmosphere"));
 
-  const TomlSection site = root.section("launch_site");
-  fc.site.geocentric_latitude_rad =
-      site.number_where("geocentric_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
-  fc.site.longitude_rad = site.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
-  fc.site.azimuth_rad = site.number_where("azimuth_deg", is_azimuth_deg, "in [0, 360)") * kDeg;
-  site.finish();
+  // Start: on the pad ([launch_site], flown with a [pitch] program) or in the air ([initial_state]).
+  if (root.has("launch_site") == root.has("initial_state")) {
+    throw ConfigError(file.string() + ": give exactly one of [launch_site] (a pad launch) or "
+                      "[initial_state] (a flight that starts in the air)");
+  }
+  if (const auto air = root.optional_section("initial_state")) {
+    fc.initial_state = read_initial_state(*air);
+    if (root.has("pitch")) {
+      throw ConfigError(file.string() + ": pitch: not allowed with [initial_state]: a flight from a given "
+                        "state has no vertical rise and follows its Earth-relative velocity");
+    }
+  } else {
+    const TomlSection site = root.section("launch_site");
+    fc.site.geocentric_latitude_rad =
+        site.number_where("geocentric_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
+    fc.site.longitude_rad = site.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
+    fc.site.azimuth_rad = site.number_where("azimuth_deg", is_azimuth_deg, "in [0, 360)") * kDeg;
+    site.finish();
+    if (unpowered) vehicle_s.fail("unpowered", "an unpowered body cannot lift off: give an [initial_state]");
+    fc.pitch = read_pitch(root.section("pitch"));
+  }
 
-  const TomlSection target = root.section("target");
-  fc.target.altitude_m = target.number_where("altitude_m", is_positive, "> 0");
-  target.finish();
+  if (const auto target = unpowered ? root.optional_section("target") : root.section("target")) {
+    fc.target.altitude_m = target->number_where("altitude_m", is_positive, "> 0");
+    target->finish();
+  }
 
   if (auto tol = root.optional_section("tolerances")) {
     SuccessTolerances& t = fc.tolerances;
@@ -299,8 +370,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     lim->finish();
   }
   fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));
-  fc.vehicle = read_vehicle(root.section("vehicle"), cat);
-  fc.pitch = read_pitch(root.section("pitch"));
+  fc.vehicle = read_vehicle(vehicle_s, cat);
   fc.integrator = read_integrator(root.optional_section("integrator"), fc.max_flight_time_s);
   if (auto sh = root.optional_section("shroud")) {
     fc.shroud_jettison_heating_w_m2 =

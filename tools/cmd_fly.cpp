@@ -49,6 +49,8 @@ void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
   t.row("velocity azimuth", fixed(r.relative_azimuth_rad * deg, 3), "deg", "compass heading");
   t.row("latitude / longitude", fixed(r.latitude_rad * deg, 4) + " / " + fixed(r.longitude_rad * deg, 4),
         "deg", "geocentric");
+  t.row("geodetic latitude / altitude", fixed(r.geodetic_latitude_rad * deg, 4) + " / " +
+        fixed(r.geodetic_altitude_m, 1), "deg / m", "ellipsoid normal (as other tools report)");
   t.row("burnout mass", fixed(r.mass_kg, 1), "kg", "");
   t.row("GLOW", fixed(r.glow_kg, 1), "kg", "");
   t.row("normalized miss", fixed(r.normalized_miss, 4), "-", "RSS of miss / tolerance");

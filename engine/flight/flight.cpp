@@ -32,7 +32,8 @@ enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kWitnessCou
 class FlightRun {
  public:
   FlightRun(const FlightConfig& c, FlightHistory* history)
-      : c_(c), dyn_(c), history_(history), pitch_events_(c.pitch.events()) {}
+      : c_(c), dyn_(c), history_(history),
+        pitch_events_(c.initial_state ? std::vector<PitchEvent>{} : c.pitch.events()) {}
 
   FlightResult run();
 
@@ -112,7 +113,7 @@ void FlightRun::sample(double t, const FlightStateVector& y) {
   }
   sampled_mode_version_ = mode_version_;
   const FlightPoint& p = point(t, y);
-  history_->samples.push_back(make_sample(p, y, mode_, c_.planet.rotation_rate_rad_s() * t));
+  history_->samples.push_back(make_sample(p, y, mode_, c_.planet));
 }
 
 void FlightRun::track_extremes(const FlightPoint& p) {
@@ -176,12 +177,18 @@ FlightResult FlightRun::run() {
   mode_.shroud_attached = veh.shroud_mass_kg > 0;
 
   FlightStateVector y = FlightStateVector::Zero();
-  const Eigen::Vector3d r0 = pad_position(c_);
-  y.segment<3>(idx::r) = r0;
-  y.segment<3>(idx::v) = c_.planet.angular_velocity().cross(r0);
+  const EciState start = start_state(c_);
+  y.segment<3>(idx::r) = start.r;
+  y.segment<3>(idx::v) = start.v;
   y[idx::mass] = out.glow_kg;
   double t = 0.0;
-  if (dyn_.pad_weight_minus_thrust_n(point(t, y)) <= 0.0) {
+  if (c_.initial_state) {
+    // In the air from t = 0: no pad, no lift-off event (liftoff_time_s stays NaN).
+    mode_.lifted_off = true;
+    mode_.attitude = Attitude::GravityTurn;
+    mode_.pitch_in_launch_plane = false;
+    set_mode_changed();
+  } else if (dyn_.pad_weight_minus_thrust_n(point(t, y)) <= 0.0) {
     mode_.lifted_off = true;
     out.liftoff_time_s = 0.0;
     set_mode_changed();
@@ -287,10 +294,12 @@ FlightResult FlightRun::run() {
 
 void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) {
   const FlightPoint& p = point(t, y);
-  const FlightSample s = make_sample(p, y, mode_, c_.planet.rotation_rate_rad_s() * t);
+  const FlightSample s = make_sample(p, y, mode_, c_.planet);
   out.time_s = t;
   out.altitude_m = s.altitude_m;
   out.latitude_rad = s.latitude_rad;
+  out.geodetic_altitude_m = s.geodetic_altitude_m;
+  out.geodetic_latitude_rad = s.geodetic_latitude_rad;
   out.longitude_rad = s.longitude_rad;
   out.relative_speed_m_s = s.relative_speed_m_s;
   out.inertial_speed_m_s = s.inertial_speed_m_s;
@@ -355,6 +364,12 @@ Eigen::Vector3d pad_position(const FlightConfig& c) {
   const double lat = c.site.geocentric_latitude_rad, lon = c.site.longitude_rad;
   const double r0 = c.planet.surface_radius_m(std::sin(lat));
   return r0 * Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+}
+
+EciState start_state(const FlightConfig& c) {
+  if (c.initial_state) return eci_state(*c.initial_state, c.planet);
+  const Eigen::Vector3d r0 = pad_position(c);
+  return {r0, c.planet.angular_velocity().cross(r0)};
 }
 
 FlightResult fly(const FlightConfig& config, FlightHistory* history) {

@@ -17,4 +17,8 @@ FlightResult fly(const FlightConfig& config, FlightHistory* history = nullptr);
 /// latitude and longitude.
 Eigen::Vector3d pad_position(const FlightConfig& config);
 
+/// ECI state at t = 0: the `initial_state` if the config has one, else the pad carried round by
+/// the Earth (v = omega x r).
+EciState start_state(const FlightConfig& config);
+
 }  // namespace theo

@@ -1,8 +1,11 @@
 #pragma once
 /// Everything one trajectory needs, immutable while flights run (Drake's System): a sweep shares
 /// one FlightConfig per case across threads without locks; each flight owns its mutable state.
+#include <optional>
+
 #include "engine/models/aerodynamics.hpp"
 #include "engine/models/atmosphere.hpp"
+#include "engine/models/initial_state.hpp"
 #include "engine/integrators/integrator_options.hpp"
 #include "engine/models/mission.hpp"
 #include "engine/models/pitch_program.hpp"
@@ -19,6 +22,9 @@ struct FlightConfig {
   Vehicle vehicle;
   PitchProgram pitch;
   LaunchSite site;
+  /// If set, the flight starts in the air from this state at t = 0 instead of on the pad at
+  /// `site`: no lift-off, no pitch program (the body axis follows the Earth-relative velocity).
+  std::optional<InitialState> initial_state;
   TargetOrbit target;
   SuccessTolerances tolerances;
   StructuralLimits limits;

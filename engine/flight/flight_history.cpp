@@ -3,19 +3,33 @@
 #include <array>
 #include <cmath>
 
+#include "engine/models/geodetic.hpp"
 #include "engine/models/local_frame.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
 
 FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const FlightMode& mode,
-                         double earth_rotation_angle_rad) {
+                         const Planet& planet) {
   FlightSample s{};
+  const double earth_rotation_angle_rad = planet.rotation_rate_rad_s() * p.t_s;
   s.time_s = p.t_s;
   s.altitude_m = p.altitude_m;
   s.latitude_rad = std::asin(std::clamp(p.r.z() / p.r.norm(), -1.0, 1.0));
   s.longitude_rad = std::remainder(std::atan2(p.r.y(), p.r.x()) - earth_rotation_angle_rad,
                                    2.0 * units::kPi);
+  const Eigen::Vector3d r_fixed = earth_fixed_from_eci(p.r, earth_rotation_angle_rad);
+  const Geodetic geo = planet.geodetic(r_fixed);
+  s.geodetic_altitude_m = geo.altitude_m;
+  s.geodetic_latitude_rad = geo.latitude_rad;
+  s.earth_fixed_x_m = r_fixed.x();
+  s.earth_fixed_y_m = r_fixed.y();
+  s.earth_fixed_z_m = r_fixed.z();
+  const NedFrame ned = ned_frame(geo.latitude_rad, geo.longitude_rad);
+  const Eigen::Vector3d v_rel_fixed = earth_fixed_from_eci(p.v_rel, earth_rotation_angle_rad);
+  s.velocity_north_m_s = v_rel_fixed.dot(ned.north);
+  s.velocity_east_m_s = v_rel_fixed.dot(ned.east);
+  s.velocity_down_m_s = v_rel_fixed.dot(ned.down);
   const LocalFrame frame = local_frame(p.r);
   const VelocityAngles rel = velocity_angles(frame, p.v_rel);
   const VelocityAngles in = velocity_angles(frame, p.v);
@@ -61,11 +75,14 @@ FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const
 
 std::span<const HistoryColumn> history_columns() {
   using S = FlightSample;
-  static const std::array<HistoryColumn, 38> columns{{
+  static const std::array<HistoryColumn, 46> columns{{
       {"time_s", "s", "mission time since ignition", &S::time_s},
       {"altitude_m", "m", "altitude above the ellipsoid (radial, thesis Eq. 2.3)", &S::altitude_m},
       {"latitude_rad", "rad", "geocentric latitude", &S::latitude_rad},
       {"longitude_rad", "rad", "Earth-fixed longitude, east positive", &S::longitude_rad},
+      {"geodetic_altitude_m", "m", "altitude above the ellipsoid along its normal (as other tools report it)",
+       &S::geodetic_altitude_m},
+      {"geodetic_latitude_rad", "rad", "geodetic latitude (ellipsoid normal)", &S::geodetic_latitude_rad},
       {"relative_speed_m_s", "m/s", "Earth-relative speed V", &S::relative_speed_m_s},
       {"inertial_speed_m_s", "m/s", "inertial speed", &S::inertial_speed_m_s},
       {"relative_fpa_rad", "rad", "Earth-relative flight-path angle gamma", &S::relative_fpa_rad},
@@ -99,6 +116,12 @@ std::span<const HistoryColumn> history_columns() {
       {"vx_m_s", "m/s", "ECI velocity x", &S::vx_m_s},
       {"vy_m_s", "m/s", "ECI velocity y", &S::vy_m_s},
       {"vz_m_s", "m/s", "ECI velocity z", &S::vz_m_s},
+      {"earth_fixed_x_m", "m", "Earth-fixed position x (Greenwich meridian)", &S::earth_fixed_x_m},
+      {"earth_fixed_y_m", "m", "Earth-fixed position y (90 deg east)", &S::earth_fixed_y_m},
+      {"earth_fixed_z_m", "m", "Earth-fixed position z (spin axis)", &S::earth_fixed_z_m},
+      {"velocity_north_m_s", "m/s", "Earth-relative velocity, geodetic north", &S::velocity_north_m_s},
+      {"velocity_east_m_s", "m/s", "Earth-relative velocity, east", &S::velocity_east_m_s},
+      {"velocity_down_m_s", "m/s", "Earth-relative velocity, down along the ellipsoid normal", &S::velocity_down_m_s},
       {"phase", "1", "0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn", &S::phase},
   }};
   return columns;

@@ -10,6 +10,7 @@ namespace theo {
 
 struct FlightSample {
   double time_s, altitude_m, latitude_rad, longitude_rad;
+  double geodetic_altitude_m, geodetic_latitude_rad;  ///< for comparison with other tools
   double relative_speed_m_s, inertial_speed_m_s, relative_fpa_rad, inertial_fpa_rad,
       relative_azimuth_rad;
   double mass_kg, thrust_n, mass_flow_kg_s;
@@ -19,12 +20,15 @@ struct FlightSample {
   double density_kg_m3, pressure_pa, temperature_k;
   double dv_propellant_m_s, dv_steering_m_s, dv_drag_m_s, dv_gravity_m_s;
   double x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s;
+  double earth_fixed_x_m, earth_fixed_y_m, earth_fixed_z_m;
+  double velocity_north_m_s, velocity_east_m_s, velocity_down_m_s;  ///< Earth-relative, geodetic NED
   double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn
 };
 
-/// Builds a sample from a flight point and its state vector.
+/// Builds a sample from a flight point and its state vector; `planet` gives the ellipsoid of the
+/// geodetic coordinates and the Earth rotation angle omega * t.
 FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const FlightMode& mode,
-                         double earth_rotation_angle_rad);
+                         const Planet& planet);
 
 /// One column of the history: name, units, description, accessor.
 struct HistoryColumn {

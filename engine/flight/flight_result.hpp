@@ -30,6 +30,8 @@ struct FlightResult {
   double time_s = 0.0;
   double altitude_m = 0.0;
   double latitude_rad = 0.0;          ///< geocentric
+  double geodetic_altitude_m = 0.0;   ///< above the ellipsoid along its normal (other tools' altitude)
+  double geodetic_latitude_rad = 0.0;
   double longitude_rad = 0.0;         ///< Earth-fixed, east positive, in (-pi, pi]
   double relative_speed_m_s = 0.0;
   double inertial_speed_m_s = 0.0;

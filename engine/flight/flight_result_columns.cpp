@@ -22,6 +22,8 @@ std::span<const ResultColumn> result_columns() {
       THEO_REAL(altitude_m, "m", "burnout altitude above the ellipsoid"),
       THEO_REAL(latitude_rad, "rad", "burnout geocentric latitude"),
       THEO_REAL(longitude_rad, "rad", "burnout longitude, east positive"),
+      THEO_REAL(geodetic_altitude_m, "m", "burnout altitude above the ellipsoid along its normal"),
+      THEO_REAL(geodetic_latitude_rad, "rad", "burnout geodetic latitude"),
       THEO_REAL(relative_speed_m_s, "m/s", "burnout Earth-relative speed"),
       THEO_REAL(inertial_speed_m_s, "m/s", "burnout inertial speed"),
       THEO_REAL(relative_fpa_rad, "rad", "burnout Earth-relative flight-path angle"),

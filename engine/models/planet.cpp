@@ -17,6 +17,24 @@ PlanetConstants thesis_table_2_2_constants() {
           0.484166774985e-3 * std::sqrt(5.0)};
 }
 
+PlanetConstants spherical(PlanetConstants c) {
+  c.polar_radius_m = c.equatorial_radius_m;
+  c.name += " sphere";
+  return c;
+}
+
+PlanetConstants without_j2(PlanetConstants c) {
+  c.j2 = 0.0;
+  c.name += " point-mass";
+  return c;
+}
+
+PlanetConstants non_rotating(PlanetConstants c) {
+  c.rotation_rate_rad_s = 0.0;
+  c.name += " non-rotating";
+  return c;
+}
+
 Planet::Planet(PlanetConstants constants, GravityModelKind gravity)
     : c_(std::move(constants)), gravity_(gravity) {
   if (!(c_.polar_radius_m > 0.0 && c_.equatorial_radius_m >= c_.polar_radius_m)) {

@@ -5,11 +5,14 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "engine/models/geodetic.hpp"
+
 namespace theo {
 
 /// How gravity is computed.
 enum class GravityModelKind {
-  /// Point mass plus the J2 zonal harmonic (default; the physically right model).
+  /// Point mass plus the J2 zonal harmonic (default; the physically right model). With j2 = 0
+  /// (`without_j2`) this is the point-mass field mu r / |r|^3: "1/r^2 gravity".
   CentralJ2,
   /// The thesis's Eq. 2.2–2.4: g0 from Somigliana at 45°, scaled by (r0/(r0+h))^2 with r0 the
   /// local surface radius, directed to the centre. Selectable for comparison with THEO.
@@ -32,6 +35,12 @@ PlanetConstants wgs84_constants();
 /// The thesis's Table 2.2: radii 6378214 / 6356829 m, G*M = 6.6726e-11 * 5.9736e24, 7.29e-5 rad/s.
 /// J2 is not in the table; the WGS-84 value is kept so CentralJ2 remains usable with it.
 PlanetConstants thesis_table_2_2_constants();
+/// The same constants on a sphere of the equatorial radius (polar radius = equatorial radius).
+PlanetConstants spherical(PlanetConstants c);
+/// The same constants without the J2 zonal harmonic: CentralJ2 becomes point-mass gravity.
+PlanetConstants without_j2(PlanetConstants c);
+/// The same constants with the planet not rotating (omega = 0: ECI and Earth-fixed coincide).
+PlanetConstants non_rotating(PlanetConstants c);
 
 class Planet {
  public:
@@ -52,6 +61,11 @@ class Planet {
   double surface_radius_m(double sin_geocentric_latitude) const;
   /// Altitude above the ellipsoid along the radius (thesis Eq. 2.3 convention) [m].
   double altitude_m(const Eigen::Vector3d& r) const;
+
+  /// Geodetic latitude, longitude and height above the ellipsoid of an Earth-fixed position [m].
+  Geodetic geodetic(const Eigen::Vector3d& r_earth_fixed_m) const {
+    return geodetic_from_earth_fixed(r_earth_fixed_m, c_.equatorial_radius_m, c_.polar_radius_m);
+  }
 
   /// The thesis's standard gravity: Somigliana's formula at 45° latitude [m/s^2]. The thesis's
   /// Eq. 2.2 lacks the square root in the denominator; this is the correct formula (9.80619920).

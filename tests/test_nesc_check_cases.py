@@ -1,0 +1,64 @@
+"""THEO flies NASA's NESC atmospheric check cases 1, 6 and 9 (NASA/TM-2015-218675; the studies in
+studies/nesc/) within the spread of the reference tools: at each of the 301 output times of the
+30 s runs, for Earth-fixed position, geodetic altitude, north/east/down velocity, density, Mach
+and dynamic pressure, |THEO - median of the tools| <= max(spread of the tools, floor) (spread and
+floors: tools/plot/nesc_reference.py). The comparison is shown to discriminate: the same flight
+over a non-rotating Earth, or with a 1 % drag error, fails it. The reference data live beside the
+clone (<source>/../shared/reference/nesc-check-cases); without them the test is skipped (exit 77).
+Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+SOURCE = os.environ["THEO_SOURCE_DIR"]
+THEO = os.environ["THEO_BINARY"]
+sys.path.insert(0, os.path.join(SOURCE, "tools", "plot"))
+import nesc_reference as nesc  # noqa: E402
+
+SKIP = 77
+
+
+def worst(comparison):
+    """(quantity, time index, deviation / tolerance) of the largest ratio."""
+    name = max(comparison, key=lambda q: np.max(comparison[q]["deviation"] / comparison[q]["tolerance"]))
+    ratio = comparison[name]["deviation"] / comparison[name]["tolerance"]
+    return name, int(np.argmax(ratio)), float(np.max(ratio))
+
+
+def main():
+    reference = nesc.reference_dir(SOURCE)
+    if not os.path.isdir(reference):
+        print(f"SKIPPED: NESC reference data not found at {reference} (expected shared/ beside the clone)")
+        return SKIP
+    with tempfile.TemporaryDirectory() as tmp:
+        csv_path = os.path.join(tmp, "history.csv")
+        for case, (_, study, title) in nesc.CASES.items():
+            times, comparison = nesc.case_comparison(THEO, SOURCE, reference, case, csv_path)
+            assert len(times) == 301 and times[0] == 0.0 and times[-1] == 30.0, (case, len(times))
+            expected = set(nesc.QUANTITIES)
+            assert set(comparison) == expected, (case, expected - set(comparison))
+            print(f"case {case} ({title}): quantity, tools, max |THEO - median|, max spread, max dev/tol")
+            for name, units, tools, dev, spread, ratio in nesc.summary_rows(comparison):
+                print(f"  {name:17s} {tools}  {dev:11.4g} {spread:11.4g} {units:10s} {ratio:6.3f}")
+                assert np.all(np.isfinite(comparison[name]["theo"])), (case, name, "THEO value missing")
+            name, i, ratio = worst(comparison)
+            c = comparison[name]
+            assert ratio <= 1.0, (f"case {case}: {name} at t = {times[i]} s: THEO {c['theo'][i]} vs median "
+                                  f"{c['median'][i]} of {c['tools']} tools, tolerance {c['tolerance'][i]} {c['units']}")
+
+        # The comparison can fail: the Earth's rotation drifts the dropped sphere east by 2.1 ft/s
+        # (case 1), and a 1 % drag error moves case 6 by more than the tools disagree.
+        for case, override, why in (("01", "planet.rotating=false", "non-rotating Earth"),
+                                    ("06", "aerodynamics.drag_coefficient=0.101", "CD 1 % high")):
+            _, comparison = nesc.case_comparison(THEO, SOURCE, reference, case, csv_path, [override])
+            name, i, ratio = worst(comparison)
+            print(f"case {case} with {why}: worst {name}, deviation {ratio:.1f} x tolerance")
+            assert ratio > 3.0, (case, override, name, ratio)
+    print("ok")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
