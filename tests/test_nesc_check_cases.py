@@ -3,10 +3,12 @@ studies/nesc/) within the spread of the reference tools: at each of the 301 outp
 30 s runs, for Earth-fixed position, geodetic altitude, north/east/down velocity, density, Mach
 and dynamic pressure, |THEO - median of the tools| <= max(spread of the tools, floor) (spread and
 floors: tools/plot/nesc_reference.py). The comparison is shown to discriminate: the same flight
-over a non-rotating Earth, or with a 1 % drag error, fails it. The reference data live beside the
+over a non-rotating Earth, or with a 1 % drag error, fails it. tools/plot/plot_nesc.py (the README
+picture) draws a PNG. The reference data live beside the
 clone (<source>/../shared/reference/nesc-check-cases); without them the test is skipped (exit 77).
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -40,7 +42,7 @@ def main():
             expected = set(nesc.QUANTITIES)
             assert set(comparison) == expected, (case, expected - set(comparison))
             print(f"case {case} ({title}): quantity, tools, max |THEO - median|, max spread, max dev/tol")
-            for name, units, tools, dev, spread, ratio in nesc.summary_rows(comparison):
+            for name, units, tools, dev, spread, ratio, _, _ in nesc.summary_rows(comparison):
                 print(f"  {name:17s} {tools}  {dev:11.4g} {spread:11.4g} {units:10s} {ratio:6.3f}")
                 assert np.all(np.isfinite(comparison[name]["theo"])), (case, name, "THEO value missing")
             name, i, ratio = worst(comparison)
@@ -56,6 +58,14 @@ def main():
             name, i, ratio = worst(comparison)
             print(f"case {case} with {why}: worst {name}, deviation {ratio:.1f} x tolerance")
             assert ratio > 3.0, (case, override, name, ratio)
+
+        # The README picture's script draws a real PNG from the same comparison.
+        png = os.path.join(tmp, "case.png")
+        subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "tools", "plot", "plot_nesc.py"), "--theo", THEO,
+                        "--case", "06", "--png", png, "--reference", reference], check=True)
+        with open(png, "rb") as f:
+            data = f.read()
+        assert data.startswith(b"\x89PNG\r\n\x1a\n") and len(data) > 20000, len(data)
     print("ok")
     return 0
 

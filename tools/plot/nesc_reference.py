@@ -99,6 +99,7 @@ def compare(tools, theo, times):
         values = np.array([at_times(cols, ref_col, times) for cols in tools.values()])
         reported = ~np.all(np.isnan(values), axis=1)
         values = values[reported]
+        names = [n for n, ok in zip(tools, reported) if ok]
         if len(values) < 2:
             continue
         median = np.median(values, axis=0)
@@ -108,7 +109,7 @@ def compare(tools, theo, times):
         result[name] = {
             "theo": theo_values, "median": median, "spread": spread, "tolerance": tolerance,
             "deviation": np.abs(theo_values - median), "tools": int(reported.sum()), "units": units,
-            "values": values,
+            "values": values, "names": names,
         }
     return result
 
@@ -139,7 +140,16 @@ def case_comparison(theo_binary, source_dir, reference, case, csv_path, override
     return times, compare(tools, fly(theo_binary, source_dir, case, csv_path, overrides), times)
 
 
+def closest_tool(c):
+    """(name, max over time of |THEO - tool|) of the tool THEO is closest to over the whole run."""
+    worst = np.nanmax(np.abs(c["values"] - c["theo"]), axis=1)
+    k = int(np.argmin(worst))
+    return c["names"][k], float(worst[k])
+
+
 def summary_rows(comparison):
-    """Per quantity: (name, units, tools, max |THEO - median|, max spread, max deviation/tolerance)."""
+    """Per quantity: (name, units, tools, max |THEO - median|, max spread, max deviation/tolerance,
+    closest tool, max |THEO - closest tool|)."""
     return [(name, c["units"], c["tools"], float(np.max(c["deviation"])), float(np.max(c["spread"])),
-             float(np.max(c["deviation"] / c["tolerance"]))) for name, c in comparison.items()]
+             float(np.max(c["deviation"] / c["tolerance"])), *closest_tool(c))
+            for name, c in comparison.items()]
