@@ -1,7 +1,8 @@
 /// Flights that start in the air ([initial_state]) with an unpowered body: a circular orbit over a
 /// rotating spherical Earth with point-mass gravity stays circular and drifts west in Earth-fixed
 /// longitude by exactly omega t (closed form), the NESC studies load as unpowered bodies without
-/// lift-off, and every inconsistent combination of the new study keys is a precise error.
+/// lift-off, and every inconsistent combination of the new study keys (or a sweep axis the air
+/// start does not have) is a precise error.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
+#include "engine/sweep/design_parameters.hpp"
 #include "io/study.hpp"
 
 namespace {
@@ -85,6 +87,13 @@ TEST_CASE("air start: inconsistent study keys are precise errors", "[air_start][
   fails({"initial_state.velocity_up_m_s=1.0"}, "initial_state.velocity_up_m_s: unknown key");
   fails({"planet.shape=\"oblate\""}, "planet.shape = \"oblate\": expected one of \"ellipsoid\", \"sphere\"");
   fails({"planet.rotating=\"no\""}, "planet.rotating = \"no\": expected true or false");
+
+  // A sweep cannot vary what an air start does not have.
+  const Study st = load_study(kCase1);
+  CHECK_THROWS_WITH(find_design_parameter("pitch_start_s", st.flight, "sweep.axes"),
+                    Contains("it has no pitch program and no launch site"));
+  CHECK_THROWS_WITH(find_design_parameter("launch_site.azimuth_deg", st.flight, "sweep.axes"),
+                    Contains("it has no pitch program and no launch site"));
 
   // An unpowered body on the pad could never lift off.
   toml::table t = toml::parse_file(kCase1);

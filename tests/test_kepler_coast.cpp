@@ -67,21 +67,13 @@ ode::ErrorControl<6> coast_control(double rtol) {
   return ec;
 }
 
-PlanetConstants spherical_no_j2() {
-  PlanetConstants c = wgs84_constants();
-  c.j2 = 0.0;
-  c.polar_radius_m = c.equatorial_radius_m;
-  c.rotation_rate_rad_s = 0.0;
-  return c;
-}
-
 }  // namespace
 
 TEST_CASE("kepler coast: integrated two-body coast matches Kepler's equation after 5 hours",
           "[kepler]") {
   const auto method = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
   INFO((method == IntegratorMethod::DormandPrince45 ? "DormandPrince45" : "FixedRk4"));
-  const Planet planet(spherical_no_j2(), GravityModelKind::CentralJ2);
+  const Planet planet(non_rotating(without_j2(spherical(wgs84_constants()))), GravityModelKind::CentralJ2);
   const double mu = planet.gm_m3_s2();
   // Elliptic orbit: a = 8000 km, e = 0.15 (perigee radius 6800 km, above the surface).
   const Elements el0{8000e3, 0.15, 51.6 * kPi / 180, 30.0 * kPi / 180, 40.0 * kPi / 180, 10.0 * kPi / 180};

@@ -102,6 +102,9 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
   constexpr double kDeg = units::kRadPerDeg;
   constexpr double inf = kUnbounded;
   std::smatch m;
+  if (base.initial_state && (k.starts_with("pitch.") || k.starts_with("launch_site."))) {
+    fail(k + ": the study starts from [initial_state]: it has no pitch program and no launch site");
+  }
 
   static const std::regex pitch_re(R"(pitch\.(primary|secondary\[(\d+)\])\.(start_s|duration_s|rate_deg_s))");
   if (std::regex_match(k, m, pitch_re)) {
