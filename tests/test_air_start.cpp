@@ -35,7 +35,7 @@ TEST_CASE("air start: circular orbit over a rotating sphere, point-mass gravity,
                                        "initial_state.velocity_east_m_s=" + number_text(v_circular - c.rotation_rate_rad_s * r),
                                        "integrator.max_flight_time_s=" + number_text(t_end)});
   const FlightResult res = fly(st.flight);
-  // Margins: ~30 steps, each allowed 1 mm of local position error (integrator.position_tolerance_m).
+  // Margins: ~30 steps, each allowed 1 mm of local position error (IntegratorOptions::position_tolerance_m).
   CHECK(res.status == FlightStatus::TimeLimit);
   CHECK(res.time_s == t_end);
   CHECK(std::isnan(res.liftoff_time_s));

@@ -1,5 +1,6 @@
 #pragma once
-/// Flies one trajectory from ignition on the pad to final-stage burnout (or a failure), locating
+/// Flies one trajectory from ignition on the pad (or from a given state in the air, FlightConfig::
+/// initial_state) to final-stage burnout, ground impact or the time limit, locating
 /// every event exactly: lift-off (thrust = apparent weight), pitch-event edges, thrust-curve
 /// breakpoints, booster separation, staging, shroud jettison (heating falls to its threshold),
 /// ground impact. Never throws for physical outcomes: they end the flight with a status.

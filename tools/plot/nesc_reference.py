@@ -29,7 +29,7 @@ CASES = {
 # name: (reference column, THEO history column, factor THEO SI -> reference units, absolute floor,
 #        relative floor, units). Floors, with their reasons:
 #  - position and altitude 1 mm: the tools agree exactly at t = 0; 1 mm is THEO's absolute
-#    position tolerance per step (integrator.position_tolerance_m) and below any tool's
+#    position tolerance per step (IntegratorOptions::position_tolerance_m) and below any tool's
 #    disagreement after the first seconds;
 #  - velocity 0.1 mm/s: the velocity error that moves the body 3 mm in the 30 s run;
 #  - density, Mach, dynamic pressure 2e-5 relative: the US 1976 standard tabulates its sea-level
