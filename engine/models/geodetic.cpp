@@ -27,6 +27,7 @@ Geodetic geodetic_from_earth_fixed(const Eigen::Vector3d& r, double a, double b)
   const double k = s + 1.0 + 1.0 / s;
   const double P = F / (3.0 * k * k * G * G);
   const double Q = std::sqrt(1.0 + 2.0 * e2 * e2 * P);
+  // On the spin axis (p = 0) rounding can take the radicand a hair below zero: clamp it.
   const double r0 = -P * e2 * p / (1.0 + Q) +
                     std::sqrt(std::max(0.0, 0.5 * a2 * (1.0 + 1.0 / Q) -
                                                 P * (1.0 - e2) * z2 / (Q * (1.0 + Q)) - 0.5 * P * p2));
