@@ -1,10 +1,13 @@
 #include "io/study.hpp"
 
 #include <array>
+#include <charconv>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "io/atmosphere_csv.hpp"
 #include "io/catalog.hpp"
 #include "io/csv_table.hpp"
@@ -143,10 +146,16 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   return v;
 }
 
-PitchEvent read_pitch_event(const TomlSection& s) {
+/// One pitch event. A secondary event may give `until_burnout = true` instead of duration_s: it then
+/// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes).
+PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
   PitchEvent e;
   e.start_s = s.number_where("start_s", is_non_negative, ">= 0");
-  e.duration_s = s.number_where("duration_s", is_positive, "> 0");
+  if (may_run_until_burnout) e.until_burnout = s.boolean("until_burnout", false);
+  if (e.until_burnout && s.has("duration_s")) {
+    s.fail("duration_s", "give duration_s or until_burnout = true, not both");
+  }
+  if (!e.until_burnout) e.duration_s = s.number_where("duration_s", is_positive, "> 0");
   e.rate_rad_s = s.number("rate_deg_s") * kDeg;
   s.finish();
   return e;
@@ -154,15 +163,17 @@ PitchEvent read_pitch_event(const TomlSection& s) {
 
 PitchProgram read_pitch(const TomlSection& s) {
   PitchProgram p;
-  p.primary = read_pitch_event(s.section("primary"));
+  p.primary = read_pitch_event(s.section("primary"), false);
   const std::vector<TomlSection> secondary = s.section_array("secondary");
-  for (const TomlSection& e : secondary) p.secondary.push_back(read_pitch_event(e));
+  for (const TomlSection& e : secondary) p.secondary.push_back(read_pitch_event(e, true));
   if (const int i = p.first_overlap(); i >= 0) {
     const std::string previous = i == 0 ? s.key_path("primary") : s.key_path("secondary[" + std::to_string(i - 1) + "]");
-    const double previous_end = i == 0 ? p.primary.end_s() : p.secondary[i - 1].end_s();
+    const PitchEvent& before = i == 0 ? p.primary : p.secondary[i - 1];
+    const std::string end = before.until_burnout ? "runs until burnout"
+                                                 : "ends at " + number_text(before.end_s()) + " s";
     throw ConfigError(s.file().string() + ": " + secondary[i].key_path("start_s") + " = " +
-                      std::to_string(p.secondary[i].start_s) + ": must be >= the end of " + previous + " (" +
-                      std::to_string(previous_end) + " s): events may not overlap");
+                      number_text(p.secondary[i].start_s) + ": must be >= the end of " + previous + " (" +
+                      end + "): events may not overlap");
   }
   s.finish();
   return p;
@@ -184,6 +195,50 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   return o;
 }
 
+/// One step of a key path: a table key, optionally followed by an array index ("secondary[3]").
+struct KeySegment {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+/// Splits a key path as TOML writes it: dotted keys, a key with dots in double quotes
+/// (`sweep.axes."pitch.primary.rate_deg_s"`), an array element as `key[i]`. Calls `bad(why)` (which
+/// must throw) on a malformed path.
+std::vector<KeySegment> split_key_path(const std::string& path, const std::function<void(const std::string&)>& bad) {
+  std::vector<KeySegment> out;
+  std::size_t pos = 0;
+  while (true) {
+    KeySegment seg;
+    if (pos < path.size() && path[pos] == '"') {
+      const std::size_t close = path.find('"', pos + 1);
+      if (close == std::string::npos) bad("unterminated quoted key");
+      seg.key = path.substr(pos + 1, close - pos - 1);
+      pos = close + 1;
+    } else {
+      const std::size_t stop = path.find_first_of(".[", pos);
+      seg.key = path.substr(pos, stop == std::string::npos ? std::string::npos : stop - pos);
+      pos = stop == std::string::npos ? path.size() : stop;
+    }
+    if (seg.key.empty()) bad("empty key in path");
+    if (pos < path.size() && path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      std::size_t i = 0;
+      const char* first = path.data() + pos + 1;
+      const char* last = close == std::string::npos ? first : path.data() + close;
+      const auto res = std::from_chars(first, last, i);
+      if (close == std::string::npos || res.ec != std::errc() || res.ptr != last) {
+        bad("malformed index in '" + path.substr(pos) + "'");
+      }
+      seg.index = i;
+      pos = close + 1;
+    }
+    out.push_back(std::move(seg));
+    if (pos == path.size()) return out;
+    if (path[pos] != '.') bad("expected '.' after '" + out.back().key + "'");
+    ++pos;
+  }
+}
+
 }  // namespace
 
 void apply_override(toml::table& table, const std::string& assignment, const std::filesystem::path& file) {
@@ -192,7 +247,7 @@ void apply_override(toml::table& table, const std::string& assignment, const std
     throw ConfigError(file.string() + ": --set " + assignment + ": " + why);
   };
   if (eq == std::string::npos || eq == 0) bad("expected key.path=value");
-  const std::string path = assignment.substr(0, eq);
+  const std::vector<KeySegment> path = split_key_path(assignment.substr(0, eq), bad);
   const std::string value_text = assignment.substr(eq + 1);
   // Parse the value as TOML; a bare word that is not TOML becomes a string.
   toml::table parsed;
@@ -203,41 +258,26 @@ void apply_override(toml::table& table, const std::string& assignment, const std
   }
   // Walk the path, creating tables as needed.
   toml::table* cur = &table;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', pos);
-    std::string seg = path.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
-    if (seg.empty()) bad("empty key in path");
-    std::optional<std::size_t> index;
-    if (const auto lb = seg.find('['); lb != std::string::npos) {
-      if (seg.back() != ']') bad("malformed index in '" + seg + "'");
-      try {
-        index = std::stoul(seg.substr(lb + 1, seg.size() - lb - 2));
-      } catch (const std::exception&) {
-        bad("malformed index in '" + seg + "'");
-      }
-      seg = seg.substr(0, lb);
-    }
-    const bool last = dot == std::string::npos;
-    if (index) {
-      toml::array* arr = (*cur)[seg].as_array();
-      if (!arr || *index >= arr->size()) bad("'" + seg + "' has no element " + std::to_string(*index));
-      toml::node& elem = (*arr)[*index];
+  for (std::size_t n = 0; n < path.size(); ++n) {
+    const KeySegment& seg = path[n];
+    const bool last = n + 1 == path.size();
+    if (seg.index) {
+      toml::array* arr = (*cur)[seg.key].as_array();
+      if (!arr || *seg.index >= arr->size()) bad("'" + seg.key + "' has no element " + std::to_string(*seg.index));
       if (last) {
-        arr->replace(arr->cbegin() + static_cast<std::ptrdiff_t>(*index), *parsed.get("v"));
+        arr->replace(arr->cbegin() + static_cast<std::ptrdiff_t>(*seg.index), *parsed.get("v"));
         return;
       }
-      cur = elem.as_table();
-      if (!cur) bad("element " + std::to_string(*index) + " of '" + seg + "' is not a table");
+      cur = (*arr)[*seg.index].as_table();
+      if (!cur) bad("element " + std::to_string(*seg.index) + " of '" + seg.key + "' is not a table");
     } else if (last) {
-      cur->insert_or_assign(seg, *parsed.get("v"));
+      cur->insert_or_assign(seg.key, *parsed.get("v"));
       return;
     } else {
-      if (!cur->contains(seg)) cur->insert(seg, toml::table{});
-      cur = (*cur)[seg].as_table();
-      if (!cur) bad("'" + seg + "' is not a table");
+      if (!cur->contains(seg.key)) cur->insert(seg.key, toml::table{});
+      cur = (*cur)[seg.key].as_table();
+      if (!cur) bad("'" + seg.key + "' is not a table");
     }
-    pos = dot + 1;
   }
 }
 
@@ -312,7 +352,8 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     st.history_interval_s = out->number_where("history_interval_s", 1.0, is_positive, "> 0");
     out->finish();
   }
-  root.optional_section("sweep");  // read by the sweep engine
+  root.optional_section("sweep");     // read by the sweep engine
+  root.optional_section("optimize");  // read by `theo optimize`
   root.finish();
   return st;
 }
@@ -349,18 +390,73 @@ void merge_into(toml::table& base, const toml::table& over) {
   }
 }
 
-/// Parses `file` and, if its [study] names a `base` study, the chain of bases (child wins).
+/// Deletes `path` (a table key or an array element) from `table`; false if it is not there.
+bool erase_key_path(toml::table& table, const std::vector<KeySegment>& path) {
+  toml::table* cur = &table;
+  for (std::size_t n = 0; n < path.size(); ++n) {
+    const KeySegment& seg = path[n];
+    const bool last = n + 1 == path.size();
+    if (!cur->contains(seg.key)) return false;
+    if (!seg.index) {
+      if (last) return cur->erase(seg.key) > 0;
+      cur = (*cur)[seg.key].as_table();
+    } else {
+      toml::array* arr = (*cur)[seg.key].as_array();
+      if (!arr || *seg.index >= arr->size()) return false;
+      if (last) {
+        arr->erase(arr->cbegin() + static_cast<std::ptrdiff_t>(*seg.index));
+        return true;
+      }
+      cur = (*arr)[*seg.index].as_table();
+    }
+    if (!cur) return false;
+  }
+  return false;
+}
+
+/// Applies `[study] remove = [...]` of `file` to the merged `base` (from `base_file`): each entry is
+/// a key path of the base, deleted before `file`'s own tables merge over it, so a variant can drop
+/// a table, a sweep axis, the boosters or a pitch event, not only override values.
+void remove_from_base(toml::table& base, const toml::table& meta, const std::filesystem::path& file,
+                      const std::filesystem::path& base_file) {
+  const toml::node* node = meta.get("remove");
+  if (!node) return;
+  const TomlSection s(meta, file, "study");
+  const toml::array* list = node->as_array();
+  if (!list) s.fail("remove", "expected an array of key paths, e.g. [\"vehicle.boosters\"]");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const auto path = (*list)[i].value<std::string>();
+    const std::string where = file.string() + ": study.remove[" + std::to_string(i) + "]";
+    if (!path) throw ConfigError(where + ": expected a key path string");
+    const auto bad = [&](const std::string& why) {
+      throw ConfigError(where + " = \"" + *path + "\": " + why);
+    };
+    if (!erase_key_path(base, split_key_path(*path, bad))) {
+      bad("not in the base study " + base_file.string() + " (nothing to remove)");
+    }
+  }
+}
+
+/// Parses `file` and, if its [study] names a `base` study, the chain of bases (child wins), each
+/// child's `remove` list applied to its merged base first.
 toml::table read_with_bases(const std::filesystem::path& file, int depth) {
   toml::table table = parse_toml_file(file);
   // A base's relative paths are relative to the base; the study's own stay as written (so
   // messages show the user's text) and resolve relative to the study file.
   if (depth > 0) absolutize_paths(table, file);
-  const toml::table* meta = table["study"].as_table();
+  toml::table* meta = table["study"].as_table();
   const auto base = meta ? (*meta)["base"].value<std::string>() : std::nullopt;
-  if (!base) return table;
+  if (!base) {
+    if (meta && meta->contains("remove")) {
+      TomlSection(*meta, file, "study").fail("remove", "needs study.base: there is no base study to remove from");
+    }
+    return table;
+  }
   if (depth >= 8) throw ConfigError(file.string() + ": study.base: more than 8 levels of base studies (a cycle?)");
   const std::filesystem::path base_file = file.parent_path() / *base;
   toml::table merged = read_with_bases(base_file, depth + 1);
+  remove_from_base(merged, *meta, file, base_file);
+  meta->erase("remove");
   merge_into(merged, table);
   merged["study"].as_table()->erase("base");
   return merged;

@@ -95,6 +95,14 @@ long TomlSection::integer_at_least(const std::string& key, long fallback, long m
   return has(key) ? integer_at_least(key, minimum) : fallback;
 }
 
+bool TomlSection::boolean(const std::string& key, bool fallback) const {
+  used_.insert(key);
+  if (!has(key)) return fallback;
+  const toml::node& n = require(key);
+  if (!n.is_boolean()) fail(key, "expected true or false");
+  return n.value<bool>().value();
+}
+
 std::string TomlSection::string(const std::string& key) const {
   const toml::node& n = require(key);
   if (!n.is_string()) fail(key, "expected a string");

@@ -31,6 +31,8 @@ class TomlSection {
   /// Integer >= minimum.
   long integer_at_least(const std::string& key, long minimum) const;
   long integer_at_least(const std::string& key, long fallback, long minimum) const;
+  /// A boolean (true / false); `fallback` if absent.
+  bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   /// One of `choices`.

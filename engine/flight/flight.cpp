@@ -32,7 +32,7 @@ enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kWitnessCou
 class FlightRun {
  public:
   FlightRun(const FlightConfig& c, FlightHistory* history)
-      : c_(c), dyn_(c), history_(history), pitch_events_(c.pitch.events()) {}
+      : c_(c), dyn_(c), history_(history), pitch_events_(c.pitch.events(c.vehicle.final_burnout_s())) {}
 
   FlightResult run();
 
@@ -62,7 +62,8 @@ class FlightRun {
   const FlightConfig& c_;
   FlightDynamics dyn_;
   FlightHistory* history_;
-  const std::vector<PitchEvent> pitch_events_;  ///< primary first, in time order
+  /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
+  const std::vector<PitchEvent> pitch_events_;
   FlightMode mode_;
   FlightCursors cursors_;
   FlightPoint cache_;

@@ -1,10 +1,17 @@
 #include "engine/models/pitch_program.hpp"
 
+#include <algorithm>
+
 namespace theo {
 
-std::vector<PitchEvent> PitchProgram::events() const {
+std::vector<PitchEvent> PitchProgram::events(double final_burnout_s) const {
   std::vector<PitchEvent> all{primary};
   all.insert(all.end(), secondary.begin(), secondary.end());
+  for (PitchEvent& e : all) {
+    if (!e.until_burnout) continue;
+    e.duration_s = std::max(0.0, final_burnout_s - e.start_s);
+    e.until_burnout = false;
+  }
   return all;
 }
 

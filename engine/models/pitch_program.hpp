@@ -2,25 +2,35 @@
 /// The pitch program (thesis §2.3.2): vertical rise until the primary pitch event, then primary and
 /// secondary pitch events, each a constant pitch rate over an interval, with gravity turns (alpha = 0)
 /// between them. Times are mission elapsed time since ignition [s].
+#include <limits>
 #include <vector>
 
 namespace theo {
 
 struct PitchEvent {
   double start_s = 0.0;     ///< mission time at which the event starts [s]
-  double duration_s = 0.0;  ///< length of the event [s]
+  double duration_s = 0.0;  ///< length of the event [s]; unused when `until_burnout`
   double rate_rad_s = 0.0;  ///< d(delta)/dt during the event [rad/s]; negative pitches over
-  double end_s() const { return start_s + duration_s; }
+  /// The event runs until the vehicle's final burnout, wherever propellant changes put it (the
+  /// thesis's 4th secondary event, §2.4.11 Table 2.3, ends at burnout). Only the last event may.
+  bool until_burnout = false;
+  /// End of the event [s]: +infinity for an unresolved `until_burnout` event (see
+  /// PitchProgram::events).
+  double end_s() const {
+    return until_burnout ? std::numeric_limits<double>::infinity() : start_s + duration_s;
+  }
 };
 
 struct PitchProgram {
   PitchEvent primary;
   std::vector<PitchEvent> secondary;  ///< in time order, not overlapping, after the primary
 
-  /// All events in time order (primary first).
-  std::vector<PitchEvent> events() const;
+  /// All events in time order (primary first), an `until_burnout` event resolved to end at
+  /// `final_burnout_s` (duration max(0, final_burnout_s - start_s)), so every event has a finite end.
+  std::vector<PitchEvent> events(double final_burnout_s) const;
   /// Index into `secondary` of the first event that starts before the previous one ends
-  /// (events must be in time order and disjoint), or -1 if there is none.
+  /// (events must be in time order and disjoint; an event after an `until_burnout` one always
+  /// overlaps it), or -1 if there is none.
   int first_overlap() const;
 };
 

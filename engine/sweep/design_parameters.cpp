@@ -114,6 +114,10 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
                   [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).start_s = v; });
     }
     if (field == "duration_s") {
+      if (i >= 0 && base.pitch.secondary[static_cast<std::size_t>(i)].until_burnout) {
+        fail("pitch.secondary[" + std::to_string(i) +
+             "] runs until burnout (until_burnout = true): its end follows the vehicle, it has no duration_s");
+      }
       return make(k, "s", false, 0, true, inf, false, i,
                   [](const FlightConfig& c, const DesignParameter& p) { return event(c, p).duration_s; },
                   [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).duration_s = v; });
