@@ -228,3 +228,13 @@ TEST_CASE("study: theo fly succeeds, writes an HDF5 history and JSON", "[study]"
   CHECK(text.exit_code == 0);
   CHECK(text.out.find("status burnout") != std::string::npos);
 }
+
+TEST_CASE("study errors: a [study] remove entry that is not in the base", "[study]") {
+  const Scratch s;
+  write_text(s.dir / "remove_base.toml", s.study_text);
+  const std::string derived = "[study]\nbase = \"remove_base.toml\"\nname = \"variant\"\n"
+                              "remove = [\"vehicle.boosters\", \"vehicle.stage3\"]\n";
+  expect_error(s, "remove_missing", derived,
+               {(s.dir / "remove_missing.toml").string(), "study.remove[1] = \"vehicle.stage3\"",
+                "not in the base study", (s.dir / "remove_base.toml").string()});
+}
