@@ -290,6 +290,9 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   st.name = meta.string("name");
   st.description = meta.string("description", "");
   meta.ignore("base");  // merged by load_study
+  if (meta.has("remove")) {  // load_study consumes it while merging; here it can only come from --set
+    meta.fail("remove", "edits the base while a study file is merged; it cannot be given with --set");
+  }
   meta.finish();
 
   const TomlSection cat_s = root.section("catalog");

@@ -113,6 +113,12 @@ TEST_CASE("study remove: bad entries name the file, the key and the value", "[st
   CHECK(contains(error_of(s.derived("not_string", "remove = [3]")), "study.remove[0]: expected a key path string"));
   const fs::path orphan = s.write("orphan.toml", "[study]\nname = \"orphan\"\nremove = [\"sweep\"]\n");
   CHECK(contains(error_of(orphan), orphan.string() + ": study.remove = [...]: needs study.base"));
+  try {
+    theo::load_study(s.dir / "base.toml", {"study.remove=[\"sweep\"]"});
+    FAIL("--set study.remove was accepted");
+  } catch (const theo::ConfigError& e) {
+    CHECK(contains(e.what(), "study.remove = [...]: edits the base while a study file is merged"));
+  }
 }
 
 TEST_CASE("pitch until_burnout: the event ends at final burnout, wherever propellant puts it", "[study][flight]") {
