@@ -19,6 +19,9 @@ find_package(CLI11 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(ZLIB REQUIRED)  # the sweep writer deflates chunks itself, in parallel
+# NLopt: Debian libnlopt-dev ships the CMake config "nlopt" (target NLopt::nlopt, the C library with
+# every algorithm); libnlopt-cxx-dev adds the header-only C++ wrapper nlopt.hpp we include.
+find_package(NLopt CONFIG REQUIRED)
 
 # Engine version for provenance: git describe, refreshed at every build (tools/version.cmake).
 set(THEO_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/theo/version.hpp)
@@ -29,16 +32,22 @@ add_custom_target(theo_version
 
 # engine/: physics, integration, events, trajectory, sweep, analysis. No I/O.
 file(GLOB_RECURSE THEO_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)  # layers: core, models, integrators, flight, sweep, analysis
+list(FILTER THEO_ENGINE_SOURCES EXCLUDE REGEX "/engine/optimize/")
 add_library(theo_engine STATIC ${THEO_ENGINE_SOURCES})
 target_include_directories(theo_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(theo_engine PUBLIC Eigen3::Eigen TBB::tbb)
+
+# engine/optimize/: NLP solvers (NLopt) and the flight design problem; its own target because of NLopt.
+file(GLOB THEO_OPTIMIZE_SOURCES CONFIGURE_DEPENDS engine/optimize/*.cpp)
+add_library(theo_optimize STATIC ${THEO_OPTIMIZE_SOURCES})
+target_link_libraries(theo_optimize PUBLIC theo_engine NLopt::nlopt)
 
 # io/: study files, CSV tables, HDF5.
 file(GLOB_RECURSE THEO_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(theo_io STATIC ${THEO_IO_SOURCES})
 target_include_directories(theo_io PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS}
   ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(theo_io PUBLIC theo_engine ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus ZLIB::ZLIB)
+target_link_libraries(theo_io PUBLIC theo_engine theo_optimize ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus ZLIB::ZLIB)
 add_dependencies(theo_io theo_version)
 
 # tools/: the `theo` command-line program. Its commands live in a library so tests can call them.

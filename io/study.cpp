@@ -312,7 +312,8 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     st.history_interval_s = out->number_where("history_interval_s", 1.0, is_positive, "> 0");
     out->finish();
   }
-  root.optional_section("sweep");  // read by the sweep engine
+  root.optional_section("sweep");     // read by the sweep engine (io/sweep_spec.hpp)
+  root.optional_section("optimize");  // read by the optimizer (io/optimize_spec.hpp)
   root.finish();
   return st;
 }

@@ -73,14 +73,22 @@ void set_root_attributes(const std::filesystem::path& path,
 
 }  // namespace
 
+io::Chunking sweep_chunking() { return io::Chunking{kFlushRows, kDeflateLevel, true}; }
+
+std::vector<io::ColumnSpec> result_column_specs() {
+  std::vector<io::ColumnSpec> cols;
+  for (const ResultColumn& c : result_columns()) {
+    cols.push_back({c.name, element_type(c.kind), c.units, c.description});
+  }
+  return cols;
+}
+
 std::vector<io::ColumnSpec> sweep_columns(const SweepGrid& grid) {
   std::vector<io::ColumnSpec> cols;
   for (const SweepAxis& a : grid.axes()) {
     cols.push_back({a.name, io::ElementType::float64, a.units, "swept input " + a.name});
   }
-  for (const ResultColumn& c : result_columns()) {
-    cols.push_back({c.name, element_type(c.kind), c.units, c.description});
-  }
+  for (const io::ColumnSpec& c : result_column_specs()) cols.push_back(c);
   // Written last in every block: the commit marker (see the header).
   cols.push_back({kCaseIndex, io::ElementType::int64, "1", "grid index of the case (row number)"});
   return cols;
@@ -145,7 +153,7 @@ SweepWriter SweepWriter::create(const std::filesystem::path& path, const Study& 
   }
   g.set_attribute("axis_order", std::string_view(order));
   const std::vector<io::ColumnSpec> cols = sweep_columns(grid);
-  io::ColumnTable table = io::ColumnTable::create(f, "cases", cols, io::Chunking{kFlushRows, kDeflateLevel, true});
+  io::ColumnTable table = io::ColumnTable::create(f, "cases", cols, sweep_chunking());
   f.start_swmr_write();
   return SweepWriter(path, std::move(f), std::move(table), grid, 0);
 }

@@ -34,6 +34,13 @@ namespace theo {
 
 inline constexpr std::int64_t kSweepFormatVersion = 1;
 
+/// The chunking and filters of /cases (rows per chunk, deflate level, shuffle), for every table
+/// of per-flight rows.
+io::Chunking sweep_chunking();
+
+/// The burnout-record columns (engine/flight/flight_result_columns.hpp) as HDF5 column specs.
+std::vector<io::ColumnSpec> result_column_specs();
+
 /// The columns of /cases for `grid`, in file order (case_index first).
 std::vector<io::ColumnSpec> sweep_columns(const SweepGrid& grid);
 

@@ -48,21 +48,14 @@ void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepA
 
 }  // namespace
 
-SweepSpec read_sweep_spec(const Study& study) {
-  const toml::table* sweep = study.resolved["sweep"].as_table();
-  if (!sweep) throw ConfigError(study.file.string() + ": sweep: missing (a sweep needs a [sweep] table)");
-  const TomlSection s(*sweep, study.file, "sweep");
+SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, const TomlSection& axes_s) {
   SweepSpec spec;
-  spec.case_limit = static_cast<std::uint64_t>(s.integer_at_least("case_limit", 10000000, 1));
-  const TomlSection axes_s = s.section("axes");
-  s.finish();
-
   std::vector<SweepAxis> axes;
   std::vector<DesignParameter> params;
   // Axes in the order the file states them (toml::table is sorted by key; keys keep their source
   // position). Keys added by --set have no position and come last, in key order.
   std::vector<std::pair<const toml::key*, const toml::node*>> ordered;
-  for (const auto& [key_node, node] : *(*sweep)["axes"].as_table()) ordered.emplace_back(&key_node, &node);
+  for (const auto& [key_node, node] : axes_table) ordered.emplace_back(&key_node, &node);
   std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
     const auto pa = a.first->source().begin, pb = b.first->source().begin;
     const bool ha = pa.line > 0, hb = pb.line > 0;
@@ -72,7 +65,7 @@ SweepSpec read_sweep_spec(const Study& study) {
   for (const auto& [key_ptr, node_ptr] : ordered) {
     const toml::node& node = *node_ptr;
     const std::string key(key_ptr->str());
-    const std::string path = "sweep.axes." + key;
+    const std::string path = axes_s.key_path(key);
     const auto fail = [&](const std::string& why) {
       throw ConfigError(study.file.string() + ": " + path + ": " + why);
     };
@@ -120,6 +113,18 @@ SweepSpec read_sweep_spec(const Study& study) {
   spec.configure = [params](FlightConfig& cfg, const std::vector<double>& values) {
     for (std::size_t k = 0; k < values.size(); ++k) params[k].apply(cfg, values[k]);
   };
+  return spec;
+}
+
+SweepSpec read_sweep_spec(const Study& study) {
+  const toml::table* sweep = study.resolved["sweep"].as_table();
+  if (!sweep) throw ConfigError(study.file.string() + ": sweep: missing (a sweep needs a [sweep] table)");
+  const TomlSection s(*sweep, study.file, "sweep");
+  const auto case_limit = static_cast<std::uint64_t>(s.integer_at_least("case_limit", 10000000, 1));
+  const TomlSection axes_s = s.section("axes");
+  s.finish();
+  SweepSpec spec = read_sweep_axes(study, *(*sweep)["axes"].as_table(), axes_s);
+  spec.case_limit = case_limit;
   return spec;
 }
 

@@ -20,6 +20,7 @@
 #include "engine/sweep/sweep_grid.hpp"
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/study.hpp"
+#include "io/toml_section.hpp"
 
 namespace theo {
 
@@ -31,6 +32,10 @@ struct SweepSpec {
 
 /// Reads the study's `[sweep]` table; throws ConfigError (file, key path, value, expectation).
 SweepSpec read_sweep_spec(const Study& study);
+
+/// Reads a table of axes written like `[sweep.axes]` (also `[optimize.seed_sweep]`); `axes_s` is
+/// the same table as a TomlSection (its key path prefixes every message).
+SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, const TomlSection& axes_s);
 
 
 }  // namespace theo

@@ -17,5 +17,6 @@ void register_surface(CLI::App& app, Action& action);
 void register_intersect(CLI::App& app, Action& action);
 void register_plot(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
+void register_optimize(CLI::App& app, Action& action);
 
 }  // namespace theo::cli

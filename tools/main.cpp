@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
   theo::cli::register_sweep(app, action);
+  theo::cli::register_optimize(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

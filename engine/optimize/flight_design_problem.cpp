@@ -1,0 +1,126 @@
+#include "engine/optimize/flight_design_problem.hpp"
+
+#include <cmath>
+
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+
+namespace theo {
+
+namespace {
+
+double (*column_getter(const std::string& name))(const FlightResult&) {
+  for (const ResultColumn& c : result_columns()) {
+    if (name == c.name) return c.get;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spec)
+    : base_(std::move(base)), spec_(std::move(spec)) {
+  const DesignObjective& obj = spec_.objective;
+  if (obj.sense != ObjectiveSense::None) {
+    for (std::size_t i = 0; i < spec_.variables.size(); ++i) {
+      if (spec_.variables[i].parameter.key == obj.quantity) objective_variable_ = static_cast<int>(i);
+    }
+    if (objective_variable_ < 0) objective_column_ = column_getter(obj.quantity);
+    if (objective_variable_ < 0 && !objective_column_) {
+      throw ConfigError("objective quantity \"" + obj.quantity +
+                        "\" is neither a result column nor a key of optimize.variables");
+    }
+  }
+  for (const ResultBound& b : spec_.constraints) {
+    const auto get = column_getter(b.column);
+    if (!get) throw ConfigError("constraint \"" + b.column + "\" is not a result column");
+    bound_columns_.push_back(get);
+  }
+  for (const DesignVariable& v : spec_.variables) {
+    nlp_.lower.push_back(v.min);
+    nlp_.upper.push_back(v.max);
+  }
+  nlp_.equality_count = 3;
+  nlp_.inequality_count = 3 + 2 * spec_.constraints.size();
+  nlp_.equality_tolerance = spec_.target_fraction;
+  // Objective scale: the quantity's magnitude at the base design, so f ~ 1.
+  if (obj.sense != ObjectiveSense::None) {
+    std::vector<double> x0;
+    for (const DesignVariable& v : spec_.variables) x0.push_back(v.parameter.value_in(base_));
+    const double at_base = objective_variable_ >= 0 ? x0[std::size_t(objective_variable_)]
+                                                    : objective_column_(fly(base_));
+    objective_scale_ = std::isfinite(at_base) && std::abs(at_base) > 0 ? std::abs(at_base) : 1.0;
+  }
+  nlp_.evaluate = [this](std::span<const double> x) {
+    const FlightResult r = fly(config_at(x));
+    {
+      const std::lock_guard lock(mutex_);
+      flown_.emplace(std::vector<double>(x.begin(), x.end()), r);
+    }
+    return values_of(x, r);
+  };
+}
+
+FlightConfig FlightDesignProblem::config_at(std::span<const double> x) const {
+  FlightConfig c = base_;
+  for (std::size_t i = 0; i < spec_.variables.size(); ++i) spec_.variables[i].parameter.apply(c, x[i]);
+  return c;
+}
+
+FlightResult FlightDesignProblem::result_at(std::span<const double> x) const {
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = flown_.find(std::vector<double>(x.begin(), x.end()));
+    if (it != flown_.end()) return it->second;
+  }
+  return fly(config_at(x));
+}
+
+double FlightDesignProblem::objective_value(std::span<const double> x, const FlightResult& r) const {
+  if (spec_.objective.sense == ObjectiveSense::None) return 0.0;
+  return objective_variable_ >= 0 ? x[std::size_t(objective_variable_)] : objective_column_(r);
+}
+
+NlpValues FlightDesignProblem::values_of(std::span<const double> x, const FlightResult& r) const {
+  NlpValues v;
+  v.defined = r.status == FlightStatus::Burnout;
+  if (!v.defined) return v;
+  const double sign = spec_.objective.sense == ObjectiveSense::Maximize ? -1.0 : 1.0;
+  v.objective = sign * objective_value(x, r) / objective_scale_;
+  const SuccessTolerances& tol = base_.tolerances;
+  v.equality = {r.altitude_miss_m / (tol.altitude_fraction * r.target_altitude_m),
+                r.speed_miss_m_s / (tol.velocity_fraction * r.target_speed_m_s),
+                r.fpa_miss_rad / tol.flight_path_angle_rad};
+  const StructuralLimits& lim = base_.limits;
+  v.inequality = {r.max_dynamic_pressure_pa / lim.max_dynamic_pressure_pa - 1.0,
+                  r.max_alpha_rad / lim.max_angle_of_attack_rad - 1.0,
+                  r.max_q_alpha_pa_rad / lim.max_q_alpha_pa_rad - 1.0};
+  for (std::size_t k = 0; k < spec_.constraints.size(); ++k) {
+    const ResultBound& b = spec_.constraints[k];
+    const double value = bound_columns_[k](r);
+    const auto scale = [](double bound) { return std::max(std::abs(bound), 1.0); };
+    // An absent bound is an always-met constraint (-1), keeping the constraint count fixed.
+    v.inequality.push_back(std::isfinite(b.min) ? (b.min - value) / scale(b.min) : -1.0);
+    v.inequality.push_back(std::isfinite(b.max) ? (value - b.max) / scale(b.max) : -1.0);
+  }
+  for (double g : v.inequality) v.defined = v.defined && std::isfinite(g);
+  for (double h : v.equality) v.defined = v.defined && std::isfinite(h);
+  return v;
+}
+
+std::vector<std::string> FlightDesignProblem::equality_names() const {
+  return {"altitude_miss / band", "speed_miss / band", "fpa_miss / band"};
+}
+
+std::vector<std::string> FlightDesignProblem::inequality_names() const {
+  std::vector<std::string> names{"max_dynamic_pressure / limit - 1", "max_alpha / limit - 1",
+                                 "max_q_alpha / limit - 1"};
+  for (const ResultBound& b : spec_.constraints) {
+    names.push_back(b.column + " >= min");
+    names.push_back(b.column + " <= max");
+  }
+  return names;
+}
+
+}  // namespace theo

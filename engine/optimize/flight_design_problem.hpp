@@ -1,0 +1,89 @@
+#pragma once
+/// A launch-vehicle design as an NlpProblem (the thesis's Chapter 7 question: the lightest vehicle
+/// that reaches the target orbit inside the structural limits):
+///   x        the continuous design variables, each a key of the design-parameter registry with bounds
+///   f        the objective quantity (a result column such as glow_kg, or a design variable such
+///            as vehicle.payload_mass_kg) divided by its magnitude at the base design, negated to maximize
+///   h (= 0)  altitude, inertial speed (vs circular at the target) and inertial flight-path-angle
+///            misses, each divided by its [tolerances] band: |h| <= target_fraction is on target
+///   g (<= 0) max q, max alpha below the ceiling and max q*alpha relative to the [limits], then the
+///            extra bounds on result columns relative to the bound's magnitude
+/// Every flight flown is kept (keyed by x), so the caller can record and re-use it.
+#include <limits>
+#include <map>
+#include <mutex>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/flight/flight_config.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "engine/optimize/nlp_problem.hpp"
+#include "engine/sweep/design_parameters.hpp"
+
+namespace theo {
+
+struct DesignVariable {
+  DesignParameter parameter;
+  double min = 0.0, max = 0.0;  ///< bounds in the parameter's study units, min < max
+};
+
+/// A bound on one result column (engine/flight/flight_result_columns.hpp), SI units.
+struct ResultBound {
+  std::string column;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
+
+enum class ObjectiveSense { None, Minimize, Maximize };
+
+struct DesignObjective {
+  ObjectiveSense sense = ObjectiveSense::Minimize;
+  std::string quantity = "glow_kg";  ///< a result column or a key of the design variables
+};
+
+struct FlightDesignSpec {
+  DesignObjective objective;
+  /// Targets are met when each miss is within this fraction of its [tolerances] band.
+  double target_fraction = 0.01;
+  std::vector<DesignVariable> variables;  ///< continuous variables (integers are fixed in the base)
+  std::vector<ResultBound> constraints;
+};
+
+class FlightDesignProblem {
+ public:
+  /// `base` carries every fixed value (integer variables of this combination included). Throws
+  /// ConfigError if the objective quantity is neither a result column nor a variable, or a bound
+  /// names no result column.
+  FlightDesignProblem(FlightConfig base, FlightDesignSpec spec);
+  FlightDesignProblem(const FlightDesignProblem&) = delete;
+  FlightDesignProblem& operator=(const FlightDesignProblem&) = delete;
+
+  const NlpProblem& nlp() const { return nlp_; }
+  const FlightDesignSpec& spec() const { return spec_; }
+  const FlightConfig& base() const { return base_; }
+  /// The base configuration with the variables set to x.
+  FlightConfig config_at(std::span<const double> x) const;
+  /// The flight at x: kept from the evaluation that flew it, else flown now.
+  FlightResult result_at(std::span<const double> x) const;
+  /// The scaled values of a flight (what the solver sees).
+  NlpValues values_of(std::span<const double> x, const FlightResult& r) const;
+  /// Names of the equality and inequality constraints, in order.
+  std::vector<std::string> equality_names() const;
+  std::vector<std::string> inequality_names() const;
+  /// The objective quantity in its own units (kg for glow_kg).
+  double objective_value(std::span<const double> x, const FlightResult& r) const;
+
+ private:
+  FlightConfig base_;
+  FlightDesignSpec spec_;
+  NlpProblem nlp_;
+  int objective_variable_ = -1;  ///< index into variables, or -1 for a result column
+  double (*objective_column_)(const FlightResult&) = nullptr;
+  std::vector<double (*)(const FlightResult&)> bound_columns_;
+  double objective_scale_ = 1.0;
+  mutable std::mutex mutex_;
+  mutable std::map<std::vector<double>, FlightResult> flown_;
+};
+
+}  // namespace theo

@@ -1,0 +1,99 @@
+/// The NLP solvers on a problem with a known optimum: the propellant split of a two-stage vehicle
+/// that reaches a velocity budget with the least lift-off mass. Its exact optimum is the Lagrange
+/// solution of thesis §6.2.1 (engine/analysis/optimal_staging, what `theo stage` prints), so each
+/// method must land on it. Every method of the interface runs the same cases.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/analysis/optimal_staging.hpp"
+#include "engine/core/config_error.hpp"
+#include "engine/optimize/nlp_solver.hpp"
+
+namespace {
+
+using theo::analysis::SerialStage;
+
+/// Thesis Table 6.1 example: payload 60 t, Isp 300 s / 448 s (g0 = 9.81), inert fractions 6 % / 8 %.
+constexpr double kG0 = 9.81;
+const std::vector<SerialStage> kStages{{300.0 * kG0, 0.06}, {448.0 * kG0, 0.08}};
+constexpr double kPayloadKg = 60000.0;
+constexpr double kBudgetMS = 10300.0;
+/// The budget is met to 1e-4 of 1e-3 of itself (1 mm/s).
+constexpr double kBudgetScale = 1e-3 * kBudgetMS;
+constexpr double kBudgetTolerance = 1e-4;
+
+/// Stage ideal ΔV [m/s] of propellant masses x = (m_p1, m_p2) [kg] on top of the payload.
+double delta_v(std::span<const double> x) {
+  double above = kPayloadKg, dv = 0.0;
+  for (std::size_t s = kStages.size(); s-- > 0;) {
+    const double inert = kStages[s].inert_fraction * x[s] / (1.0 - kStages[s].inert_fraction);
+    const double m0 = above + x[s] + inert;
+    dv += kStages[s].exhaust_velocity_m_s * std::log(m0 / (m0 - x[s]));
+    above = m0;
+  }
+  return dv;
+}
+
+double glow(std::span<const double> x) {
+  double m = kPayloadKg;
+  for (std::size_t s = 0; s < kStages.size(); ++s) m += x[s] / (1.0 - kStages[s].inert_fraction);
+  return m;
+}
+
+theo::NlpProblem staging_problem() {
+  theo::NlpProblem p;
+  p.lower = {1e4, 1e4};
+  p.upper = {5e6, 2e6};
+  p.equality_count = 1;
+  p.equality_tolerance = kBudgetTolerance;
+  p.evaluate = [](std::span<const double> x) {
+    theo::NlpValues v;
+    v.objective = glow(x) / 1e6;
+    v.equality = {(delta_v(x) - kBudgetMS) / kBudgetScale};
+    return v;
+  };
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("every NLP method finds the Lagrange staging optimum of thesis §6.2.1", "[optimize]") {
+  const auto exact = theo::analysis::optimal_staging({kStages, kBudgetMS, kPayloadKg});
+  for (const std::string algorithm : theo::nlp_algorithms()) {
+    for (const std::vector<double> x0 : {std::vector<double>{1.0e6, 5.0e5}, std::vector<double>{3.0e6, 1.5e5}}) {
+      SECTION(algorithm + " from " + std::to_string(x0[0]) + ", " + std::to_string(x0[1])) {
+        theo::NlpOptions options;
+        options.algorithm = algorithm;
+        options.max_evaluations = 20000;
+        const theo::NlpProblem problem = staging_problem();
+        const theo::NlpSummary s = theo::make_nlp_solver(options)->solve(problem, x0);
+        INFO(theo::to_string(s.termination) << ": " << s.message << ", " << s.evaluations << " evaluations");
+        REQUIRE(s.termination == theo::NlpTermination::Converged);
+        REQUIRE(s.feasible);
+        CHECK(std::abs(delta_v(s.x) - kBudgetMS) <= kBudgetTolerance * kBudgetScale * (1 + 1e-9));
+        // The Lagrange optimum is flat in GLOW (first order), so GLOW agrees far closer than the
+        // split: 1e-6 of GLOW, 1e-3 of each stage's propellant.
+        CHECK(glow(s.x) == Approx(exact.glow_kg).epsilon(1e-6));
+        CHECK(s.x[0] == Approx(exact.stages[0].propellant_kg).epsilon(1e-3));
+        CHECK(s.x[1] == Approx(exact.stages[1].propellant_kg).epsilon(1e-3));
+      }
+    }
+  }
+}
+
+TEST_CASE("NLP solver options are validated with the field, value and constraint", "[optimize]") {
+  theo::NlpOptions o;
+  o.algorithm = "newton";
+  CHECK_THROWS_WITH(o.validate(), "algorithm = \"newton\": expected one of slsqp, auglag");
+  o = {};
+  o.gradient_step = 0.0;
+  CHECK_THROWS_WITH(o.validate(), "gradient_step = 0: must be in (0, 0.5)");
+}
+
+TEST_CASE("an undefined seed is reported as such, not as a design", "[optimize]") {
+  theo::NlpProblem p = staging_problem();
+  p.evaluate = [](std::span<const double>) { return theo::NlpValues{false, 0.0, {}, {}}; };
+  const theo::NlpSummary s = theo::make_nlp_solver({})->solve(p, {1e6, 5e5});
+  CHECK(s.termination == theo::NlpTermination::SeedUndefined);
+  CHECK_FALSE(s.feasible);
+}

@@ -1,0 +1,347 @@
+/// `theo optimize STUDY.toml -o optimum.h5 [--seeds results.h5] [--top K] [--study-seed] [--threads N]
+///                [--overwrite] [--set ...]`
+/// Seeds (first that applies): --study-seed (the study's own values), --seeds FILE (its best K
+/// cases), the study's [optimize.seed_sweep] (run first, its best K cases), the study's values.
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
+#include "engine/core/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/optimize/seed_ranking.hpp"
+#include "io/optimize_file.hpp"
+#include "io/optimize_spec.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+#include "io/sweep_file.hpp"
+#include "tools/cli_commands.hpp"
+#include "tools/cli_format.hpp"
+#include "tools/cli_progress.hpp"
+
+namespace theo::cli {
+
+namespace {
+
+struct OptimizeArgs {
+  std::string study, output, seeds_file;
+  std::vector<std::string> sets;
+  std::size_t top = 0;  ///< 0: the study's optimize.seeds
+  bool study_seed = false, overwrite = false;
+  int threads = 0;
+};
+
+/// One integer combination: its fixed values and the design problem over the continuous variables.
+struct Combination {
+  std::vector<double> integer_values;
+  std::unique_ptr<FlightDesignProblem> problem;
+};
+
+struct Seed {
+  std::size_t combination = 0;
+  std::vector<double> x;
+  std::string origin;
+};
+
+std::string combination_text(const OptimizeSpec& spec, const std::vector<double>& values) {
+  std::string s;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    s += (s.empty() ? "" : ", ") + spec.integers[j].parameter.key + " = " + number_text(values[j]);
+  }
+  return s;
+}
+
+std::vector<double> study_values(const OptimizeSpec& spec, const FlightConfig& config) {
+  std::vector<double> x;
+  for (const DesignVariable& v : spec.design.variables) x.push_back(v.parameter.value_in(config));
+  return x;
+}
+
+SeedCandidate candidate(std::uint64_t row, const FlightResult& r) {
+  return {row, r.status == FlightStatus::Burnout, r.normalized_miss, r.limits_ok(), r.glow_kg};
+}
+
+/// Runs the seed sweep on each combination (in memory, recorded), returns its best `top` cases.
+std::vector<Seed> seeds_from_sweep(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                                   std::size_t top, OptimizationRecord& rec) {
+  std::vector<Seed> seeds;
+  const SweepGrid& grid = spec.seed_sweep->grid;
+  std::cout << "seed sweep: " << grid.case_count() << " cases x " << combos.size() << " combination(s)\n"
+            << grid.describe();
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    const FlightConfig& base = combos[k].problem->base();
+    std::vector<FlightResult> results;
+    SweepRunOptions opt;
+    opt.end = grid.case_count();
+    opt.chunk_cases = 16;
+    run_sweep(base, grid, spec.seed_sweep->configure, opt, [&](const SweepBlock& b) {
+      results.insert(results.end(), b.results.begin(), b.results.end());
+    });
+    std::vector<SeedCandidate> cands;
+    std::size_t successes = 0;
+    for (std::uint64_t i = 0; i < results.size(); ++i) {
+      const FlightConfig cfg = case_config(base, grid, spec.seed_sweep->configure, i);
+      std::vector<double> vars = study_values(spec, cfg);
+      vars.insert(vars.end(), combos[k].integer_values.begin(), combos[k].integer_values.end());
+      rec.seed_sweep.push_back({vars, results[i]});
+      cands.push_back(candidate(i, results[i]));
+      successes += results[i].target_class == TargetClass::Success;
+    }
+    const std::size_t first_row = rec.seed_sweep.size() - results.size();
+    for (std::uint64_t row : best_seed_rows(cands, top)) {
+      const auto& vars = rec.seed_sweep[first_row + row].variables;
+      seeds.push_back({k, std::vector<double>(vars.begin(), vars.begin() + long(spec.design.variables.size())),
+                       "seed sweep case " + std::to_string(row)});
+    }
+    std::cout << "  " << (combos[k].integer_values.empty() ? "" : combination_text(spec, combos[k].integer_values) + ": ")
+              << successes << " successful of " << results.size() << "; best " << std::min(top, cands.size())
+              << " cases seed the optimizer\n";
+  }
+  return seeds;
+}
+
+/// The best `top` rows of a sweep file per combination (rows whose integer columns match it).
+std::vector<Seed> seeds_from_file(const std::string& path, const OptimizeSpec& spec,
+                                  const std::vector<Combination>& combos, std::size_t top) {
+  io::File f = io::File::open(path, io::FileMode::read_only);
+  require_sweep_file(f, path + ": --seeds");
+  const std::vector<std::string> names = sweep_column_names(f);
+  const auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  std::vector<std::string> wanted{"status", "normalized_miss", "glow_kg", "dynamic_pressure_ok", "alpha_ok", "q_alpha_ok"};
+  std::vector<std::string> missing;
+  for (const DesignVariable& v : spec.design.variables) (has(v.parameter.key) ? wanted : missing).push_back(v.parameter.key);
+  for (const auto& v : spec.integers) {
+    if (has(v.parameter.key)) wanted.push_back(v.parameter.key);
+  }
+  const SweepRows rows = read_sweep_rows(f, wanted, 0, sweep_row_count(f));
+  if (!missing.empty()) {
+    std::string m;
+    for (const auto& k : missing) m += " " + k;
+    std::cout << "--seeds " << path << ": no column for" << m << ": those start at the study's values\n";
+  }
+  std::vector<Seed> seeds;
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    std::vector<SeedCandidate> cands;
+    for (std::uint64_t i = 0; i < rows.rows(); ++i) {
+      bool match = true;
+      for (std::size_t j = 0; j < spec.integers.size(); ++j) {
+        if (has(spec.integers[j].parameter.key)) {
+          match = match && rows.column(spec.integers[j].parameter.key)[i] == combos[k].integer_values[j];
+        }
+      }
+      if (!match) continue;
+      const auto v = [&](const char* n) { return rows.column(n)[i]; };
+      cands.push_back({i, v("status") == 0, v("normalized_miss"),
+                       v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0, v("glow_kg")});
+    }
+    const std::vector<double> at_study = study_values(spec, combos[k].problem->base());
+    for (std::uint64_t row : best_seed_rows(cands, top)) {
+      Seed s{k, at_study, path + " row " + std::to_string(row)};
+      for (std::size_t i = 0; i < spec.design.variables.size(); ++i) {
+        const DesignVariable& dv = spec.design.variables[i];
+        if (has(dv.parameter.key)) s.x[i] = std::clamp(rows.column(dv.parameter.key)[row], dv.min, dv.max);
+      }
+      seeds.push_back(std::move(s));
+    }
+  }
+  if (seeds.empty()) throw ConfigError(path + ": --seeds: no case reached burnout (for any combination)");
+  return seeds;
+}
+
+/// Best run: feasible with the best objective, else the smallest violation.
+std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, ObjectiveSense sense) {
+  std::optional<std::size_t> best;
+  const auto better = [&](const OptimizationRun& a, const OptimizationRun& b) {
+    if (a.summary.feasible != b.summary.feasible) return a.summary.feasible;
+    if (!a.summary.feasible) return a.summary.violation < b.summary.violation;
+    return sense == ObjectiveSense::Maximize ? a.objective > b.objective : a.objective < b.objective;
+  };
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (runs[r].summary.termination == NlpTermination::SeedUndefined) continue;
+    if (!best || better(runs[r], runs[*best])) best = r;
+  }
+  return best;
+}
+
+std::string margin_text(double value, double limit) { return fixed(100.0 * (1.0 - value / limit), 1) + " %"; }
+
+void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const FlightConfig& base) {
+  const double deg = units::kDegPerRad;
+  Table runs;
+  runs.row("run", "seed", "combination", "status", "feasible", "objective", "violation", "trajectories", "why");
+  for (std::size_t r = 0; r < rec.runs.size(); ++r) {
+    const OptimizationRun& run = rec.runs[r];
+    runs.row(std::to_string(r), run.seed_origin, run.integer_values.empty() ? "-" : combination_text(spec, run.integer_values),
+             to_string(run.summary.termination), run.summary.feasible ? "yes" : "no", fixed(run.objective, 1),
+             fixed(run.summary.violation, 4), std::to_string(run.summary.evaluations), run.summary.message);
+  }
+  runs.print(std::cout);
+  if (!rec.best_run) {
+    std::cout << "no run produced a flight that reaches burnout: no design to report\n";
+    return;
+  }
+  const OptimizationRun& best = rec.runs[*rec.best_run];
+  const FlightResult& r = rec.best_result;
+  std::cout << "\n" << (best.summary.feasible ? "optimum" : "INFEASIBLE: closest miss") << " (run " << *rec.best_run
+            << ", " << best.seed_origin << ", " << to_string(best.summary.termination) << ")\n";
+  Table v;
+  v.row("variable", "value", "units", "min", "max", "seed");
+  for (std::size_t i = 0; i < spec.design.variables.size(); ++i) {
+    const DesignVariable& dv = spec.design.variables[i];
+    const bool at_bound = best.summary.x[i] <= dv.min || best.summary.x[i] >= dv.max;
+    v.row(dv.parameter.key, number_text(best.summary.x[i]) + (at_bound ? " (at bound)" : ""), dv.parameter.units,
+          number_text(dv.min), number_text(dv.max), number_text(best.x0[i]));
+  }
+  for (std::size_t j = 0; j < spec.integers.size(); ++j) {
+    v.row(spec.integers[j].parameter.key, number_text(best.integer_values[j]), spec.integers[j].parameter.units,
+          "-", "-", "enumerated");
+  }
+  v.print(std::cout);
+  const SuccessTolerances& tol = base.tolerances;
+  const double f = spec.design.target_fraction;
+  Table t;
+  t.row("quantity", "value", "target / limit", "miss or margin", "required");
+  t.row("GLOW [kg]", fixed(r.glow_kg, 0), "-", "-", "-");
+  t.row("altitude [m]", fixed(r.altitude_m, 1), fixed(r.target_altitude_m, 1), fixed(r.altitude_miss_m, 2),
+        "|miss| <= " + fixed(f * tol.altitude_fraction * r.target_altitude_m, 2));
+  t.row("inertial speed [m/s]", fixed(r.inertial_speed_m_s, 3), fixed(r.target_speed_m_s, 3),
+        fixed(r.speed_miss_m_s, 4), "|miss| <= " + fixed(f * tol.velocity_fraction * r.target_speed_m_s, 4));
+  t.row("inertial FPA [deg]", fixed(r.inertial_fpa_rad * deg, 5), "0", fixed(r.fpa_miss_rad * deg, 5),
+        "|miss| <= " + fixed(f * tol.flight_path_angle_rad * deg, 5));
+  const StructuralLimits& lim = base.limits;
+  t.row("max q [Pa]", fixed(r.max_dynamic_pressure_pa, 0), fixed(lim.max_dynamic_pressure_pa, 0),
+        margin_text(r.max_dynamic_pressure_pa, lim.max_dynamic_pressure_pa), "margin >= 0");
+  t.row("max alpha below " + fixed(lim.angle_of_attack_ceiling_m / 1000, 0) + " km [deg]", fixed(r.max_alpha_rad * deg, 3),
+        fixed(lim.max_angle_of_attack_rad * deg, 3), margin_text(r.max_alpha_rad, lim.max_angle_of_attack_rad), "margin >= 0");
+  t.row("max q*alpha [Pa rad]", fixed(r.max_q_alpha_pa_rad, 1), fixed(lim.max_q_alpha_pa_rad, 1),
+        margin_text(r.max_q_alpha_pa_rad, lim.max_q_alpha_pa_rad), "margin >= 0");
+  for (const ResultBound& b : spec.design.constraints) {
+    for (const ResultColumn& c : result_columns()) {
+      if (b.column != c.name) continue;
+      const double val = c.get(r);
+      t.row(b.column + " [" + c.units + "]", number_text(val),
+            (std::isfinite(b.min) ? ">= " + number_text(b.min) : std::string()) +
+                (std::isfinite(b.max) ? " <= " + number_text(b.max) : std::string()),
+            std::isfinite(b.min) ? number_text(val - b.min) : number_text(b.max - val), "margin >= 0");
+    }
+  }
+  t.print(std::cout);
+}
+
+int run_optimize_command(const OptimizeArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Study st = load_study(a.study, a.sets);
+  const OptimizeSpec spec = read_optimize_spec(st);
+  std::error_code ec;
+  if (std::filesystem::exists(a.output, ec) && !a.overwrite) {
+    throw ConfigError(a.output + ": exists: use --overwrite to replace it (theo optimize has no --resume; see README)");
+  }
+  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+  const std::size_t top = a.top > 0 ? a.top : spec.seeds;
+
+  std::vector<Combination> combos;
+  for (std::size_t k = 0; k < spec.combination_count(); ++k) {
+    Combination c{spec.combination(k), nullptr};
+    FlightConfig base = st.flight;
+    for (std::size_t j = 0; j < c.integer_values.size(); ++j) spec.integers[j].parameter.apply(base, c.integer_values[j]);
+    c.problem = std::make_unique<FlightDesignProblem>(std::move(base), spec.design);
+    combos.push_back(std::move(c));
+  }
+
+  OptimizationRecord rec;
+  for (const DesignVariable& v : spec.design.variables) rec.variables.push_back({v.parameter.key, v.parameter.units, false});
+  for (const auto& v : spec.integers) rec.variables.push_back({v.parameter.key, v.parameter.units, true});
+  rec.objective = st.resolved["optimize"]["objective"].value_or(std::string("minimize glow_kg"));
+  rec.algorithm = spec.solver.algorithm;
+  rec.target_fraction = spec.design.target_fraction;
+  rec.threads = threads;
+  std::ostringstream given;
+  given << "study=" << a.study << " output=" << a.output;
+  if (!a.seeds_file.empty()) given << " --seeds " << a.seeds_file;
+  if (a.top > 0) given << " --top " << a.top;
+  if (a.study_seed) given << " --study-seed";
+  if (a.threads > 0) given << " --threads " << a.threads;
+  for (const auto& s : a.sets) given << " --set " << s;
+  rec.options_given = given.str();
+
+  std::cout << "optimize study " << st.name << " (" << st.file.string() << "): " << rec.objective << ", "
+            << spec.design.variables.size() << " continuous variable(s), " << combos.size()
+            << " integer combination(s), algorithm " << spec.solver.algorithm << ", threads " << threads << "\n";
+  std::vector<Seed> seeds;
+  if (a.study_seed || (a.seeds_file.empty() && !spec.seed_sweep)) {
+    rec.seed_source = "study";
+    for (std::size_t k = 0; k < combos.size(); ++k) seeds.push_back({k, study_values(spec, combos[k].problem->base()), "study"});
+  } else if (!a.seeds_file.empty()) {
+    rec.seed_source = "file " + a.seeds_file;
+    seeds = seeds_from_file(a.seeds_file, spec, combos, top);
+  } else {
+    rec.seed_source = "seed sweep";
+    seeds = seeds_from_sweep(spec, combos, top, rec);
+  }
+  if (seeds.empty()) throw ConfigError(st.file.string() + ": optimize.seed_sweep: no case reached burnout: widen the sweep");
+  std::cout << "optimizing " << seeds.size() << " seed(s), up to " << spec.solver.max_evaluations
+            << " trajectories each\n";
+  std::cout.flush();
+
+  const auto solver = make_nlp_solver(spec.solver);
+  rec.runs.resize(seeds.size());
+  std::mutex print_mutex;
+  std::size_t finished = 0;
+  oneapi::tbb::parallel_for(std::size_t{0}, seeds.size(), [&](std::size_t r) {
+    const FlightDesignProblem& problem = *combos[seeds[r].combination].problem;
+    OptimizationRun& run = rec.runs[r];
+    run.integer_values = combos[seeds[r].combination].integer_values;
+    run.seed_origin = seeds[r].origin;
+    run.x0 = seeds[r].x;
+    run.summary = solver->solve(problem.nlp(), run.x0);
+    for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
+    run.objective = run.summary.x.empty() ? NAN : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
+    const std::lock_guard lock(print_mutex);
+    ++finished;
+    std::cerr << "  run " << r << " done (" << finished << "/" << seeds.size() << "): " << to_string(run.summary.termination)
+              << ", " << run.summary.evaluations << " trajectories\n";
+  });
+
+  rec.best_run = best_run(rec.runs, spec.design.objective.sense);
+  if (rec.best_run) {
+    const OptimizationRun& best = rec.runs[*rec.best_run];
+    const FlightDesignProblem& problem = *combos[seeds[*rec.best_run].combination].problem;
+    rec.best_history.interval_s = st.history_interval_s;
+    rec.best_result = fly(problem.config_at(best.summary.x), &rec.best_history);
+  }
+  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_optimization_file(a.output, st, rec);
+  std::cout << "\n";
+  print_result(spec, rec, rec.best_run ? combos[seeds[*rec.best_run].combination].problem->base() : st.flight);
+  std::cout << "flew " << trajectory_count(rec) << " trajectories in " << format_duration(rec.wall_time_s) << " ("
+            << fixed(rec.wall_time_s, 2) << " s) on " << threads << " thread(s)\n"
+            << "results: " << a.output << " (/evaluations every trajectory, /runs per-seed history and stop reason, "
+            << "/best the best design re-flown)\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_optimize(CLI::App& app, Action& action) {
+  auto a = std::make_shared<OptimizeArgs>();
+  CLI::App* cmd = app.add_subcommand("optimize", "Find the lightest design that reaches the target within the limits ([optimize])");
+  cmd->add_option("study", a->study, "study file (TOML) with an [optimize] table")->required();
+  cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
+  cmd->add_option("--seeds", a->seeds_file, "sweep results file: start from its best cases")->check(CLI::ExistingFile);
+  cmd->add_option("--top", a->top, "seeds per integer combination (default: optimize.seeds)")->check(CLI::Range(1, 10000));
+  cmd->add_flag("--study-seed", a->study_seed, "start from the study's own values only (skip any seed sweep)");
+  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
+  cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
+  cmd->callback([a, &action] { action = [a] { return run_optimize_command(*a); }; });
+}
+
+}  // namespace theo::cli
