@@ -59,8 +59,8 @@ theo::NlpProblem staging_problem() {
 
 TEST_CASE("every NLP method finds the Lagrange staging optimum of thesis §6.2.1", "[optimize]") {
   const auto exact = theo::analysis::optimal_staging({kStages, kBudgetMS, kPayloadKg});
-  for (const std::string algorithm : theo::nlp_algorithms()) {
-    for (const std::vector<double> x0 : {std::vector<double>{1.0e6, 5.0e5}, std::vector<double>{3.0e6, 1.5e5}}) {
+  for (const std::string& algorithm : theo::nlp_algorithms()) {
+    for (const std::vector<double>& x0 : {std::vector<double>{1.0e6, 5.0e5}, std::vector<double>{3.0e6, 1.5e5}}) {
       SECTION(algorithm + " from " + std::to_string(x0[0]) + ", " + std::to_string(x0[1])) {
         theo::NlpOptions options;
         options.algorithm = algorithm;

@@ -126,6 +126,17 @@ std::vector<Seed> seeds_from_file(const std::string& path, const OptimizeSpec& s
     for (const auto& k : missing) m += " " + k;
     std::cout << "--seeds " << path << ": no column for" << m << ": those start at the study's values\n";
   }
+  if (f.contains("grid")) {  // swept there, fixed here: the seed takes the study's value
+    std::istringstream order(io::Group::open(f, "grid").attribute<std::string>("axis_order"));
+    std::string axis, held;
+    while (std::getline(order, axis)) {
+      bool variable = false;
+      for (const DesignVariable& v : spec.design.variables) variable = variable || v.parameter.key == axis;
+      for (const auto& v : spec.integers) variable = variable || v.parameter.key == axis;
+      if (!variable) held += " " + axis;
+    }
+    if (!held.empty()) std::cout << "--seeds " << path << ": axes not optimized here, held at the study's values:" << held << "\n";
+  }
   std::vector<Seed> seeds;
   for (std::size_t k = 0; k < combos.size(); ++k) {
     std::vector<SeedCandidate> cands;
@@ -170,7 +181,7 @@ std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, Ob
   return best;
 }
 
-std::string margin_text(double value, double limit) { return fixed(100.0 * (1.0 - value / limit), 1) + " %"; }
+std::string margin_text(double value, double limit) { return fixed(100.0 * (1.0 - value / limit), 3) + " %"; }
 
 void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const FlightConfig& base) {
   const double deg = units::kDegPerRad;

@@ -1,6 +1,8 @@
-/// Augmented Lagrangian (Birgin & Martinez; NLopt AUGLAG) with bound-constrained L-BFGS
-/// subproblems (NLopt LD_LBFGS): every constraint becomes a penalty with multiplier estimates.
-/// Slower than SLSQP on small problems, but robust where SLSQP's QP becomes inconsistent.
+/// Augmented Lagrangian (Birgin & Martinez; NLopt AUGLAG) with bound-constrained MMA subproblems
+/// (Svanberg's method of moving asymptotes, NLopt LD_MMA): every constraint becomes a penalty
+/// with multiplier estimates. Slower than SLSQP on small problems, but it needs no consistent
+/// linearization of the constraints. (L-BFGS subproblems stopped with NLopt's generic failure on
+/// the staging test problem, whose forward-difference gradients are not exact.)
 #include "engine/optimize/nlopt_driver.hpp"
 
 namespace theo {
@@ -16,7 +18,7 @@ class AuglagSolver final : public NlpSolver {
   NlpSummary solve(const NlpProblem& problem, const std::vector<double>& x0) const override {
     const auto n = static_cast<unsigned>(problem.lower.size());
     nlopt::opt opt(nlopt::AUGLAG, n);
-    nlopt::opt local(nlopt::LD_LBFGS, n);
+    nlopt::opt local(nlopt::LD_MMA, n);
     local.set_xtol_abs(options_.x_tolerance * kSubproblemToleranceFactor);
     local.set_ftol_rel(options_.objective_tolerance * kSubproblemToleranceFactor);
     opt.set_local_optimizer(local);

@@ -243,7 +243,6 @@ NlpSummary solve_with_nlopt(nlopt::opt& opt, const NlpProblem& problem, const Nl
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_xtol_abs(options.x_tolerance);
-  opt.set_ftol_rel(options.objective_tolerance);
   opt.set_min_objective(objective_callback, &driver);
   if (problem.equality_count > 0) {
     opt.add_equality_mconstraint(constraint_callback<true>, &driver,

@@ -1,7 +1,7 @@
 #pragma once
 /// Gradient-based NLP solvers over NlpProblem (NLopt underneath), one file per method behind
 /// this interface: `slsqp` (sequential least squares QP, Kraft 1988: equality and inequality
-/// constraints directly) and `auglag` (augmented Lagrangian, Birgin & Martinez, with L-BFGS
+/// constraints directly) and `auglag` (augmented Lagrangian, Birgin & Martinez, with MMA
 /// subproblems: constraints as penalties). Gradients are forward differences in the unit box,
 /// evaluated in parallel with oneTBB; the result is identical for any thread count.
 #include <cstddef>
