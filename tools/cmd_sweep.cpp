@@ -1,11 +1,13 @@
 /// `theo sweep STUDY.toml -o results.h5 [--threads N] [--resume] [--overwrite] [--yes] [--set ...]`
 /// `theo filter results.h5 [--altitude-tol F] [--velocity-tol F] [--fpa-tol-deg D] [--partial-fpa MIN:MAX]`
-/// `theo export results.h5 --csv out.csv [--successful]`
+/// `theo filter ... [--within-limits] [--top N]` (ranked table of the lightest successful cases)
+/// `theo export results.h5 --csv out.csv [--successful | --within-limits] [--top N]`
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 
 #include <sys/resource.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -94,6 +96,55 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
   t.print(std::cout);
 }
 
+/// Rows of `pick` ordered by GLOW (lightest first), at most `top` of them.
+std::vector<std::uint64_t> lightest(const io::File& f, const std::vector<std::uint64_t>& pick, std::size_t top) {
+  std::vector<std::pair<double, std::uint64_t>> glow;
+  for (std::uint64_t row : pick) glow.emplace_back(read_sweep_rows(f, {"glow_kg"}, row, 1).columns[0][0], row);
+  std::stable_sort(glow.begin(), glow.end());
+  std::vector<std::uint64_t> rows;
+  for (std::size_t k = 0; k < glow.size() && k < top; ++k) rows.push_back(glow[k].second);
+  return rows;
+}
+
+/// The limit margins of a row: 1 - value / limit for max q, alpha (below the ceiling), q*alpha.
+std::array<double, 3> limit_margins(const SweepRows& row, std::size_t i, const StructuralLimits& lim) {
+  return {1.0 - row.column("max_dynamic_pressure_pa")[i] / lim.max_dynamic_pressure_pa,
+          1.0 - row.column("max_alpha_rad")[i] / lim.max_angle_of_attack_rad,
+          1.0 - row.column("max_q_alpha_pa_rad")[i] / lim.max_q_alpha_pa_rad};
+}
+
+/// The selection `--within-limits` / `--top` name: successful (within limits) rows from /filter.
+std::vector<std::uint64_t> filter_rows(const io::File& f, const std::string& file, bool within_limits) {
+  const char* name = within_limits ? "filter/successful_within_limits_index" : "filter/successful_index";
+  if (!f.contains(name)) throw ConfigError(file + ": no /filter group: run theo filter first");
+  std::vector<std::uint64_t> rows;
+  for (auto i : io::Dataset::open(f, name).read<std::int64_t>()) rows.push_back(std::uint64_t(i));
+  return rows;
+}
+
+/// Ranked table of the `top` lightest successful (within-limits) cases with their misses and margins.
+void print_lightest(const std::filesystem::path& path, bool within_limits, std::size_t top) {
+  io::File f = io::File::open(path, io::FileMode::read_only);
+  const StructuralLimits lim = study_from_sweep_file(f).flight.limits;
+  const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, path.string(), within_limits), top);
+  std::cout << "lightest " << rows.size() << " successful cases" << (within_limits ? " within limits" : "")
+            << " (margin = 1 - value / limit)\n";
+  Table t;
+  t.row("rank", "row", "GLOW kg", "altitude miss m", "speed miss m/s", "FPA miss deg", "max q Pa", "q margin",
+        "alpha margin", "q*alpha margin");
+  const std::vector<std::string> shown{"glow_kg", "altitude_miss_m", "speed_miss_m_s", "fpa_miss_rad",
+                                       "max_dynamic_pressure_pa", "max_alpha_rad", "max_q_alpha_pa_rad"};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const SweepRows r = read_sweep_rows(f, shown, rows[k], 1);
+    const auto m = limit_margins(r, 0, lim);
+    t.row(std::to_string(k + 1), std::to_string(rows[k]), fixed(r.column("glow_kg")[0], 0),
+          fixed(r.column("altitude_miss_m")[0], 1), fixed(r.column("speed_miss_m_s")[0], 2),
+          fixed(r.column("fpa_miss_rad")[0] * units::kDegPerRad, 3), fixed(r.column("max_dynamic_pressure_pa")[0], 0),
+          fixed(100 * m[0], 1) + " %", fixed(100 * m[1], 1) + " %", fixed(100 * m[2], 1) + " %");
+  }
+  t.print(std::cout);
+}
+
 int run_sweep_command(const SweepArgs& a) {
   const Study st = load_study(a.study, a.sets);
   const SweepSpec spec = read_sweep_spec(st);
@@ -164,10 +215,15 @@ int run_sweep_command(const SweepArgs& a) {
   return 0;
 }
 
+/// Rows `theo filter --within-limits` lists without --top.
+constexpr std::size_t kDefaultTop = 10;
+
 struct FilterArgs {
   std::string file;
   double altitude_tol = -1, velocity_tol = -1, fpa_tol_deg = -1;
   std::string partial;
+  bool within_limits = false;
+  std::size_t top = 0;  ///< 0: no ranked table
 };
 
 int run_filter_command(const FilterArgs& a) {
@@ -200,13 +256,36 @@ int run_filter_command(const FilterArgs& a) {
   }
   const FilterSelection sel = write_sweep_filter(a.file, tol);
   print_top(a.file, sel);
+  if (a.top > 0 || a.within_limits) print_lightest(a.file, a.within_limits, a.top > 0 ? a.top : kDefaultTop);
   return 0;
 }
 
 struct ExportArgs {
   std::string file, csv;
-  bool successful = false;
+  bool successful = false, within_limits = false;
+  std::size_t top = 0;  ///< 0: every selected row, in row order
 };
+
+
+/// --top: the N lightest rows of the selection, ranked, with the limit margins appended.
+int export_ranked(const ExportArgs& a, const io::File& f, const std::vector<std::string>& names, std::ofstream& out) {
+  const StructuralLimits lim = study_from_sweep_file(f).flight.limits;
+  const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, a.file, a.within_limits), a.top);
+  out << "rank";
+  for (const auto& n : names) out << "," << n;
+  out << ",dynamic_pressure_margin,alpha_margin,q_alpha_margin\n" << std::setprecision(17);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const SweepRows r = read_sweep_rows(f, names, rows[k], 1);
+    out << k + 1;
+    for (const auto& c : r.columns) out << "," << c[0];
+    for (double m : limit_margins(r, 0, lim)) out << "," << m;
+    out << "\n";
+  }
+  if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
+  std::cout << "wrote the " << rows.size() << " lightest successful cases" << (a.within_limits ? " within limits" : "")
+            << " to " << a.csv << " (ranked by GLOW, with limit margins)\n";
+  return 0;
+}
 
 int run_export_command(const ExportArgs& a) {
   io::File f = io::File::open(a.file, io::FileMode::read_only);
@@ -214,12 +293,11 @@ int run_export_command(const ExportArgs& a) {
   const std::vector<std::string> names = sweep_column_names(f);
   const std::uint64_t n = sweep_row_count(f);
   std::vector<std::uint64_t> pick;
-  if (a.successful) {
-    if (!f.contains("filter/successful_index")) throw ConfigError(a.file + ": no /filter group: run theo filter first");
-    for (auto i : io::Dataset::open(f, "filter/successful_index").read<std::int64_t>()) pick.push_back(std::uint64_t(i));
-  }
+  if (a.successful || a.within_limits) pick = filter_rows(f, a.file, a.within_limits);
   std::ofstream out(a.csv);
   if (!out) throw ConfigError(a.csv + ": cannot open for writing");
+  if (a.top > 0) return export_ranked(a, f, names, out);
+  const bool selected = a.successful || a.within_limits;
   for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << names[k];
   out << "\n" << std::setprecision(17);
   // Stream in blocks: memory stays flat for any file size.
@@ -228,10 +306,10 @@ int run_export_command(const ExportArgs& a) {
   auto next = pick.begin();
   for (std::uint64_t off = 0; off < n; off += kBlock) {
     const std::uint64_t count = std::min(kBlock, n - off);
-    if (a.successful && (next == pick.end() || *next >= off + count)) continue;
+    if (selected && (next == pick.end() || *next >= off + count)) continue;
     const SweepRows b = read_sweep_rows(f, names, off, count);
     for (std::uint64_t i = 0; i < count; ++i) {
-      if (a.successful) {
+      if (selected) {
         if (next == pick.end() || *next != off + i) continue;
         ++next;
       }
@@ -267,6 +345,10 @@ void register_sweep(CLI::App& app, Action& action) {
   filter->add_option("--velocity-tol", fa->velocity_tol, "velocity tolerance, fraction of circular speed (thesis: 0.005)");
   filter->add_option("--fpa-tol-deg", fa->fpa_tol_deg, "inertial flight-path-angle tolerance [deg] (thesis: 0.5)");
   filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: -2:5)");
+  filter->add_flag("--within-limits", fa->within_limits,
+                   "list the lightest successful cases within the limits, with their margins");
+  filter->add_option("--top", fa->top, "how many of the lightest successful cases to list (default 10)")
+      ->check(CLI::Range(1, 1000000));
   filter->callback([fa, &action] { action = [fa] { return run_filter_command(*fa); }; });
 
   auto ea = std::make_shared<ExportArgs>();
@@ -274,6 +356,9 @@ void register_sweep(CLI::App& app, Action& action) {
   exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
   exp->add_option("--csv", ea->csv, "CSV file to write")->required();
   exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
+  exp->add_flag("--within-limits", ea->within_limits, "only the successful cases within the limits");
+  exp->add_option("--top", ea->top, "only the N lightest of the selection, ranked by GLOW, with limit margins")
+      ->check(CLI::Range(1, 1000000));
   exp->callback([ea, &action] { action = [ea] { return run_export_command(*ea); }; });
 }
 
