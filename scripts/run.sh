@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
-#   scripts/run.sh main   install what is missing, build, run the bundled sweep
+#   scripts/run.sh main   install what is missing, build, run the bundled sweep and the config A optimization
 #   scripts/run.sh test   install what is missing, build, run every test
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +29,9 @@ case "${1:-}" in
     ./build/theo sweep studies/sweeps/bundled_payload_pitch.toml -o build/bundled.h5 --overwrite
     echo "successful cases: ./build/theo export build/bundled.h5 --csv build/successful.csv --successful" \
          "(or open build/bundled.h5 in h5py: see README.md)"
+    # The design answer: configuration A's coarse seed sweep, then its best cases optimized to the
+    # lightest vehicle on the 400 km orbit within the limits.
+    ./build/theo optimize studies/optimize/config_a_optimize.toml -o build/optimum.h5 --overwrite
     ;;
   test)
     install_missing; build
