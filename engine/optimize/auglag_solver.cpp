@@ -20,7 +20,6 @@ class AuglagSolver final : public NlpSolver {
     nlopt::opt opt(nlopt::AUGLAG, n);
     nlopt::opt local(nlopt::LD_MMA, n);
     local.set_xtol_abs(options_.x_tolerance * kSubproblemToleranceFactor);
-    local.set_ftol_rel(options_.objective_tolerance * kSubproblemToleranceFactor);
     opt.set_local_optimizer(local);
     return solve_with_nlopt(opt, problem, options_, x0);
   }

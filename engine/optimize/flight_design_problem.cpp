@@ -44,7 +44,6 @@ FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spe
   nlp_.equality_count = 3;
   nlp_.inequality_count = 3 + 2 * spec_.constraints.size();
   nlp_.equality_tolerance = spec_.target_fraction;
-  nlp_.constant_objective = obj.sense == ObjectiveSense::None;
   // Objective scale: the quantity's magnitude at the base design, so f ~ 1.
   if (obj.sense != ObjectiveSense::None) {
     std::vector<double> x0;

@@ -226,7 +226,7 @@ const char* nlopt_result_text(nlopt::result r) {
   switch (r) {
     case nlopt::SUCCESS: return "success";
     case nlopt::STOPVAL_REACHED: return "objective stop value reached";
-    case nlopt::FTOL_REACHED: return "objective change below objective_tolerance";
+    case nlopt::FTOL_REACHED: return "objective change below tolerance";
     case nlopt::XTOL_REACHED: return "step below x_tolerance";
     case nlopt::MAXEVAL_REACHED: return "NLopt evaluation limit reached";
     case nlopt::MAXTIME_REACHED: return "time limit reached";

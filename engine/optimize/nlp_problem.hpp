@@ -25,9 +25,6 @@ struct NlpProblem {
   std::vector<double> lower, upper;  ///< finite box, lower < upper in every coordinate
   std::size_t equality_count = 0, inequality_count = 0;
   double equality_tolerance = 1e-2;  ///< |h_i| <= this counts as met
-  /// True for a feasibility problem (f = 0 everywhere): the objective-change stopping test is
-  /// then meaningless and switched off.
-  bool constant_objective = false;
   /// Values at x. Called concurrently from several threads (finite-difference gradients and
   /// seeds run in parallel): must be thread-safe and depend on x alone (deterministic results).
   std::function<NlpValues(std::span<const double> x)> evaluate;

@@ -29,7 +29,6 @@ void NlpOptions::validate() const {
     if (!(v > 0 && v < hi)) fail(field, number_text(v), "must be in (0, " + number_text(hi) + ")");
   };
   positive("x_tolerance", x_tolerance, 1.0);
-  positive("objective_tolerance", objective_tolerance, 1.0);
   positive("gradient_step", gradient_step, 0.5);
   positive("inequality_tolerance", inequality_tolerance, 1.0);
 }

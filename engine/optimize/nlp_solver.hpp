@@ -16,10 +16,9 @@ namespace theo {
 struct NlpOptions {
   std::string algorithm = "slsqp";     ///< one of nlp_algorithms()
   std::size_t max_evaluations = 3000;  ///< problem evaluations (trajectories) per solve, gradients included
-  /// Stop when a step moves every unit-box coordinate by less than this.
+  /// Stop when a step moves every unit-box coordinate by less than this. (No objective-change
+  /// test: it ended runs that had not moved toward feasibility, and means nothing for f = 0.)
   double x_tolerance = 1e-7;
-  /// Stop when the objective changes by less than this fraction between iterates.
-  double objective_tolerance = 1e-10;
   /// Forward-difference step in unit-box coordinates: large against the model's integration noise
   /// (relative tolerance 1e-8 moves burnout by millimetres), small against its curvature.
   double gradient_step = 1e-5;
