@@ -10,7 +10,8 @@ with h5py against the targets, limits and tolerances of the study, not against T
       two different seeds converge to the same design.
   (d) an infeasible problem (max q below what any flight of the box reaches) is reported
       infeasible with its closest miss, and the file says so.
-  (e) --seeds from a sweep file (its best cases) and --top.
+  (e) --seeds from a sweep file (its best cases) and --top; an integer key enumerated as an outer
+      loop, each combination optimized from its own seed sweep, the best over all of them reported.
   (f) bad [optimize] tables and an existing output: exit 2 with the file, key path and reason.
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import json
@@ -182,6 +183,26 @@ def seeds_from_file():
         check_on_target(result_of(f["best"]))
 
 
+def integer_combinations():
+    study = write_study("integer.toml", f'[study]\nname = "int"\nbase = "{STUDY}"\n[optimize]\nseeds = 2\n'
+                        '[optimize.variables]\n"vehicle.stage2.engine_count" = { values = [2, 3] }\n')
+    run(["optimize", study, "-o", path("integer.h5")])
+    with h5py.File(path("integer.h5"), "r") as f:
+        runs, ev = f["runs"], f["evaluations"]
+        # Each combination is optimized from its own seed-sweep cases (first key outermost).
+        assert list(runs["vehicle.stage2.engine_count"][:]) == [2, 2, 3, 3]
+        sweep = ev["run"][:] == -1
+        assert list(np.unique(ev["vehicle.stage2.engine_count"][:][sweep], return_counts=True)[1]) == [240, 240]
+        for r in range(4):
+            assert np.all(ev["vehicle.stage2.engine_count"][:][ev["run"][:] == r] == runs["vehicle.stage2.engine_count"][r])
+        # The best run is the lightest feasible one over all combinations, and it is on target.
+        feasible = np.flatnonzero(runs["feasible"][:] == 1)
+        assert len(feasible) >= 1
+        assert f.attrs["best_run"] == feasible[np.argmin(runs["objective"][:][feasible])]
+        assert f["best"].attrs["vehicle.stage2.engine_count"] == runs["vehicle.stage2.engine_count"][f.attrs["best_run"]]
+        check_on_target(result_of(f["best"]))
+
+
 def refusals():
     out = run(["optimize", STUDY, "-o", path("a.h5")], expect=2)
     assert "exists: use --overwrite" in out
@@ -227,6 +248,7 @@ try:
     targeting_unique_root()
     infeasible()
     seeds_from_file()
+    integer_combinations()
     refusals()
     print("ok")
 finally:
