@@ -206,6 +206,10 @@ def integer_combinations():
 def refusals():
     out = run(["optimize", STUDY, "-o", path("a.h5")], expect=2)
     assert "exists: use --overwrite" in out
+    out = run(["optimize", STUDY, "-o", path("missing_dir/x.h5")], expect=2)
+    assert "no such directory" in out   # refused before flying, not after
+    out = run(["optimize", STUDY, "-o", path("x.h5"), "--seeds", path("a.h5")], expect=2)
+    assert "--seeds: not a THEO sweep file" in out
     bad = {
         'objective = "maximize nothing"': 'optimize.objective = "maximize nothing": "nothing" is neither a result column',
         'objective = "shrink glow_kg"': "expected \"minimize <quantity>\"",

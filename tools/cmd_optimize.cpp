@@ -254,6 +254,9 @@ int run_optimize_command(const OptimizeArgs& a) {
   if (std::filesystem::exists(a.output, ec) && !a.overwrite) {
     throw ConfigError(a.output + ": exists: use --overwrite to replace it (theo optimize has no --resume; see README)");
   }
+  // Fail before flying, not after: the file is written only at the end.
+  const std::filesystem::path dir = std::filesystem::absolute(a.output).parent_path();
+  if (!std::filesystem::is_directory(dir, ec)) throw ConfigError(a.output + ": no such directory " + dir.string());
   const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
   oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
   const std::size_t top = a.top > 0 ? a.top : spec.seeds;
