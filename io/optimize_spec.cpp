@@ -19,9 +19,7 @@ bool is_result_column(const std::string& name) {
 }
 
 DesignObjective read_objective(const TomlSection& s, const OptimizeSpec& spec) {
-  const DesignObjective defaults;
-  const std::string fallback = "minimize " + defaults.quantity;
-  const std::string text = s.string("objective", fallback);
+  const std::string text = s.string("objective", to_string(DesignObjective{}));
   DesignObjective obj;
   if (text == "none") {
     obj.sense = ObjectiveSense::None;

@@ -30,6 +30,9 @@ namespace theo::cli {
 
 namespace {
 
+/// Cases per parallel task of the seed sweep: small, because seed sweeps are small.
+constexpr std::size_t kSeedSweepChunkCases = 16;
+
 struct OptimizeArgs {
   std::string study, output, seeds_file;
   std::vector<std::string> sets;
@@ -80,7 +83,7 @@ std::vector<Seed> seeds_from_sweep(const OptimizeSpec& spec, const std::vector<C
     std::vector<FlightResult> results;
     SweepRunOptions opt;
     opt.end = grid.case_count();
-    opt.chunk_cases = 16;
+    opt.chunk_cases = kSeedSweepChunkCases;
     run_sweep(base, grid, spec.seed_sweep->configure, opt, [&](const SweepBlock& b) {
       results.insert(results.end(), b.results.begin(), b.results.end());
     });
@@ -273,7 +276,7 @@ int run_optimize_command(const OptimizeArgs& a) {
   OptimizationRecord rec;
   for (const DesignVariable& v : spec.design.variables) rec.variables.push_back({v.parameter.key, v.parameter.units, false});
   for (const auto& v : spec.integers) rec.variables.push_back({v.parameter.key, v.parameter.units, true});
-  rec.objective = st.resolved["optimize"]["objective"].value_or(std::string("minimize glow_kg"));
+  rec.objective = to_string(spec.design.objective);
   rec.algorithm = spec.solver.algorithm;
   rec.target_fraction = spec.design.target_fraction;
   rec.threads = threads;

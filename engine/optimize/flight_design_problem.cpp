@@ -19,6 +19,15 @@ double (*column_getter(const std::string& name))(const FlightResult&) {
 
 }  // namespace
 
+std::string to_string(const DesignObjective& objective) {
+  switch (objective.sense) {
+    case ObjectiveSense::None: return "none";
+    case ObjectiveSense::Minimize: return "minimize " + objective.quantity;
+    case ObjectiveSense::Maximize: return "maximize " + objective.quantity;
+  }
+  return "none";
+}
+
 FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spec)
     : base_(std::move(base)), spec_(std::move(spec)) {
   const DesignObjective& obj = spec_.objective;

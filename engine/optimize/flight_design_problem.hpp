@@ -42,6 +42,9 @@ struct DesignObjective {
   std::string quantity = "glow_kg";  ///< a result column or a key of the design variables
 };
 
+/// "minimize glow_kg", "maximize vehicle.payload_mass_kg" or "none": the [optimize] objective text.
+std::string to_string(const DesignObjective& objective);
+
 struct FlightDesignSpec {
   DesignObjective objective;
   /// Targets are met when each miss is within this fraction of its [tolerances] band.
