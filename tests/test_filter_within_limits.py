@@ -55,7 +55,7 @@ try:
         table = out[out.index("lightest"):].splitlines()[2:]
         assert [int(line.split()[1]) for line in table] == list(expected), (out, expected)
         out_csv = os.path.join(TMP, "top.csv")
-        run(["export", h5, "--csv", out_csv, "--top", "2"] + flag)
+        run(["export", h5, "--csv", out_csv, "--top", "2", "--overwrite"] + flag)
         with open(out_csv) as f:
             rows = list(csv.DictReader(f))
         assert [int(r["rank"]) for r in rows] == [1, 2]

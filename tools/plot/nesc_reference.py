@@ -126,7 +126,7 @@ def reference_times(tools):
 def fly(theo_binary, source_dir, case, csv_path, overrides=()):
     """Flies studies/nesc/<case's study> with `theo fly --csv` and returns its history columns."""
     study = os.path.join(source_dir, "studies", "nesc", CASES[case][1])
-    command = [theo_binary, "fly", study, "--csv", csv_path]
+    command = [theo_binary, "fly", study, "--csv", csv_path, "--overwrite"]
     for o in overrides:
         command += ["--set", o]
     subprocess.run(command, check=True, capture_output=True)
