@@ -124,9 +124,13 @@ def thread_invariance():
 TARGETING = f"""[study]
 name = "config_a_targeting"
 base = "{CONFIG_A}"
+remove = ["optimize"]   # this test states its own problem, not the base's
 
 [limits]
+# Targeting only: the limits are not what this test is about. Its 3-variable root exceeds 800 psf by
+# 2.4 % and, with the 4th secondary event flown to burnout, 6 deg of alpha during the 2nd event.
 max_dynamic_pressure_psf = 900.0
+max_angle_of_attack_deg = 9.0
 
 [optimize]
 objective = "none"
@@ -241,7 +245,7 @@ def refusals():
         out = run(["optimize", study, "-o", path(f"bad{i}.h5")], expect=2)
         assert study in out and expected in out, (snippet, out)
         assert not os.path.exists(path(f"bad{i}.h5"))
-    out = run(["optimize", write_study("none.toml", f'[study]\nname = "n"\nbase = "{CONFIG_A}"\n'),
+    out = run(["optimize", write_study("none.toml", f'[study]\nname = "n"\nbase = "{CONFIG_A}"\nremove = [\"optimize\"]\n'),
                "-o", path("none.h5")], expect=2)
     assert "optimize: missing" in out
 
