@@ -97,7 +97,8 @@ TEST_CASE("table atmosphere: rejects bad tables with the expected message") {
 
 TEST_CASE("table atmosphere: shipped us76_1976.csv agrees with the analytic US76 between nodes") {
   // Nodes every 250 m from -5 to 150 km and every 1 km to 1000 km; at nodes the file holds the
-  // model to 9 figures (tolerance 1e-8). At interval midpoints linear interpolation of an
+  // model's formulas to 9 figures (tolerance 1e-8; compared with Us76Atmosphere::exact, since the
+  // tabulated lookup takes the upper limit at 110 km, where the standard's two T laws differ by 3e-4 K). At interval midpoints linear interpolation of an
   // exponential with scale height H errs by about (step / H)^2 / 8, at most 0.03 % here, and T
   // errs by up to a quarter of the slope change times the step where a layer corner falls inside
   // an interval (0.05 % at 47.35 km). Tolerances: rho and P 0.1 %, T 0.06 %.
@@ -106,19 +107,18 @@ TEST_CASE("table atmosphere: shipped us76_1976.csv agrees with the analytic US76
   const auto nodes = theo::read_csv(file, {"altitude_m"}).column("altitude_m");
   REQUIRE(nodes.front() == -5000.0);
   REQUIRE(nodes.back() == 1.0e6);
-  const theo::Us76Atmosphere us76;
   std::size_t hint = 0;
   double worst_rho = 0.0, worst_p = 0.0, worst_t = 0.0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const auto a = table.at(nodes[i], hint);
-    const auto b = us76.at(nodes[i]);
+    const auto b = theo::Us76Atmosphere::exact(nodes[i]);
     CHECK(a.density_kg_m3 == Approx(b.density_kg_m3).epsilon(1e-8));
     CHECK(a.pressure_pa == Approx(b.pressure_pa).epsilon(1e-8));
     CHECK(a.temperature_k == Approx(b.temperature_k).epsilon(1e-8));
     if (i + 1 == nodes.size()) break;
     const double mid = 0.5 * (nodes[i] + nodes[i + 1]);
     const auto m = table.at(mid, hint);
-    const auto e = us76.at(mid);
+    const auto e = theo::Us76Atmosphere::exact(mid);
     worst_rho = std::max(worst_rho, std::abs(m.density_kg_m3 / e.density_kg_m3 - 1.0));
     worst_p = std::max(worst_p, std::abs(m.pressure_pa / e.pressure_pa - 1.0));
     worst_t = std::max(worst_t, std::abs(m.temperature_k / e.temperature_k - 1.0));

@@ -184,12 +184,45 @@ TEST_CASE("us76: clamped below -5 km, exponential above 1000 km, NaN in gives Na
 
 TEST_CASE("us76: the hint is ignored") {
   const Us76Atmosphere atm;
-  for (const double z : {0.0, 50000.0, 150000.0}) {
-    std::size_t hint = 123456;
-    const auto a = atm.at(z, hint);
-    const auto b = atm.at(z);
-    CHECK(a.pressure_pa == b.pressure_pa);
-    CHECK(a.density_kg_m3 == b.density_kg_m3);
-    CHECK(hint == 123456);
+  for (const double z : {-5000.0, 0.0, 50000.0, 86000.0, 150000.0, 1.0e6}) {
+    for (const std::size_t start : {std::size_t{0}, std::size_t{7}, std::size_t{123456}}) {
+      std::size_t hint = start;
+      const auto a = atm.at(z, hint);
+      const auto b = atm.at(z);
+      CHECK(a.temperature_k == b.temperature_k);
+      CHECK(a.pressure_pa == b.pressure_pa);
+      CHECK(a.density_kg_m3 == b.density_kg_m3);
+      CHECK(a.speed_of_sound_m_s == b.speed_of_sound_m_s);
+      CHECK(hint == start);
+    }
   }
+}
+
+TEST_CASE("us76: the tabulated lookup matches the defining formulas to 1e-8") {
+  // Hermite pieces no wider than 1/40 of the local log scale: error bound (1/40)^4/384 = 1e-9
+  // relative, measured worst 7e-9 near 110 km (the standard itself publishes 5 significant
+  // figures). A 1 m scan walking the cursor up, as a trajectory does, offset by 0.25 m so that it
+  // never lands exactly on 110 km, where the standard's T laws differ by 3e-4 K and the formulas
+  // take the lower branch; plus every layer base +-1 mm.
+  const Us76Atmosphere atm;
+  double worst_t = 0, worst_p = 0, worst_rho = 0, worst_a = 0;
+  std::size_t hint = 0;
+  auto compare = [&](double z) {
+    const auto s = atm.at(z, hint);
+    const auto e = Us76Atmosphere::exact(z);
+    worst_t = std::max(worst_t, std::abs(s.temperature_k / e.temperature_k - 1.0));
+    worst_p = std::max(worst_p, std::abs(s.pressure_pa / e.pressure_pa - 1.0));
+    worst_rho = std::max(worst_rho, std::abs(s.density_kg_m3 / e.density_kg_m3 - 1.0));
+    worst_a = std::max(worst_a, std::abs(s.speed_of_sound_m_s / e.speed_of_sound_m_s - 1.0));
+  };
+  for (double z = -4999.75; z <= 1.0e6; z += 1.0) compare(z);
+  for (const double h : {11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0}) {
+    compare(geometric_m(h) - 1e-3);
+    compare(geometric_m(h) + 1e-3);
+  }
+  INFO("worst relative deviation: T " << worst_t << ", P " << worst_p << ", rho " << worst_rho << ", a " << worst_a);
+  CHECK(worst_t < 1e-8);
+  CHECK(worst_p < 1e-8);
+  CHECK(worst_rho < 1e-8);
+  CHECK(worst_a < 1e-8);
 }

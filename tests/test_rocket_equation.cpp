@@ -100,21 +100,26 @@ TEST_CASE("rocket equation: a booster set with a thrust curve, thrust factor and
   CHECK(b.propellant_mass_per_motor_kg() == Approx(prop_per_motor).epsilon(1e-14));
   CHECK(b.burn_time_s() == Approx(0.9 * 120.0).epsilon(1e-15));
   CHECK(b.loaded_mass_kg() == Approx(2 * (90000.0 + prop_per_motor)).epsilon(1e-14));
-  std::size_t h1 = 0, h2 = 0;
+  const BoosterCurve curve(b);
+  std::size_t cursor = 0;
   // Scaled curve: at mission time 0.9 * 30 s the motors are at their 30 s point; mass flow T/ve.
-  const BoosterOutput at30 = b.output(0.9 * 30.0, 0.0, h1, h2);
+  const BoosterOutput at30 = curve.at(0.9 * 30.0, 0.0, cursor);
   CHECK(at30.thrust_n == Approx(2 * 1.15 * 1.3e7).epsilon(1e-14));
   CHECK(at30.mass_flow_kg_s == Approx(2 * 1.15 * 1.3e7 / ve).epsilon(1e-14));
-  const BoosterOutput after = b.output(0.9 * 120.0 + 1e-6, 0.0, h1, h2);
+  // Between breakpoints (motor time 17.5 s, halfway from 1.2e7 N at 5 s to 1.3e7 N at 30 s).
+  const BoosterOutput mid = curve.at(0.9 * 17.5, 0.0, cursor);
+  CHECK(mid.thrust_n == Approx(2 * 1.15 * 1.25e7).epsilon(1e-14));
+  CHECK(mid.mass_flow_kg_s == Approx(2 * 1.15 * 1.25e7 / ve).epsilon(1e-14));
+  const BoosterOutput after = curve.at(0.9 * 120.0 + 1e-6, 0.0, cursor);
   CHECK(after.thrust_n == 0.0);
   CHECK(after.mass_flow_kg_s == 0.0);
 
   const double payload = 250000.0;
   const double m0 = payload + b.loaded_mass_kg();
   const double mf = m0 - 2 * prop_per_motor;
-  std::size_t h_thrust = 0, h_flow = 0;
+  cursor = 0;
   auto f = [&](double tt, const State& y, State& dy) {
-    const BoosterOutput out = b.output(tt, 0.0, h_thrust, h_flow);
+    const BoosterOutput out = curve.at(tt, 0.0, cursor);
     dy[0] = out.thrust_n / y[1];
     dy[1] = -out.mass_flow_kg_s;
   };

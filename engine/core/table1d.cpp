@@ -24,6 +24,7 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y, const std::string
                         std::to_string(x_[i - 1]) + ": expected strictly increasing");
     }
   }
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) slope_.push_back((y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]));
 }
 
 std::size_t Table1D::locate(double x, std::size_t& hint) const {
@@ -55,14 +56,12 @@ double Table1D::at(double x, std::size_t& hint) const {
   if (x_.size() == 1 || x <= x_.front()) return y_.front();
   if (x >= x_.back()) return y_.back();
   const std::size_t i = locate(x, hint);
-  const double w = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + w * (y_[i + 1] - y_[i]);
+  return y_[i] + (x - x_[i]) * slope_[i];
 }
 
 double Table1D::slope(double x, std::size_t& hint) const {
   if (x_.size() == 1 || x <= x_.front() || x >= x_.back()) return 0.0;
-  const std::size_t i = locate(x, hint);
-  return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+  return slope_[locate(x, hint)];
 }
 
 double Table1D::integral() const {

@@ -34,6 +34,7 @@ class Table1D {
   std::size_t locate(double x, std::size_t& hint) const;
   std::vector<double> x_;
   std::vector<double> y_;
+  std::vector<double> slope_;  ///< (y[i+1] - y[i]) / (x[i+1] - x[i]), precomputed: lookups do not divide
 };
 
 }  // namespace theo

@@ -6,15 +6,17 @@
 
 namespace theo {
 
-namespace {
-
-/// Unit horizontal vector along compass heading `azimuth` [rad] at position r.
-Eigen::Vector3d horizontal(const Eigen::Vector3d& r, double azimuth_rad) {
-  const LocalFrame f = local_frame(r);
-  return std::cos(azimuth_rad) * f.north + std::sin(azimuth_rad) * f.east;
+FlightDynamics::FlightDynamics(const FlightConfig& config)
+    : c_(config), omega_(config.planet.angular_velocity()) {
+  const Vehicle& veh = c_.vehicle;
+  if (veh.boosters) booster_curve_.emplace(*veh.boosters);
+  if (veh.stage1) stage1_flow_kg_s_ = veh.stage1->engines.mass_flow_kg_s();
+  if (veh.stage2) stage2_flow_kg_s_ = veh.stage2->engines.mass_flow_kg_s();
+  core_area_m2_ = veh.core_reference_area_m2();
+  booster_area_m2_ = veh.booster_reference_area_m2();
+  cos_azimuth_ = std::cos(c_.site.azimuth_rad);
+  sin_azimuth_ = std::sin(c_.site.azimuth_rad);
 }
-
-}  // namespace
 
 double pitch_angle_rad(const FlightPoint& p) {
   return std::asin(std::clamp(p.body_axis.dot(p.up), -1.0, 1.0));
@@ -28,8 +30,9 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   p.v = y.segment<3>(idx::v);
   p.mass_kg = y[idx::mass];
   const double r_norm = p.r.norm();
-  p.up = p.r / r_norm;
-  p.altitude_m = r_norm - c_.planet.surface_radius_m(p.r.z() / r_norm);
+  const double inv_r = 1.0 / r_norm;
+  p.up = p.r * inv_r;
+  p.altitude_m = r_norm - c_.planet.surface_radius_m(p.r.z() * inv_r);
   p.v_rel = relative_velocity(p.r, p.v, c_.planet.rotation_rate_rad_s());
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
   p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
@@ -40,17 +43,17 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   // Propulsion.
   double thrust = 0, flow = 0;
   if (mode.boosters_attached) {
-    const BoosterOutput b = veh.boosters->output(t, p.air.pressure_pa, cur.booster_thrust, cur.booster_flow);
+    const BoosterOutput b = booster_curve_->at(t, p.air.pressure_pa, cur.booster);
     thrust += b.thrust_n;
     flow += b.mass_flow_kg_s;
   }
   if (mode.stage1_burning) {
     thrust += veh.stage1->engines.thrust_n(p.air.pressure_pa);
-    flow += veh.stage1->engines.mass_flow_kg_s();
+    flow += stage1_flow_kg_s_;
   }
   if (mode.stage2_burning) {
     thrust += veh.stage2->engines.thrust_n(p.air.pressure_pa);
-    flow += veh.stage2->engines.mass_flow_kg_s();
+    flow += stage2_flow_kg_s_;
   }
   p.thrust_n = thrust;
   p.mass_flow_kg_s = flow;
@@ -58,12 +61,13 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   // Attitude: body axis from the pitch law.
   const bool moving = p.speed_rel_m_s > 1e-9;
   const Eigen::Vector3d& up = p.up;
+  if (moving) p.v_rel_hat = p.v_rel * (1.0 / p.speed_rel_m_s);
   switch (mode.attitude) {
     case Attitude::Vertical:
       p.body_axis = up;
       break;
     case Attitude::GravityTurn:
-      p.body_axis = moving ? Eigen::Vector3d(p.v_rel / p.speed_rel_m_s) : up;
+      p.body_axis = moving ? p.v_rel_hat : up;
       break;
     case Attitude::Pitching: {
       const double delta = mode.pitch_start_rad + mode.pitch_rate_rad_s * (t - mode.pitch_start_s);
@@ -71,27 +75,35 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
       const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
       const double v_hn = v_h.norm();
       if (mode.pitch_in_launch_plane || v_hn < 1e-9) {
-        h = horizontal(p.r, c_.site.azimuth_rad);
+        const LocalFrame f = local_frame(p.r);  // the launch azimuth's horizontal
+        h = cos_azimuth_ * f.north + sin_azimuth_ * f.east;
       } else {
-        h = v_h / v_hn;
+        h = v_h * (1.0 / v_hn);
       }
       p.body_axis = std::cos(delta) * h + std::sin(delta) * up;
       break;
     }
   }
-  p.v_rel_hat = moving ? Eigen::Vector3d(p.v_rel / p.speed_rel_m_s) : p.body_axis;
+  if (!moving) p.v_rel_hat = p.body_axis;
 
   // Angle of attack: total angle between body axis and relative velocity, signed by which of the
   // two is higher above the horizon (the thesis's alpha = delta - gamma within the pitch plane).
-  const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;
-  const double sin_a = normal.norm();
-  const double cos_a = p.body_axis.dot(p.v_rel_hat);
-  const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
-  p.alpha_rad = sign * std::atan2(sin_a, cos_a);
+  // In the gravity turn the body axis is the velocity direction itself: alpha is exactly zero.
+  const bool along_velocity = mode.attitude == Attitude::GravityTurn || !moving;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double sin_a = 0.0, sign = 1.0;
+  if (along_velocity) {
+    p.alpha_rad = 0.0;
+  } else {
+    const double cos_a = p.body_axis.dot(p.v_rel_hat);
+    normal = p.body_axis - cos_a * p.v_rel_hat;
+    sin_a = normal.norm();
+    sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
+    p.alpha_rad = sign * std::atan2(sin_a, cos_a);
+  }
 
   // Aerodynamics.
-  p.reference_area_m2 =
-      veh.core_reference_area_m2() + (mode.boosters_attached ? veh.booster_reference_area_m2() : 0.0);
+  p.reference_area_m2 = core_area_m2_ + (mode.boosters_attached ? booster_area_m2_ : 0.0);
   const double qa = p.dynamic_pressure_pa * p.reference_area_m2;
   p.drag_coefficient = c_.aerodynamics.drag_coefficient(p.mach, cur.aero);
   p.drag_n = p.drag_coefficient * qa;
@@ -102,15 +114,17 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     // Positive CL lifts toward increasing flight-path angle: the upward normal of v_rel in the
     // plane of v_rel and the body axis.
     aero += (p.lift_n * sign / sin_a) * normal;
+  } else {
+    p.lift_coefficient = 0.0;
+    p.lift_n = 0.0;
   }
 
   p.gravity = c_.planet.gravity(p.r);
   if (mode.lifted_off) {
-    p.acceleration = p.gravity + (thrust * p.body_axis + aero) / p.mass_kg;
+    p.acceleration = p.gravity + (thrust * p.body_axis + aero) * (1.0 / p.mass_kg);
   } else {
     // On the pad: carried round by the Earth (v = omega x r), the pad reacting the rest.
-    const Eigen::Vector3d w = c_.planet.angular_velocity();
-    p.acceleration = w.cross(w.cross(p.r));
+    p.acceleration = omega_.cross(omega_.cross(p.r));
   }
 }
 
@@ -123,18 +137,17 @@ void FlightDynamics::derivative(const FlightPoint& p, const FlightMode& mode,
     dydt.tail<5>().setZero();
     return;
   }
-  const double t_over_m = p.thrust_n / p.mass_kg;
-  const Eigen::Vector3d w = c_.planet.angular_velocity();
+  const double inv_m = 1.0 / p.mass_kg;
+  const double t_over_m = p.thrust_n * inv_m;
   dydt[idx::dv_prop] = t_over_m;
   dydt[idx::dv_steer] = t_over_m * (1.0 - p.body_axis.dot(p.v_rel_hat));
-  dydt[idx::dv_drag] = p.drag_n / p.mass_kg;
+  dydt[idx::dv_drag] = p.drag_n * inv_m;
   dydt[idx::dv_gravity] = -p.gravity.dot(p.v_rel_hat);
-  dydt[idx::dv_centrifugal] = -(w.cross(w.cross(p.r))).dot(p.v_rel_hat);
+  dydt[idx::dv_centrifugal] = -(omega_.cross(omega_.cross(p.r))).dot(p.v_rel_hat);
 }
 
 double FlightDynamics::pad_weight_minus_thrust_n(const FlightPoint& p) const {
-  const Eigen::Vector3d w = c_.planet.angular_velocity();
-  const Eigen::Vector3d pad_accel = w.cross(w.cross(p.r));
+  const Eigen::Vector3d pad_accel = omega_.cross(omega_.cross(p.r));
   const double apparent_weight = p.mass_kg * (pad_accel - p.gravity).dot(p.up);
   return apparent_weight - p.thrust_n;
 }

@@ -16,6 +16,9 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/models/local_frame.hpp"
 #include "engine/integrators/ode.hpp"
+#include "engine/models/propulsion.hpp"
+
+#include <optional>
 
 namespace theo {
 
@@ -46,7 +49,7 @@ struct FlightMode {
 };
 
 struct FlightCursors {
-  std::size_t atmosphere = 0, booster_thrust = 0, booster_flow = 0;
+  std::size_t atmosphere = 0, booster = 0;
   AeroCursor aero;
 };
 
@@ -80,7 +83,8 @@ double pitch_angle_rad(const FlightPoint& p);
 
 class FlightDynamics {
  public:
-  explicit FlightDynamics(const FlightConfig& config) : c_(config) {}
+  /// Precomputes the flight's constants (mass flows, areas, the booster curve's segment lines).
+  explicit FlightDynamics(const FlightConfig& config);
 
   /// All quantities at (t, y) in `mode`, written into `p` (no allocation, no copy).
   void evaluate(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
@@ -94,6 +98,12 @@ class FlightDynamics {
 
  private:
   const FlightConfig& c_;
+  // Per-flight constants of the right-hand side (the configuration is immutable while it flies).
+  std::optional<BoosterCurve> booster_curve_;
+  double stage1_flow_kg_s_ = 0.0, stage2_flow_kg_s_ = 0.0;  ///< constant-throttle mass flows [kg/s]
+  double core_area_m2_ = 0.0, booster_area_m2_ = 0.0;       ///< reference areas [m^2]
+  double cos_azimuth_ = 1.0, sin_azimuth_ = 0.0;            ///< launch azimuth [-]
+  Eigen::Vector3d omega_;                                   ///< Earth angular velocity, ECI [rad/s]
 };
 
 }  // namespace theo

@@ -24,6 +24,16 @@
 ///  * Z > 1000 km: T = T_inf = 1000 K, M = M(1000 km); P and rho continue exponentially with the
 ///    hydrostatic pressure scale height at 1000 km, R* T / (g M) = 288 km.
 /// A NaN altitude returns NaN in every field.
+///
+/// Lookups (issue 10) do not evaluate these formulas: at construction the model is sampled into
+/// cubic Hermite pieces in geometric altitude for T, the sound-speed temperature (T_M below 86 km,
+/// T above), P and rho, with exact values and slopes at the piece ends (so each is C1 inside a
+/// layer), a piece boundary at every point where the formulas have a kink or a step (layer bases,
+/// the M/M0 nodes, 86 km, every Table I node), and pieces no wider than 1/25 of the local
+/// logarithmic scale of P, T and rho (Hermite error bound (width/scale)^4/384 = 1e-9; measured
+/// worst 7e-9 near 110 km, where the elliptical T law curves most). A lookup is a
+/// bin lookup and four cubics plus one square root, without exp or log;
+/// tests/test_atmosphere_us76.cpp checks it against the formulas (`Us76Atmosphere::exact`).
 #include "engine/models/atmosphere_us76.hpp"
 
 #include <algorithm>
@@ -31,6 +41,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "engine/models/us76_constants.hpp"
 
@@ -156,7 +167,17 @@ struct Model {
     double molar_mass_kg_kmol;        ///< M_i [kg/kmol]
     double molar_mass_step_kg_kmol;   ///< M_i+1 - M_i [kg/kmol]
   };
+  /// One tabulated piece [base, base + width]: f = c0 + t (c1 + t (c2 + t c3)), t = (Z - base)/width,
+  /// for f = T [K], sound-speed temperature [K], P [Pa], rho [kg/m^3] (rows of `c`).
+  struct Piece {
+    double inv_width_1_m;
+    std::array<std::array<double, 4>, 4> c;
+  };
   std::array<Layer, kLayerDefs.size()> layers{};
+  std::vector<double> piece_base_m;  ///< piece lower ends, increasing; the last entry is the top (1000 km)
+  std::vector<Piece> pieces;
+  static constexpr double kInvBin_1_m = 1.0e-2;     ///< 1 / (100 m bins of the piece index)
+  std::vector<std::uint16_t> first_piece_of_bin;  ///< piece holding each bin's lower end
   std::array<Interval, kUpperIntervals> intervals{};
   std::array<std::uint8_t, kKmBins> interval_of_km{};  ///< bin [86+k, 87+k) km -> interval
   AtmosphereState bottom{};                            ///< state at -5 km
@@ -191,6 +212,94 @@ struct Model {
     return {tm_K * molar_ratio, p_Pa, p_Pa * kM0OverR_kg_K_J / tm_K, us76::speed_of_sound_m_s(tm_K)};
   }
 
+  /// The formulas at Z in [-5 km, 1000 km].
+  AtmosphereState exact(double z_m) const {
+    if (z_m < kUpperBase_m) return lower_state(z_m);
+    const std::size_t km = std::min(static_cast<std::size_t>((z_m - kUpperBase_m) * 1.0e-3), kKmBins - 1);
+    const Interval& iv = intervals[interval_of_km[km]];
+    const double t = (z_m - iv.base_m) * iv.inv_width_1_m;
+    const double p_Pa = std::exp(iv.c0 + t * (iv.c1 + t * (iv.c2 + t * iv.c3)));
+    const double molar_mass = iv.molar_mass_kg_kmol + t * iv.molar_mass_step_kg_kmol;
+    const double temperature_K = upper_temperature_k(z_m);
+    return {temperature_K, p_Pa, p_Pa * molar_mass / (kGasConstant_J_kmol_K * temperature_K),
+            us76::speed_of_sound_m_s(temperature_K)};
+  }
+
+  /// T, sound-speed temperature, P, rho at Z from `exact`.
+  std::array<double, 4> sample(double z_m) const {
+    const AtmosphereState s = exact(z_m);
+    // The sound-speed temperature differs from T only where M/M0 < 1 (80-86 km: T_M there).
+    const double a = s.speed_of_sound_m_s;
+    const double sound_K = (z_m > kMolarRatioStart_m && z_m < kUpperBase_m)
+                               ? a * a / us76::kSoundSpeedSquaredPerKelvin_m2_s2_K : s.temperature_k;
+    return {s.temperature_k, sound_K, s.pressure_pa, s.density_kg_m3};
+  }
+
+  /// One-sided limits of `sample` and of its slope d/dZ at a piece end `z_m`, from inside the
+  /// piece (`direction` +1: the piece lies above; -1: below), so that a step or kink of the
+  /// formulas exactly at the end (layer base, 110 km, 86 km) never leaks in: quadratic through
+  /// the samples at 0.5, 1, 1.5 m inside (truncation ~1e-10, rounding ~1e-12 relative).
+  void end_limits(double z_m, double direction, std::array<double, 4>& value, std::array<double, 4>& slope) const {
+    const double h = 0.5 * direction;
+    const auto f1 = sample(z_m + h), f2 = sample(z_m + 2 * h), f3 = sample(z_m + 3 * h);
+    for (std::size_t k = 0; k < 4; ++k) {
+      value[k] = 3.0 * f1[k] - 3.0 * f2[k] + f3[k];
+      slope[k] = (-5.0 * f1[k] + 8.0 * f2[k] - 3.0 * f3[k]) / (2.0 * h);
+    }
+  }
+
+  /// Cuts [-5 km, 1000 km] into Hermite pieces (see the file comment).
+  void tabulate() {
+    constexpr double kScaleFraction = 1.0 / 40.0;  // piece width / local log scale of P and T
+    std::vector<double> joints{kBottom_m};
+    for (std::size_t b = 1; b < kLayerDefs.size(); ++b) {
+      const double h = kLayerDefs[b].base_m;
+      joints.push_back(kEarthRadius_m * h / (kEarthRadius_m - h));  // geometric Z of H_b
+    }
+    for (std::size_t i = 0; i + 1 < kMolarRatio.size(); ++i) joints.push_back(kMolarRatioStart_m + kMolarRatioStep_m * i);
+    for (const UpperRow& row : kUpperTable) joints.push_back(row.altitude_km * 1000.0);
+    std::sort(joints.begin(), joints.end());
+    joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+    for (std::size_t j = 0; j + 1 < joints.size(); ++j) {
+      const double lo = joints[j], hi = joints[j + 1];
+      std::array<double, 4> v{}, d{};
+      end_limits(lo, 1.0, v, d);
+      const double log_rate_1_m = std::abs(d[2] / v[2]) + std::abs(d[0] / v[0]) + std::abs(d[3] / v[3]);
+      const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) * log_rate_1_m / kScaleFraction)));
+      for (int k = 0; k < n; ++k) {
+        const double z0 = lo + (hi - lo) * k / n, z1 = (k + 1 == n) ? hi : lo + (hi - lo) * (k + 1) / n;
+        const double w = z1 - z0;
+        std::array<double, 4> f0{}, s0{}, f1{}, s1{};
+        end_limits(z0, 1.0, f0, s0);
+        end_limits(z1, -1.0, f1, s1);
+        Piece p{1.0 / w, {}};
+        for (std::size_t q = 0; q < 4; ++q) {
+          const double m0 = s0[q] * w, m1 = s1[q] * w;
+          p.c[q] = {f0[q], m0, 3.0 * (f1[q] - f0[q]) - 2.0 * m0 - m1, 2.0 * (f0[q] - f1[q]) + m0 + m1};
+        }
+        piece_base_m.push_back(z0);
+        pieces.push_back(p);
+      }
+    }
+    piece_base_m.push_back(kTop_m);
+    const auto bins = static_cast<std::size_t>((kTop_m - kBottom_m) * kInvBin_1_m) + 1;
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < bins; ++k) {
+      const double z = kBottom_m + static_cast<double>(k) / kInvBin_1_m;
+      while (i + 1 < pieces.size() && z >= piece_base_m[i + 1]) ++i;
+      first_piece_of_bin.push_back(static_cast<std::uint16_t>(i));
+    }
+  }
+
+  /// Index of the piece holding Z in [-5 km, 1000 km]: the first piece of Z's 100 m bin, then
+  /// at most a few steps up (O(1): a trajectory's stages jump kilometres within one step).
+  std::size_t locate(double z_m) const {
+    const auto bin = std::min(static_cast<std::size_t>((z_m - kBottom_m) * kInvBin_1_m), first_piece_of_bin.size() - 1);
+    std::size_t i = first_piece_of_bin[bin];
+    while (i + 1 < pieces.size() && z_m >= piece_base_m[i + 1]) ++i;
+    return i;
+  }
+
   Model() {
     double temp_K = kSeaLevelTemperature_K;
     double base_log_p = std::log(kSeaLevelPressure_Pa);
@@ -205,7 +314,6 @@ struct Model {
       temp_K += d.lapse_K_m * thickness_m;  // next layer's base T_M,b and ln P_b
       base_log_p = isothermal ? base_log_p - exponent * thickness_m : base_log_pressure - exponent * std::log(temp_K);
     }
-    bottom = lower_state(kBottom_m);
 
     std::array<double, kUpperTable.size()> z_m{}, log_p{}, molar_mass{}, log_p_slope{};
     for (std::size_t i = 0; i < kUpperTable.size(); ++i) {
@@ -233,6 +341,9 @@ struct Model {
     top_log_pressure = log_p.back();
     top_log_pressure_slope_1_m = log_p_slope.back();
     top_molar_mass_kg_kmol = molar_mass.back();
+    tabulate();
+    const Piece& first = pieces.front();  // clamp to the tabulated -5 km state: no step there
+    bottom = {first.c[0][0], first.c[2][0], first.c[3][0], us76::speed_of_sound_m_s(first.c[1][0])};
   }
 };
 
@@ -245,10 +356,8 @@ const Model& model() {
 
 AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) const {
   const Model& m = model();
-  if (altitude_m < kUpperBase_m) {
-    return altitude_m > kBottom_m ? m.lower_state(altitude_m) : m.bottom;
-  }
-  if (!(altitude_m >= kUpperBase_m)) {  // NaN
+  if (!(altitude_m >= kBottom_m)) {
+    if (altitude_m < kBottom_m) return m.bottom;
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan, nan, nan};
   }
@@ -258,17 +367,21 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
     return {kTinf_K, p_Pa, p_Pa * m.top_molar_mass_kg_kmol / (kGasConstant_J_kmol_K * kTinf_K),
             us76::speed_of_sound_m_s(kTinf_K)};
   }
-  // Whole kilometres above 86 km. A value that rounds into the neighbouring bin right at a node is
-  // harmless: adjacent intervals meet there.
-  const std::size_t km =
-      std::min(static_cast<std::size_t>((altitude_m - kUpperBase_m) * 1.0e-3), kKmBins - 1);
-  const Model::Interval& iv = m.intervals[m.interval_of_km[km]];
-  const double t = (altitude_m - iv.base_m) * iv.inv_width_1_m;
-  const double p_Pa = std::exp(iv.c0 + t * (iv.c1 + t * (iv.c2 + t * iv.c3)));
-  const double molar_mass = iv.molar_mass_kg_kmol + t * iv.molar_mass_step_kg_kmol;
-  const double temperature_K = upper_temperature_k(altitude_m);
-  return {temperature_K, p_Pa, p_Pa * molar_mass / (kGasConstant_J_kmol_K * temperature_K),
-          us76::speed_of_sound_m_s(temperature_K)};
+  const std::size_t i = m.locate(altitude_m);
+  const Model::Piece& p = m.pieces[i];
+  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
+  std::array<double, 4> f;
+  for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[q][0] + t * (p.c[q][1] + t * (p.c[q][2] + t * p.c[q][3]));
+  return {f[0], f[2], f[3], us76::speed_of_sound_m_s(f[1])};
+}
+
+AtmosphereState Us76Atmosphere::exact(double altitude_m) {
+  const Model& m = model();
+  if (!(altitude_m >= kBottom_m) || altitude_m > kTop_m) {
+    std::size_t hint = 0;
+    return Us76Atmosphere{}.at(altitude_m, hint);  // clamped, NaN or the closed-form exponential
+  }
+  return m.exact(altitude_m);
 }
 
 }  // namespace theo

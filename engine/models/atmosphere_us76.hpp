@@ -4,6 +4,8 @@
 /// linear molecular-scale-temperature gradients, hydrostatic pressure). 86–1000 km: the standard's
 /// tabulated data, interpolated so that pressure and density stay continuous (the thesis's model,
 /// Appendix A, sets them to zero above 120 km; we do not). Above 1000 km: see the .cpp.
+/// Lookups read a C1 piecewise-cubic tabulation of these formulas (relative deviation < 1e-8,
+/// no exp/log per call); `exact` evaluates the formulas themselves.
 #include <cstddef>
 
 #include "engine/models/atmosphere_state.hpp"
@@ -12,8 +14,11 @@ namespace theo {
 
 class Us76Atmosphere {
  public:
-  /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (analytic).
+  /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (the
+  /// tabulation is indexed by altitude bins).
   AtmosphereState at(double altitude_m, std::size_t& hint) const;
+  /// The standard's formulas evaluated directly (exp/log per call): the tabulation's reference.
+  static AtmosphereState exact(double altitude_m);
   /// Same, without a cursor.
   AtmosphereState at(double altitude_m) const {
     std::size_t hint = 0;

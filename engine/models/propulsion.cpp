@@ -6,12 +6,6 @@
 
 namespace theo {
 
-double LiquidCluster::thrust_n(double ambient_pressure_pa) const {
-  const double per_engine =
-      throttle * engine.vacuum_thrust_n - ambient_pressure_pa * engine.nozzle_exit_area_m2;
-  return engine_count * std::max(per_engine, 0.0);
-}
-
 double LiquidCluster::mass_flow_kg_s() const {
   return vacuum_thrust_n() / (engine.vacuum_isp_s * units::kStandardGravity_m_s2);
 }
@@ -27,17 +21,34 @@ double BoosterSet::propellant_mass_per_motor_kg() const {
   return thrust_factor * burn_time_scale * per_motor;
 }
 
-BoosterOutput BoosterSet::output(double t_s, double ambient_pressure_pa, std::size_t& thrust_hint,
-                                 std::size_t& flow_hint) const {
-  const double t_motor = t_s / burn_time_scale;
-  BoosterOutput out;
-  if (t_motor < 0.0 || t_motor > motor.vacuum_thrust_n.x().back()) return out;
-  const double vac = thrust_factor * motor.vacuum_thrust_n.at(t_motor, thrust_hint);
-  out.thrust_n = count * std::max(vac - ambient_pressure_pa * motor.nozzle_exit_area_m2, 0.0);
-  out.mass_flow_kg_s = count * (motor.mass_flow_kg_s.empty()
-                                    ? vac / (motor.vacuum_isp_s * units::kStandardGravity_m_s2)
-                                    : thrust_factor * motor.mass_flow_kg_s.at(t_motor, flow_hint));
-  return out;
+BoosterCurve::BoosterCurve(const BoosterSet& set) {
+  const SolidMotorSpec& m = set.motor;
+  // Nodes in motor time: the thrust curve's, plus the mass-flow curve's inside the burn.
+  std::vector<double> nodes(m.vacuum_thrust_n.x().begin(), m.vacuum_thrust_n.x().end());
+  const double motor_end_s = nodes.back();
+  for (double x : m.mass_flow_kg_s.x()) {
+    if (x > nodes.front() && x < motor_end_s) nodes.push_back(x);
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  if (nodes.front() > 0.0) nodes.insert(nodes.begin(), 0.0);  // the curve is clamped before its first point
+
+  const double k_all = set.count * set.thrust_factor;
+  const double flow_per_thrust = 1.0 / (m.vacuum_isp_s * units::kStandardGravity_m_s2);
+  auto vacuum = [&](double x) { return k_all * m.vacuum_thrust_n.at(x); };
+  auto flow = [&](double x) {
+    return m.mass_flow_kg_s.empty() ? vacuum(x) * flow_per_thrust : k_all * m.mass_flow_kg_s.at(x);
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double x0 = nodes[i];
+    const bool last = i + 1 == nodes.size();
+    const double width_s = last ? 1.0 : (nodes[i + 1] - x0) * set.burn_time_scale;
+    const double thrust0 = vacuum(x0), flow0 = flow(x0);
+    segments_.push_back({x0 * set.burn_time_scale, thrust0, last ? 0.0 : (vacuum(nodes[i + 1]) - thrust0) / width_s,
+                         flow0, last ? 0.0 : (flow(nodes[i + 1]) - flow0) / width_s});
+  }
+  end_s_ = motor_end_s * set.burn_time_scale;
+  exit_area_m2_ = set.count * m.nozzle_exit_area_m2;
 }
 
 std::vector<double> BoosterSet::breakpoints_s() const {

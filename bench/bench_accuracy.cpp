@@ -1,0 +1,105 @@
+/// Accuracy and cost on a random sample of a sweep's cases (issue 10).
+/// Usage: bench_accuracy STUDY.toml [CASES] [SEED] [--set key=value ...] [--no-reference]
+/// Draws CASES distinct case indices (default 200) of the study's [sweep] grid with a seeded
+/// generator (default seed 1), flies each with the study's integrator settings and against the
+/// converged reference (Dormand-Prince, rtol 1e-12, max step 0.25 s, the bench_fly reference),
+/// and prints the worst burnout errors in units of the accuracy goal (20 m, 0.38 m/s, 0.005 deg:
+/// 1 % of the thesis's success band) with the case that has them, the status agreement, and RHS
+/// evaluations and accepted steps per trajectory. With --no-reference only the study setting is
+/// flown (for `valgrind --tool=callgrind --toggle-collect='theo::fly*'`: instructions per
+/// trajectory = collected instructions / CASES).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/core/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "io/study.hpp"
+#include "io/sweep_spec.hpp"
+
+namespace {
+
+/// The accuracy goal: 1 % of the thesis's success band (altitude, speed, flight-path angle).
+constexpr double kGoalAltitude_m = 20.0, kGoalSpeed_m_s = 0.38, kGoalFpa_deg = 0.005;
+
+struct Worst {
+  double value = 0.0;
+  std::uint64_t case_index = 0;
+  void add(double v, std::uint64_t c) {
+    if (v > value) value = v, case_index = c;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> positional, sets;
+  bool with_reference = true;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--no-reference") == 0) {
+      with_reference = false;
+    } else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      sets.push_back(argv[++i]);
+    } else {
+      positional.push_back(argv[i]);
+    }
+  }
+  if (positional.empty()) {
+    std::fprintf(stderr, "usage: bench_accuracy STUDY.toml [CASES] [SEED] [--set k=v ...] [--no-reference]\n");
+    return 2;
+  }
+  const std::size_t cases = positional.size() > 1 ? std::stoul(positional[1]) : 200;
+  const std::uint64_t seed = positional.size() > 2 ? std::stoull(positional[2]) : 1;
+  const theo::Study study = theo::load_study(positional[0], sets);
+  const theo::SweepSpec spec = theo::read_sweep_spec(study);
+  const std::uint64_t grid_cases = spec.grid.case_count();
+
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::uint64_t> pick(0, grid_cases - 1);
+  std::set<std::uint64_t> chosen;
+  while (chosen.size() < std::min<std::uint64_t>(cases, grid_cases)) chosen.insert(pick(rng));
+
+  Worst dh, dv, dg;
+  long long evaluations = 0, steps = 0, compared = 0, status_mismatch = 0, burnouts = 0;
+  for (std::uint64_t c : chosen) {
+    theo::FlightConfig cfg = theo::case_config(study.flight, spec.grid, spec.configure, c);
+    const theo::FlightResult r = theo::fly(cfg);
+    evaluations += r.rhs_evaluations;
+    steps += r.steps;
+    if (r.status == theo::FlightStatus::Burnout) ++burnouts;
+    if (!with_reference) continue;
+    cfg.integrator.method = theo::IntegratorMethod::DormandPrince45;
+    cfg.integrator.relative_tolerance = 1e-12;
+    cfg.integrator.max_step_s = 0.25;
+    const theo::FlightResult ref = theo::fly(cfg);
+    if (ref.status != r.status) {
+      ++status_mismatch;
+      std::printf("case %llu: status %s, reference %s\n", static_cast<unsigned long long>(c),
+                  std::string(theo::to_string(r.status)).c_str(), std::string(theo::to_string(ref.status)).c_str());
+      continue;
+    }
+    if (ref.status != theo::FlightStatus::Burnout) continue;
+    ++compared;
+    dh.add(std::abs(r.altitude_m - ref.altitude_m) / kGoalAltitude_m, c);
+    dv.add(std::abs(r.inertial_speed_m_s - ref.inertial_speed_m_s) / kGoalSpeed_m_s, c);
+    dg.add(std::abs(r.inertial_fpa_rad - ref.inertial_fpa_rad) * theo::units::kDegPerRad / kGoalFpa_deg, c);
+  }
+  const double n = static_cast<double>(chosen.size());
+  std::printf("study %s: %zu of %llu cases (seed %llu), %lld burnout\n", positional[0].c_str(),
+              chosen.size(), static_cast<unsigned long long>(grid_cases),
+              static_cast<unsigned long long>(seed), burnouts);
+  std::printf("rhs evaluations / traj %.1f, accepted steps / traj %.1f\n", evaluations / n, steps / n);
+  if (!with_reference) return 0;
+  std::printf("compared at burnout: %lld, status differs: %lld\n", compared, status_mismatch);
+  std::printf("worst dh/20m %.4f (case %llu), dv/0.38 %.4f (case %llu), dfpa/.005 %.4f (case %llu): %s\n",
+              dh.value, static_cast<unsigned long long>(dh.case_index), dv.value,
+              static_cast<unsigned long long>(dv.case_index), dg.value,
+              static_cast<unsigned long long>(dg.case_index),
+              (dh.value <= 1 && dv.value <= 1 && dg.value <= 1 && status_mismatch == 0) ? "met" : "MISSED");
+  return 0;
+}
