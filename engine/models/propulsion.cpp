@@ -23,29 +23,34 @@ double BoosterSet::propellant_mass_per_motor_kg() const {
 
 BoosterCurve::BoosterCurve(const BoosterSet& set) {
   const SolidMotorSpec& m = set.motor;
-  // Nodes in motor time: the thrust curve's, plus the mass-flow curve's inside the burn.
-  std::vector<double> nodes(m.vacuum_thrust_n.x().begin(), m.vacuum_thrust_n.x().end());
-  const double motor_end_s = nodes.back();
-  for (double x : m.mass_flow_kg_s.x()) {
-    if (x > nodes.front() && x < motor_end_s) nodes.push_back(x);
+  // Nodes in motor time: the thrust curve's, plus the mass-flow curve's inside the burn (the
+  // catalog puts both on one grid, so usually nothing is added).
+  const auto thrust_x = m.vacuum_thrust_n.x();
+  const double motor_end_s = thrust_x.back();
+  std::vector<double> nodes(thrust_x.begin(), thrust_x.end());
+  if (!m.mass_flow_kg_s.empty() && !std::ranges::equal(m.mass_flow_kg_s.x(), thrust_x)) {
+    for (double x : m.mass_flow_kg_s.x()) {
+      if (x > nodes.front() && x < motor_end_s) nodes.push_back(x);
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   if (nodes.front() > 0.0) nodes.insert(nodes.begin(), 0.0);  // the curve is clamped before its first point
 
   const double k_all = set.count * set.thrust_factor;
   const double flow_per_thrust = 1.0 / (m.vacuum_isp_s * units::kStandardGravity_m_s2);
-  auto vacuum = [&](double x) { return k_all * m.vacuum_thrust_n.at(x); };
-  auto flow = [&](double x) {
-    return m.mass_flow_kg_s.empty() ? vacuum(x) * flow_per_thrust : k_all * m.mass_flow_kg_s.at(x);
-  };
+  std::size_t thrust_hint = 0, flow_hint = 0;  // nodes ascend: each lookup is a cursor step
+  std::vector<double> thrust(nodes.size()), flow(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const double x0 = nodes[i];
+    thrust[i] = k_all * m.vacuum_thrust_n.at(nodes[i], thrust_hint);
+    flow[i] = m.mass_flow_kg_s.empty() ? thrust[i] * flow_per_thrust : k_all * m.mass_flow_kg_s.at(nodes[i], flow_hint);
+  }
+  segments_.reserve(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
     const bool last = i + 1 == nodes.size();
-    const double width_s = last ? 1.0 : (nodes[i + 1] - x0) * set.burn_time_scale;
-    const double thrust0 = vacuum(x0), flow0 = flow(x0);
-    segments_.push_back({x0 * set.burn_time_scale, thrust0, last ? 0.0 : (vacuum(nodes[i + 1]) - thrust0) / width_s,
-                         flow0, last ? 0.0 : (flow(nodes[i + 1]) - flow0) / width_s});
+    const double inv_width = last ? 0.0 : 1.0 / ((nodes[i + 1] - nodes[i]) * set.burn_time_scale);
+    segments_.push_back({nodes[i] * set.burn_time_scale, thrust[i], last ? 0.0 : (thrust[i + 1] - thrust[i]) * inv_width,
+                         flow[i], last ? 0.0 : (flow[i + 1] - flow[i]) * inv_width});
   }
   end_s_ = motor_end_s * set.burn_time_scale;
   exit_area_m2_ = set.count * m.nozzle_exit_area_m2;
