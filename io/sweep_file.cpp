@@ -4,17 +4,15 @@
 #include <hdf5.h>
 #include <unistd.h>
 
-#include <oneapi/tbb/parallel_for.h>
-
 #include <algorithm>
 #include <ctime>
 #include <functional>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight_result_columns.hpp"
-#include "io/chunk_compressor.hpp"
 #include "io/flight_output.hpp"
 #include "engine/sweep/design_parameters.hpp"
 #include "io/sweep_spec.hpp"
@@ -26,10 +24,8 @@ namespace {
 
 constexpr const char* kCaseIndex = "case_index";
 /// Rows per HDF5 chunk: the writer writes whole chunks (rewriting the last, partial one on a timed
-/// flush), after this many seconds at the latest.
-constexpr std::uint64_t kFlushRows = 4096;
-/// zlib level of the deflate filter: 1 is ~3x faster than 6 for a few % larger files.
-constexpr int kDeflateLevel = 1;
+/// flush), after kFlushSeconds at the latest.
+constexpr std::uint64_t kFlushRows = kSweepChunkRows;
 constexpr double kFlushSeconds = 1.0;
 /// Durability against power loss: fsync at most this often.
 constexpr double kSyncSeconds = 5.0;
@@ -145,7 +141,7 @@ SweepWriter SweepWriter::create(const std::filesystem::path& path, const Study& 
   }
   g.set_attribute("axis_order", std::string_view(order));
   const std::vector<io::ColumnSpec> cols = sweep_columns(grid);
-  io::ColumnTable table = io::ColumnTable::create(f, "cases", cols, io::Chunking{kFlushRows, kDeflateLevel, true});
+  io::ColumnTable table = io::ColumnTable::create(f, "cases", cols, io::Chunking{kFlushRows, kSweepDeflateLevel, true});
   f.start_swmr_write();
   return SweepWriter(path, std::move(f), std::move(table), grid, 0);
 }
@@ -188,48 +184,40 @@ SweepWriter SweepWriter::resume(const std::filesystem::path& path, const Study& 
 }
 
 void SweepWriter::append(const SweepBlock& block) {
-  const auto cols = result_columns();
-  const std::size_t n_axes = grid_->axes().size();
-  const auto put = [this](std::size_t k, auto value) {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-    chunk_bytes_[k].insert(chunk_bytes_[k].end(), p, p + sizeof(value));
-  };
-  for (std::size_t i = 0; i < block.results.size(); ++i) {
-    const std::uint64_t index = block.first_case + i;
-    const std::vector<double> values = grid_->values(index);
-    for (std::size_t k = 0; k < n_axes; ++k) put(k, values[k]);
-    for (std::size_t j = 0; j < cols.size(); ++j) {
-      const double v = cols[j].get(block.results[i]);
-      switch (cols[j].kind) {
-        case ColumnKind::Real: put(n_axes + j, v); break;
-        case ColumnKind::Integer: put(n_axes + j, static_cast<std::int64_t>(v)); break;
-        case ColumnKind::Flag: put(n_axes + j, static_cast<std::int8_t>(v)); break;
-      }
-    }
-    put(chunk_bytes_.size() - 1, static_cast<std::int64_t>(index));
-    ++unflushed_;
+  const std::span<const FlightResult> results(block.results);
+  for (std::size_t i = 0; i < results.size();) {
+    const std::size_t take = std::min<std::size_t>(results.size() - i, kFlushRows - chunk_rows());
+    append_sweep_rows(chunk_bytes_, *grid_, block.first_case + i, results.subspan(i, take));
+    unflushed_ += take;
+    i += take;
     if (chunk_rows() == kFlushRows) submit_complete_chunk();
   }
   const auto now = std::chrono::steady_clock::now();
   if (unflushed_ > 0 && std::chrono::duration<double>(now - last_flush_).count() >= kFlushSeconds) flush();
 }
 
-std::uint64_t SweepWriter::chunk_rows() const { return chunk_bytes_.back().size() / 8; }
-
-namespace {
-
-/// Encodes every column of a chunk (each padded to a whole chunk), columns in parallel.
-void encode(std::vector<std::vector<std::uint8_t>>& encoded, const std::vector<std::vector<std::uint8_t>>& raw,
-            const std::vector<std::size_t>& element_size) {
-  encoded.resize(raw.size());
-  oneapi::tbb::parallel_for(std::size_t{0}, raw.size(), [&](std::size_t k) {
-    std::vector<std::uint8_t> whole(kFlushRows * element_size[k], 0);
-    std::copy(raw[k].begin(), raw[k].end(), whole.begin());
-    shuffle_deflate(whole, element_size[k], kDeflateLevel, encoded[k]);
-  });
+void SweepWriter::write_encoded(const EncodedChunk& chunk) {
+  write_pending();
+  if (chunk.first_row() != chunk_start_ || chunk_start_ + chunk_rows() != rows_) {
+    throw std::logic_error("SweepWriter::write_encoded: chunk " + std::to_string(chunk.index) +
+                           " out of order (next row " + std::to_string(chunk_start_) + ")");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Chunk c;
+  c.offset = chunk_start_;
+  c.rows = chunk.rows;
+  c.encoded = chunk.columns;
+  write_chunk(c);
+  // Rows reloaded by resume() inside this chunk are part of it: nothing stays buffered.
+  chunk_bytes_.assign(chunk_bytes_.size(), {});
+  chunk_start_ += chunk.rows;
+  unflushed_ = 0;
+  last_flush_ = std::chrono::steady_clock::now();
+  write_seconds_ += std::chrono::duration<double>(last_flush_ - t0).count();
+  sync_if_due();
 }
 
-}  // namespace
+std::uint64_t SweepWriter::chunk_rows() const { return chunk_bytes_.back().size() / 8; }
 
 SweepWriter::~SweepWriter() {
   if (compressing_) compressing_->wait();
@@ -260,7 +248,7 @@ void SweepWriter::submit_complete_chunk() {
   if (!compressing_) compressing_ = std::make_unique<oneapi::tbb::task_group>();
   Chunk* c = pending_.get();
   const std::vector<std::size_t> sizes = element_size_;
-  compressing_->run([c, sizes] { encode(c->encoded, c->raw, sizes); });
+  compressing_->run([c, sizes] { c->encoded = encode_sweep_chunk(c->raw, sizes); });
 }
 
 void SweepWriter::write_pending() {
@@ -285,7 +273,7 @@ void SweepWriter::flush() {
     Chunk c;
     c.offset = chunk_start_;
     c.rows = chunk_rows();
-    encode(c.encoded, chunk_bytes_, element_size_);
+    c.encoded = encode_sweep_chunk(chunk_bytes_, element_size_);
     write_chunk(c);
   }
   unflushed_ = 0;

@@ -29,6 +29,7 @@
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/hdf5.hpp"
 #include "io/study.hpp"
+#include "io/sweep_chunk.hpp"
 
 namespace theo {
 
@@ -57,6 +58,10 @@ class SweepWriter {
   /// Buffers one block of results; writes and flushes when a chunk is complete or a second has
   /// passed since the last flush.
   void append(const SweepBlock& block);
+  /// Writes a chunk flown and encoded elsewhere (another MPI rank, mpi/): it must be the chunk that
+  /// holds the next row to commit (first_row() == committed_rows() rounded down to a chunk), so
+  /// whole chunks arrive in index order; rows reloaded by resume() inside it are replaced by it.
+  void write_encoded(const EncodedChunk& chunk);
   /// Writes and flushes everything buffered (the submitted chunk, then the partial one).
   void flush();
   /// Flushes, closes, and records end time and completion in the root attributes.

@@ -16,6 +16,8 @@ void register_fly(CLI::App& app, Action& action);
 void register_surface(CLI::App& app, Action& action);
 void register_intersect(CLI::App& app, Action& action);
 void register_plot(CLI::App& app, Action& action);
-void register_sweep(CLI::App& app, Action& action);
+class SweepRanks;
+/// `ranks`: the MPI ranks of this run (mpi/), or null when the sweep runs in this process alone.
+void register_sweep(CLI::App& app, Action& action, SweepRanks* ranks = nullptr);
 
 }  // namespace theo::cli

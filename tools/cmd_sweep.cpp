@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
@@ -25,6 +26,7 @@
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
 #include "tools/cli_progress.hpp"
+#include "tools/cli_sweep_ranks.hpp"
 
 namespace theo::cli {
 
@@ -32,6 +34,21 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+/// SIGINT / SIGTERM raise g_interrupted while it lives (a clean, resumable stop).
+struct InterruptHandlers {
+  InterruptHandlers() {
+    g_interrupted = false;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptHandlers() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+};
 
 struct SweepArgs {
   std::string study, output;
@@ -94,11 +111,18 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
   t.print(std::cout);
 }
 
-int run_sweep_command(const SweepArgs& a) {
+int run_sweep_command(const SweepArgs& a, SweepRanks* ranks) {
   const Study st = load_study(a.study, a.sets);
   const SweepSpec spec = read_sweep_spec(st);
   const std::uint64_t n = spec.grid.case_count();
   const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  const bool distributed = ranks && ranks->size() > 1;
+  const SweepJob job{st.flight, spec.grid, spec.configure, a.chunk, threads, &g_interrupted};
+  if (distributed && ranks->rank() != 0) {
+    const InterruptHandlers handlers;
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+    return ranks->follow(job);
+  }
   std::cout << "sweep of study " << st.name << " (" << st.file.string() << ")\n" << spec.grid.describe();
   if (n > spec.case_limit && !a.yes) {
     throw ConfigError(st.file.string() + ": sweep: " + std::to_string(n) + " cases exceed sweep.case_limit = " +
@@ -117,15 +141,15 @@ int run_sweep_command(const SweepArgs& a) {
   const double per_case = sample_seconds_per_case(st, spec);
   std::size_t row_bytes = 0;
   for (const auto& c : sweep_columns(spec.grid)) row_bytes += c.type == io::ElementType::int8 ? 1 : 8;
-  std::cout << "threads " << threads << "; estimated time " << format_duration(per_case * double(n - start) / threads)
+  const int all_threads = threads * (distributed ? ranks->size() : 1);  // as if every rank had as many
+  if (distributed) std::cout << "ranks " << ranks->size() << " (MPI), ";
+  std::cout << "threads " << threads << "; estimated time " << format_duration(per_case * double(n - start) / all_threads)
             << " for " << (n - start) << " cases (" << fixed(1.0 / per_case, 0) << " traj/s per thread); output "
             << fixed(double(row_bytes) * double(n) / 1e6, 1) << " MB before compression\n";
   if (start > 0) std::cout << "resuming after " << start << " committed cases\n";
   std::cout.flush();
 
-  g_interrupted = false;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  std::optional<InterruptHandlers> handlers(std::in_place);
   oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
   Progress progress(n, start);
   std::uint64_t successes = 0;
@@ -135,21 +159,24 @@ int run_sweep_command(const SweepArgs& a) {
   opt.chunk_cases = a.chunk;
   opt.stop = &g_interrupted;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t done = run_sweep(st.flight, spec.grid, spec.configure, opt, [&](const SweepBlock& b) {
-    writer.append(b);
-    for (const FlightResult& r : b.results) successes += r.target_class == TargetClass::Success;
-    progress.update(b.first_case + b.results.size(), successes);
-  });
+  const std::uint64_t done =
+      distributed ? ranks->lead(job, writer, [&](std::uint64_t rows, std::uint64_t ok) { progress.update(rows, successes = ok); })
+                  : run_sweep(st.flight, spec.grid, spec.configure, opt, [&](const SweepBlock& b) {
+                      writer.append(b);
+                      for (const FlightResult& r : b.results) successes += r.target_class == TargetClass::Success;
+                      progress.update(b.first_case + b.results.size(), successes);
+                    });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress.update(done, successes, true);
   progress.finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  handlers.reset();
   const double write_s = writer.write_seconds();
   writer.finish(done == n, wall);
+  if (distributed) ranks->record(a.output);
   std::cout << "flew " << (done - start) << " cases in " << format_duration(wall) << " ("
             << fixed(double(done - start) / std::max(wall, 1e-9), 0) << " traj/s, writing " << fixed(100 * write_s / std::max(wall, 1e-9), 1)
             << "% of wall time)\n";
+  if (distributed) ranks->print_summary(std::cout, wall);
   if (done < n) {
     std::cout << "interrupted after " << done << " of " << n << " cases; everything written is valid. Continue with:\n"
               << "  theo sweep " << a.study << " -o " << a.output << " --resume\n";
@@ -247,7 +274,7 @@ int run_export_command(const ExportArgs& a) {
 
 }  // namespace
 
-void register_sweep(CLI::App& app, Action& action) {
+void register_sweep(CLI::App& app, Action& action, SweepRanks* ranks) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand("sweep", "Fly every case of the study's [sweep] grid into an HDF5 file");
   cmd->add_option("study", a->study, "study file (TOML) with a [sweep] table")->required();
@@ -258,7 +285,7 @@ void register_sweep(CLI::App& app, Action& action) {
   cmd->add_flag("--yes", a->yes, "confirm a grid larger than sweep.case_limit");
   cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
   cmd->add_option("--chunk", a->chunk, "cases per parallel task")->check(CLI::Range(1, 100000));
-  cmd->callback([a, &action] { action = [a] { return run_sweep_command(*a); }; });
+  cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_sweep_command(*a, ranks); }; });
 
   auto fa = std::make_shared<FilterArgs>();
   CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");

@@ -6,8 +6,19 @@
 #include "io/hdf5_error.hpp"
 #include "tools/cli_commands.hpp"
 #include "theo/version.hpp"
+#if THEO_WITH_MPI
+#include "mpi/mpi_sweep_ranks.hpp"
+#endif
 
 int main(int argc, char** argv) {
+#if THEO_WITH_MPI
+  // Under mpirun/srun: MPI for the whole process (before parsing: MPI_Init may edit argv).
+  theo::mpi::Session mpi(argc, argv);
+  theo::mpi::MpiSweepRanks mpi_ranks(mpi);
+  theo::cli::SweepRanks* ranks = mpi.size() > 1 ? &mpi_ranks : nullptr;
+#else
+  theo::cli::SweepRanks* ranks = nullptr;
+#endif
   CLI::App app{"THEO: launch-vehicle ascent trajectories and design-space sweeps"};
   app.require_subcommand(1);
   app.set_version_flag("--version", theo::kEngineVersion);
@@ -19,23 +30,29 @@ int main(int argc, char** argv) {
   theo::cli::register_surface(app, action);
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
-  theo::cli::register_sweep(app, action);
+  theo::cli::register_sweep(app, action, ranks);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;  // bad command line = bad input
   }
+  std::string error;  // "error: ..." or "internal error: ..."
+  int rc = 2;
   try {
     return action ? action() : 2;
   } catch (const theo::ConfigError& e) {
-    std::cerr << "theo: error: " << e.what() << "\n";
-    return 2;
+    error = std::string("error: ") + e.what();
   } catch (const theo::io::H5Error& e) {
-    std::cerr << "theo: error: " << e.what() << "\n";  // unwritable path, disk full, not our file
-    return 2;
+    error = std::string("error: ") + e.what();  // unwritable path, disk full, not our file
   } catch (const std::exception& e) {
-    std::cerr << "theo: internal error: " << e.what() << "\n";
-    return 1;
+    error = std::string("internal error: ") + e.what();
+    rc = 1;
   }
+#if THEO_WITH_MPI
+  // A sweep's failure on one rank must not leave the others waiting; rank 0 reports for all.
+  if (ranks && app.got_subcommand("sweep") && !mpi_ranks.settle_failure(error)) return rc;
+#endif
+  std::cerr << "theo: " << error << "\n";
+  return rc;
 }

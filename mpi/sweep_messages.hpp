@@ -1,0 +1,50 @@
+#pragma once
+/// The messages of a distributed sweep (mpi/mpi_sweep_ranks.hpp), on MPI_COMM_WORLD:
+///
+///   follower -> rank 0   kRequest  "host\nthreads"        first message: ready for a chunk
+///                        kChunk    an encoded chunk       done; also asks for the next one
+///                        kAbandon  chunk index (int64)    interrupted before the chunk was complete
+///                        kFailed   error text             this rank cannot go on
+///   rank 0 -> follower   kAssign   int64: a chunk index, or kStop / kCancel
+///
+/// Every follower message gets exactly one kAssign in reply, and a follower ends on kStop or
+/// kCancel, so rank 0 knows when every rank is done. Waits sleep between tests instead of spinning:
+/// ranks share cores with the flying threads.
+#include <mpi.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/sweep_chunk.hpp"
+
+namespace theo::mpi {
+
+enum Tag : int { kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kAssign = 10 };
+/// kAssign values that are not chunk indices.
+inline constexpr std::int64_t kStop = -1;    ///< no more work: end normally
+inline constexpr std::int64_t kCancel = -2;  ///< rank 0 failed (it reports why): end with exit 2
+
+/// An EncodedChunk as one byte message: index, rows, successes, column count, column sizes (uint64
+/// each), then the column bytes.
+std::vector<std::uint8_t> pack_chunk(const EncodedChunk& chunk);
+/// The inverse; throws std::runtime_error on a malformed message.
+EncodedChunk unpack_chunk(const std::vector<std::uint8_t>& bytes, std::size_t expected_columns);
+
+/// A message received whole (any source, any tag).
+struct Message {
+  int source = 0, tag = 0;
+  std::vector<std::uint8_t> bytes;
+  std::string text() const { return std::string(bytes.begin(), bytes.end()); }
+};
+/// Receives one pending message if there is one (MPI_Iprobe, then MPI_Recv).
+bool try_receive(Message& out);
+
+/// Sends `bytes` to `dest` with `tag`, sleeping while the send is pending.
+void send_bytes(int dest, int tag, const void* bytes, std::size_t size);
+void send_text(int dest, int tag, const std::string& text);
+void send_assign(int dest, std::int64_t value);
+/// Waits (sleeping) for rank 0's next kAssign.
+std::int64_t receive_assign();
+
+}  // namespace theo::mpi
