@@ -1,0 +1,217 @@
+"""`mpirun -np N theo sweep` against the one-process run, bit for bit (h5py):
+
+  (a) the bundled study with 2 and 3 ranks (1 thread each, other task sizes) and a 19,656-case
+      slice of the Table 2.4 grid with 3 ranks (2 ranks in (b), (c)): every dataset of the file (/cases, /grid, /filter, /top) has the
+      same dtype, shape and bytes as `theo sweep --threads 2` without MPI; provenance records the
+      rank count and one host line per rank.
+  (b) kill -9 of a worker rank (after the first chunk committed), --resume with 3 ranks; kill -9
+      of the writing rank 0, --resume without MPI: identical to the uninterrupted file.
+  (c) SIGTERM to mpirun (as a scheduler does): ranks exit 130, committed rows valid; a
+      one-process run interrupted inside a chunk (SIGINT) is completed by --resume with 2 ranks.
+  (d) bad input seen by rank 0 (output exists): exit 2, one error message, no rank left waiting.
+
+Run by ctest under /usr/bin/python3 with THEO_BINARY, THEO_SOURCE_DIR and THEO_MPIEXEC set. The
+machine has 2 cores, so 3 ranks run --oversubscribe (and --allow-run-as-root when root)."""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+
+THEO = os.environ["THEO_BINARY"]
+SRC = os.environ["THEO_SOURCE_DIR"]
+MPIEXEC = os.environ["THEO_MPIEXEC"]
+BUNDLED = os.path.join(SRC, "studies", "sweeps", "bundled_payload_pitch.toml")
+TABLE_2_4 = os.path.join(SRC, "studies", "sweeps", "table_2_4_validation.toml")
+# Table 2.4 restricted with --set to 2 x 4 x 27 x 7 x 13 = 19,656 cases: 5 HDF5 chunks of 4096.
+BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7]}",
+            "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
+            "sweep.axes.stage1_propellant_kg={values=[700000.0,750000.0,800000.0,850000.0,"
+            "900000.0,950000.0,1000000.0]}"]
+N_BIG = 2 * 4 * 27 * 7 * 13
+CHUNK_ROWS = 4096
+TMP = tempfile.mkdtemp(prefix="theo_sweep_mpi_")
+
+
+def path(name):
+    return os.path.join(TMP, name)
+
+
+def sweep_args(study, out, sets=(), *more):
+    a = ["sweep", study, "-o", out, "--yes"]
+    for s in sets:
+        a += ["--set", s]
+    return a + list(more)
+
+
+def mpirun(n):
+    extra = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+    return [MPIEXEC, "-np", str(n), "--oversubscribe", *extra]
+
+
+def run(cmd, expect=0, timeout=300):
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    assert r.returncode == expect, f"{' '.join(cmd)}: exit {r.returncode}, expected {expect}\n{r.stdout}\n{r.stderr}"
+    return r
+
+
+def datasets(p):
+    """Every dataset of the file: path -> numpy array."""
+    out = {}
+    with h5py.File(p, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+def same_file(got, want, what):
+    a, b = datasets(got), datasets(want)
+    assert sorted(a) == sorted(b), f"{what}: datasets differ: {sorted(set(a) ^ set(b))[:10]}"
+    for k in a:
+        assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape, \
+            f"{what}: {k}: {a[k].dtype}{a[k].shape} vs {b[k].dtype}{b[k].shape}"
+        if a[k].tobytes() != b[k].tobytes():  # bitwise: NaN payloads included
+            bad = [i for i in range(len(a[k])) if a[k][i:i + 1].tobytes() != b[k][i:i + 1].tobytes()]
+            raise AssertionError(f"{what}: {k} differs at rows {bad[:10]} ({len(bad)} rows)")
+
+
+def committed(p):
+    """Rows whose case_index reads 0, 1, 2, ... (the commit marker, written last per chunk)."""
+    with h5py.File(p, "r", swmr=True) as f:
+        ci = f["cases/case_index"][:]
+    n = 0
+    while n < len(ci) and ci[n] == n:
+        n += 1
+    return n
+
+
+def rank_pids(proc):
+    """MPI rank -> pid of the processes mpirun started on this node."""
+    kids = open(f"/proc/{proc.pid}/task/{proc.pid}/children").read().split()
+    ranks = {}
+    for k in kids:
+        try:
+            env = open(f"/proc/{k}/environ", "rb").read().split(b"\0")
+        except OSError:
+            continue
+        for e in env:
+            if e.startswith(b"OMPI_COMM_WORLD_RANK="):
+                ranks[int(e.split(b"=")[1])] = int(k)
+    return ranks
+
+
+def wait_for_rows(proc, out, rows, timeout=120):
+    """Waits until `out` has at least `rows` committed rows (an SWMR reader, as users do)."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        assert proc.poll() is None, f"sweep ended before {rows} rows: {proc.communicate()}"
+        try:
+            if os.path.exists(out) and committed(out) >= rows:
+                return
+        except (OSError, KeyError):
+            pass  # file being created
+        time.sleep(0.02)
+    raise AssertionError(f"no {rows} rows in {out} after {timeout} s")
+
+
+def check_provenance(p, ranks):
+    with h5py.File(p, "r") as f:
+        assert f.attrs["mpi_ranks"] == ranks, f"{p}: mpi_ranks {f.attrs['mpi_ranks']} != {ranks}"
+        hosts = f.attrs["mpi_hosts"].splitlines()
+        assert len(hosts) == ranks and all(h.startswith(f"rank {r} ") for r, h in enumerate(hosts)), hosts
+        cases = sum(int(h.split("cases=")[1].split()[0]) for h in hosts)
+        assert cases >= f.attrs["case_count"], f"{p}: ranks flew {cases} of {f.attrs['case_count']} cases"
+
+
+def test_identical(ref_bundled, ref_big):
+    t0 = time.time()
+    for n in (2, 3):
+        out = path(f"bundled_np{n}.h5")
+        r = run(mpirun(n) + [THEO] + sweep_args(BUNDLED, out, (), "--threads", "1", "--chunk", str(13 * n)))
+        assert f"ranks {n} (MPI)" in r.stdout and "writer (rank 0)" in r.stdout, r.stdout
+        assert r.stdout.count("sweep of study") == 1, f"only rank 0 prints:\n{r.stdout}"
+        same_file(out, ref_bundled, f"bundled, {n} ranks")
+        check_provenance(out, n)
+    out = path("big_np3.h5")
+    run(mpirun(3) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--threads", "1"))
+    same_file(out, ref_big, "Table 2.4 slice, 3 ranks")
+    check_provenance(out, 3)
+    print(f"(a) bundled with 2 and 3 ranks, Table 2.4 slice with 3, identical to one process: {time.time() - t0:.1f} s")
+
+
+def kill_rank_and_resume(ref_big, victim, resume_ranks, label):
+    out = path(f"big_kill_rank{victim}.h5")
+    proc = subprocess.Popen(mpirun(2) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--threads", "1"),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_rows(proc, out, CHUNK_ROWS)
+    pids = rank_pids(proc)
+    assert sorted(pids) == [0, 1], f"ranks found: {pids}"
+    os.kill(pids[victim], signal.SIGKILL)
+    o, e = proc.communicate(timeout=120)
+    assert proc.returncode != 0, f"{label}: mpirun exit 0 after a killed rank\n{o}\n{e}"
+    rows = committed(out)
+    assert CHUNK_ROWS <= rows < N_BIG and rows % CHUNK_ROWS == 0, f"{label}: {rows} rows committed"
+    prefix = mpirun(resume_ranks) if resume_ranks > 1 else []
+    r = run(prefix + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
+    assert f"resuming after {rows} committed cases" in r.stdout, r.stdout
+    same_file(out, ref_big, f"{label}, resumed")
+    return rows
+
+
+def test_kill(ref_big):
+    t0 = time.time()
+    w = kill_rank_and_resume(ref_big, 1, 3, "kill -9 of worker rank 1, resumed with 3 ranks")
+    z = kill_rank_and_resume(ref_big, 0, 1, "kill -9 of writing rank 0, resumed without MPI")
+    print(f"(b) kill -9 of a worker ({w} rows kept) and of the writer ({z} rows kept), resumed: {time.time() - t0:.1f} s")
+
+
+def test_interrupts(ref_big):
+    t0 = time.time()
+    out = path("big_sigterm.h5")
+    proc = subprocess.Popen(mpirun(2) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--threads", "1"),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_rows(proc, out, CHUNK_ROWS)
+    proc.send_signal(signal.SIGTERM)
+    o, e = proc.communicate(timeout=120)
+    assert "interrupted after" in o and "--resume" in o, f"SIGTERM: no resume hint\n{o}\n{e}"
+    rows = committed(out)
+    with h5py.File(out, "r") as f:
+        assert f.attrs["completed"] == 0 and len(f["cases/case_index"]) == rows, "SIGTERM: rows beyond the commit"
+    run(mpirun(3) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
+    same_file(out, ref_big, f"SIGTERM after {rows} rows, resumed with 3 ranks")
+
+    # One process, interrupted inside a chunk (a timed flush commits partial chunks); 2 ranks finish.
+    out = path("big_sigint_single.h5")
+    proc = subprocess.Popen([THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--threads", "1"),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_rows(proc, out, 1)
+    proc.send_signal(signal.SIGINT)
+    o, e = proc.communicate(timeout=120)
+    assert proc.returncode == 130, f"SIGINT: exit {proc.returncode}\n{o}\n{e}"
+    inside = committed(out)
+    r = run(mpirun(2) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
+    assert f"resuming after {inside} committed cases" in r.stdout, r.stdout
+    same_file(out, ref_big, f"one process interrupted at row {inside}, resumed with 2 ranks")
+    print(f"(c) SIGTERM to mpirun at {rows} rows, SIGINT of one process at row {inside}, resumed: "
+          f"{time.time() - t0:.1f} s")
+
+
+def test_bad_input(ref_bundled):
+    r = run(mpirun(3) + [THEO] + sweep_args(BUNDLED, ref_bundled), expect=2, timeout=60)
+    assert r.stderr.count("theo: error:") == 1 and "use --resume" in r.stderr, r.stderr
+    print("(d) bad input on rank 0: exit 2, one message")
+
+
+if __name__ == "__main__":
+    t0 = time.time()
+    ref_bundled, ref_big = path("bundled_ref.h5"), path("big_ref.h5")
+    run([THEO] + sweep_args(BUNDLED, ref_bundled, (), "--threads", "2"))
+    run([THEO] + sweep_args(TABLE_2_4, ref_big, BIG_SETS, "--threads", "2"))
+    test_identical(ref_bundled, ref_big)
+    test_kill(ref_big)
+    test_interrupts(ref_big)
+    test_bad_input(ref_bundled)
+    print(f"MPI sweep tests passed in {time.time() - t0:.1f} s")
+    sys.exit(0)
