@@ -116,7 +116,7 @@ std::uint64_t MpiSweepRanks::lead(const cli::SweepJob& job, SweepWriter& writer,
         }
         if (m.tag == kFailed) {
           rec.failed = true;
-          std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": error: " << m.text()
+          std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
                     << "; the other ranks fly its cases\n";
           send_assign(m.source, error ? kCancel : kStop);
           followers[r] = Follower::ended;

@@ -8,7 +8,8 @@
       of the writing rank 0, --resume without MPI: identical to the uninterrupted file.
   (c) SIGTERM to mpirun (as a scheduler does): ranks exit 130, committed rows valid; a
       one-process run interrupted inside a chunk (SIGINT) is completed by --resume with 2 ranks.
-  (d) bad input seen by rank 0 (output exists): exit 2, one error message, no rank left waiting.
+  (d) bad input seen by rank 0 (output exists): exit 2, one error message, no rank left waiting;
+      a rank that cannot read its study: reported once by rank 0, the others fly its cases.
 
 Run by ctest under /usr/bin/python3 with THEO_BINARY, THEO_SOURCE_DIR and THEO_MPIEXEC set. The
 machine has 2 cores, so 3 ranks run --oversubscribe (and --allow-run-as-root when root)."""
@@ -201,7 +202,15 @@ def test_interrupts(ref_big):
 def test_bad_input(ref_bundled):
     r = run(mpirun(3) + [THEO] + sweep_args(BUNDLED, ref_bundled), expect=2, timeout=60)
     assert r.stderr.count("theo: error:") == 1 and "use --resume" in r.stderr, r.stderr
-    print("(d) bad input on rank 0: exit 2, one message")
+    # A rank that cannot read its study (MPMD: rank 2 gets another command line): rank 0 reports
+    # it once, the other ranks fly its share, the file is complete; the job's exit code says 2.
+    out = path("bundled_rank_failed.h5")
+    missing = path("no_such_study.toml")
+    r = run(mpirun(2) + [THEO] + sweep_args(BUNDLED, out, (), "--threads", "1") + [":"] +
+            ["-np", "1", THEO] + sweep_args(missing, out, (), "--threads", "1"), expect=2, timeout=120)
+    assert r.stderr.count(f"theo: rank 2: error: {missing}") == 1 and "the other ranks fly its cases" in r.stderr, r.stderr
+    same_file(out, ref_bundled, "bundled with rank 2 failed")
+    print("(d) bad input on rank 0: exit 2, one message; a failed rank 2: reported once, file complete")
 
 
 if __name__ == "__main__":
