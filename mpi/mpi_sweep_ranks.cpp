@@ -133,6 +133,7 @@ std::uint64_t MpiSweepRanks::lead(const cli::SweepJob& job, SweepWriter& writer,
         const auto chunk = queue.pop_ready(next_write);
         if (!chunk) break;
         writer.write_encoded(*chunk);
+        ++written_chunks_;
         successes += chunk->successes;
         ++next_write;
         busy = true;
@@ -231,7 +232,8 @@ void MpiSweepRanks::print_summary(std::ostream& out, double wall_s) const {
   out << "  writer (rank 0): received " << cli::fixed(double(sent_bytes_) / 1e6, 2) << " MB from the other ranks ("
       << (sent_cases_ ? cli::fixed(double(sent_bytes_) / double(sent_cases_), 1) : "-") << " bytes per case); busy "
       << percent(receive_s_ + write_s_) << " of wall time (receiving " << percent(receive_s_) << ", writing "
-      << percent(write_s_) << ")\n";
+      << percent(write_s_) << ", " << (written_chunks_ ? cli::fixed(1e3 * (receive_s_ + write_s_) / double(written_chunks_), 2) : "-")
+      << " ms per chunk of " << kSweepChunkRows << " cases)\n";
 }
 
 }  // namespace theo::mpi

@@ -49,7 +49,8 @@ class MpiSweepRanks final : public cli::SweepRanks {
   State state_ = State::before;
   std::vector<RankRecord> ranks_;
   std::uint64_t sent_bytes_ = 0, sent_cases_ = 0;  ///< chunk messages from the other ranks
-  double receive_s_ = 0, write_s_ = 0;             ///< rank 0's coordinating thread
+  std::uint64_t written_chunks_ = 0;
+  double receive_s_ = 0, write_s_ = 0;  ///< rank 0's coordinating thread: receiving, writing
 };
 
 }  // namespace theo::mpi
