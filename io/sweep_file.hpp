@@ -6,7 +6,8 @@
 ///   /                 attributes: creator = "THEO", file_kind = "sweep", format_version,
 ///                     engine_version, study_name, study_file, study_text, resolved_study, overrides,
 ///                     fingerprint, grid, case_count, threads, options_given, options_used,
-///                     start_utc (and end_utc, completed, wall_time_s once finished)
+///                     start_utc (and end_utc, completed, wall_time_s once finished; mpi_ranks and
+///                     mpi_hosts after a run over MPI ranks, mpi/)
 ///   /grid/<axis>      the values of each axis (axis order in attribute "axis_order")
 ///   /cases/<column>   one row per case in grid-index order: case_index, each axis value, then
 ///                     every per-flight record (engine/flight/flight_result_columns.hpp); chunked,
