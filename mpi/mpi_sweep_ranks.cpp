@@ -114,10 +114,13 @@ std::uint64_t MpiSweepRanks::lead(const cli::SweepJob& job, SweepWriter& writer,
         } else if ((m.tag == kAbandon || m.tag == kFailed) && followers[r] == Follower::flying) {
           queue.give_back(flying[r]);
         }
-        if (m.tag == kFailed) {
-          rec.failed = true;
-          std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
-                    << "; the other ranks fly its cases\n";
+        if (m.tag == kFailed || m.tag == kAbandon) {
+          // The rank is interrupted (its own SIGINT/SIGTERM) or failed: it ends, the others fly on.
+          if (m.tag == kFailed) {
+            rec.failed = true;
+            std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
+                      << "; the other ranks fly its cases\n";
+          }
           send_assign(m.source, error ? kCancel : kStop);
           followers[r] = Follower::ended;
         } else {

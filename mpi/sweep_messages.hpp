@@ -3,7 +3,8 @@
 ///
 ///   follower -> rank 0   kRequest  "host\nthreads"        first message: ready for a chunk
 ///                        kChunk    an encoded chunk       done; also asks for the next one
-///                        kAbandon  chunk index (int64)    interrupted before the chunk was complete
+///                        kAbandon  chunk index (int64)    interrupted before the chunk was complete:
+///                                                         this rank ends, the chunk goes to another
 ///                        kFailed   error text             this rank cannot go on
 ///   rank 0 -> follower   kAssign   int64: a chunk index, or kStop / kCancel
 ///
