@@ -15,7 +15,8 @@ root=(); [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 
 run() {  # label ranks threads
   local label=$1 ranks=$2 threads=$3 launcher=()
-  [ "$ranks" -gt 1 ] && launcher=(mpirun -np "$ranks" --oversubscribe "${root[@]}")
+  # --bind-to none: on a shared machine a rank pinned to a busy core cannot move (1 rank does not pin).
+  [ "$ranks" -gt 1 ] && launcher=(mpirun -np "$ranks" --oversubscribe --bind-to none "${root[@]}")
   "${launcher[@]}" "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads "$threads" \
     --set "sweep.axes.stage1_propellant_kg={values=$stage1}" >"$out/$label.log" 2>/dev/null
   local flew; flew=$(grep '^flew' "$out/$label.log")
