@@ -22,7 +22,7 @@ run() {  # label ranks threads
   local flew; flew=$(grep '^flew' "$out/$label.log")
   local rate; rate=$(echo "$flew" | sed -E 's/.*\(([0-9]+) traj\/s.*/\1/')
   local cases; cases=$(echo "$flew" | sed -E 's/flew ([0-9]+) cases.*/\1/')
-  local wall; wall=$(echo "$flew" | sed -E 's/.* in ([0-9.]+)s .*/\1/')
+  local wall; wall=$(awk -v c="$cases" -v r="$rate" 'BEGIN { printf "%.1f", c / r }')
   local writer; writer=$(grep 'writer (rank 0)' "$out/$label.log" | sed -E 's/^ *//' || true)
   printf "%-12s %d rank(s) x %d thread(s): %7d cases in %6.1f s, %6d traj/s  %s\n" \
     "$label" "$ranks" "$threads" "$cases" "$wall" "$rate" "$writer"
