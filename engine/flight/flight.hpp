@@ -1,5 +1,6 @@
 #pragma once
-/// Flies one trajectory from ignition on the pad to final-stage burnout (or a failure), locating
+/// Flies one trajectory from ignition on the pad (or from a given state in the air, FlightConfig::
+/// initial_state) to final-stage burnout, ground impact or the time limit, locating
 /// every event exactly: lift-off (thrust = apparent weight), pitch-event edges, thrust-curve
 /// breakpoints, booster separation, staging, shroud jettison (heating falls to its threshold),
 /// ground impact. Never throws for physical outcomes: they end the flight with a status.
@@ -16,5 +17,9 @@ FlightResult fly(const FlightConfig& config, FlightHistory* history = nullptr);
 /// ECI position [m] of the pad at ignition (t = 0): on the ellipsoid at the site's geocentric
 /// latitude and longitude.
 Eigen::Vector3d pad_position(const FlightConfig& config);
+
+/// ECI state at t = 0: the `initial_state` if the config has one, else the pad carried round by
+/// the Earth (v = omega x r).
+EciState start_state(const FlightConfig& config);
 
 }  // namespace theo
