@@ -6,7 +6,8 @@
 ///   /                 attributes: creator = "THEO", file_kind = "sweep", format_version,
 ///                     engine_version, study_name, study_file, study_text, resolved_study, overrides,
 ///                     fingerprint, grid, case_count, threads, options_given, options_used,
-///                     start_utc, completed (0; 1 with end_utc, wall_time_s once finished)
+///                     start_utc, completed (0; 1 with end_utc, wall_time_s once finished;
+///                     mpi_ranks and mpi_hosts after a run over MPI ranks, mpi/)
 ///   /grid/<axis>      the values of each axis (axis order in attribute "axis_order")
 ///   /cases/<column>   one row per case in grid-index order: case_index, each axis value, then
 ///                     every per-flight record (engine/flight/flight_result_columns.hpp); chunked,
@@ -29,6 +30,7 @@
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/hdf5.hpp"
 #include "io/study.hpp"
+#include "io/sweep_chunk.hpp"
 
 namespace theo {
 
@@ -69,6 +71,10 @@ class SweepWriter {
   /// Buffers one block of results; writes and flushes when a chunk is complete or a second has
   /// passed since the last flush.
   void append(const SweepBlock& block);
+  /// Writes a chunk flown and encoded elsewhere (another MPI rank, mpi/): it must be the chunk that
+  /// holds the next row to commit (first_row() == committed_rows() rounded down to a chunk), so
+  /// whole chunks arrive in index order; rows reloaded by resume() inside it are replaced by it.
+  void write_encoded(const EncodedChunk& chunk);
   /// Writes and flushes everything buffered (the submitted chunk, then the partial one).
   void flush();
   /// Flushes and closes: every appended row is committed. Completion (attributes, /filter, /top)

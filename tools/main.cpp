@@ -7,29 +7,20 @@
 #include "io/hdf5_library.hpp"
 #include "tools/cli_commands.hpp"
 #include "theo/version.hpp"
-
-namespace {
-
-/// Runs the selected command: its exit code, 2 for bad input, 1 for an internal error.
-int run(const theo::cli::Action& action) {
-  try {
-    return action ? action() : 2;
-  } catch (const theo::ConfigError& e) {
-    std::cerr << "theo: error: " << e.what() << "\n";
-    return 2;
-  } catch (const theo::io::H5Error& e) {
-    std::cerr << "theo: error: " << e.what() << "\n";  // unwritable path, disk full, not our file
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "theo: internal error: " << e.what() << "\n";
-    return 1;
-  }
-}
-
-}  // namespace
+#if THEO_WITH_MPI
+#include "mpi/mpi_sweep_ranks.hpp"
+#endif
 
 int main(int argc, char** argv) {
   theo::io::defer_hdf5_termination();  // see io/hdf5_library.hpp
+#if THEO_WITH_MPI
+  // Under mpirun/srun: MPI for the whole process (before parsing: MPI_Init may edit argv).
+  theo::mpi::Session mpi(argc, argv);
+  theo::mpi::MpiSweepRanks mpi_ranks(mpi);
+  theo::cli::SweepRanks* ranks = mpi.size() > 1 ? &mpi_ranks : nullptr;
+#else
+  theo::cli::SweepRanks* ranks = nullptr;
+#endif
   CLI::App app{"THEO: launch-vehicle ascent trajectories and design-space sweeps"};
   app.require_subcommand(1);
   app.set_version_flag("--version", theo::kEngineVersion);
@@ -41,7 +32,7 @@ int main(int argc, char** argv) {
   theo::cli::register_surface(app, action);
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
-  theo::cli::register_sweep(app, action);
+  theo::cli::register_sweep(app, action, ranks);
   theo::cli::register_optimize(app, action);
   try {
     app.parse(argc, argv);
@@ -49,7 +40,25 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;  // bad command line = bad input
   }
-  const int rc = run(action);  // every HDF5 handle of the command is closed when it returns
+  std::string error;  // "error: ..." or "internal error: ..."
+  int rc = 2;
+  try {
+    rc = action ? action() : 2;
+  } catch (const theo::ConfigError& e) {
+    error = std::string("error: ") + e.what();
+  } catch (const theo::io::H5Error& e) {
+    error = std::string("error: ") + e.what();  // unwritable path, disk full, not our file
+  } catch (const std::exception& e) {
+    error = std::string("internal error: ") + e.what();
+    rc = 1;
+  }
+  // Every HDF5 handle of the command is closed here (RAII), on every path.
   theo::io::terminate_hdf5();
+  if (error.empty()) return rc;
+#if THEO_WITH_MPI
+  // A sweep's failure on one rank must not leave the others waiting; rank 0 reports for all.
+  if (ranks && app.got_subcommand("sweep") && !mpi_ranks.settle_failure(error)) return rc;
+#endif
+  std::cerr << "theo: " << error << "\n";
   return rc;
 }
