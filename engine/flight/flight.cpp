@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/models/orbit_elements.hpp"
-#include "engine/flight/peak_tracker.hpp"
+#include "engine/integrators/step_maxima.hpp"
 #include "engine/flight/target_check.hpp"
 
 namespace theo {
@@ -26,7 +26,10 @@ struct TimeEvent {
   int index;
 };
 
-enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kWitnessCount = 3 };
+enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
+
+/// The quantities whose maxima the flight reports, in StepMaxima order.
+enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
 
 /// Mutable state of one flight plus the callbacks the integrator needs.
 class FlightRun {
@@ -51,10 +54,12 @@ class FlightRun {
     ++mode_version_;
     cache_valid_ = false;
     stepper_.derivative_valid = false;
+    extremes_.break_continuity();
   }
   std::vector<TimeEvent> time_events() const;
   void sample(double t, const FlightStateVector& y);
-  void track_extremes(const FlightPoint& p);
+  StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
+  void track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end);
   void apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
              FlightResult& out);
   void finish(double t, const FlightStateVector& y, FlightResult& out);
@@ -70,7 +75,9 @@ class FlightRun {
   FlightStateVector cache_y_;
   bool cache_valid_ = false;
   ode::StepperState<kStateSize> stepper_;
-  PeakTracker max_q_, max_alpha_, max_q_alpha_, max_heating_;
+  StepMaxima<kExtremeCount> extremes_;
+  FlightPoint scratch_;             ///< off-cache evaluations of the extremum search
+  bool below_alpha_ceiling_ = true; ///< the alpha limit applies (changed only at the located crossing)
   double next_sample_t_ = 0;
   int mode_version_ = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
@@ -115,13 +122,20 @@ void FlightRun::sample(double t, const FlightStateVector& y) {
   history_->samples.push_back(make_sample(p, y, mode_, c_.planet.rotation_rate_rad_s() * t));
 }
 
-void FlightRun::track_extremes(const FlightPoint& p) {
-  if (!mode_.lifted_off) return;
+StepMaxima<kExtremeCount>::Values FlightRun::limit_quantities(const FlightPoint& p) const {
   const double abs_alpha = std::abs(p.alpha_rad);
-  max_q_.add(p.t_s, p.dynamic_pressure_pa);
-  max_alpha_.add(p.t_s, p.altitude_m < c_.limits.angle_of_attack_ceiling_m ? abs_alpha : 0.0);
-  max_q_alpha_.add(p.t_s, p.dynamic_pressure_pa * abs_alpha);
-  max_heating_.add(p.t_s, p.heating_w_m2);
+  return {p.dynamic_pressure_pa, below_alpha_ceiling_ ? abs_alpha : 0.0, p.dynamic_pressure_pa * abs_alpha,
+          p.heating_w_m2};
+}
+
+void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end) {
+  if (!mode_.lifted_off) return;
+  // The mode is constant on the step, so every evaluation below is the one-sided limit from inside.
+  extremes_.add_step(d.t_begin, d.t_end, [&](double t) {
+    if (t == d.t_end) return limit_quantities(point(t, y_end));
+    dyn_.evaluate(t, d.at(t), mode_, cursors_, scratch_);
+    return limit_quantities(scratch_);
+  });
 }
 
 void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
@@ -168,7 +182,7 @@ FlightResult FlightRun::run() {
   out.glow_kg = veh.glow_kg();
   out.liftoff_time_s = out.primary_pitch_start_s = out.primary_pitch_end_s = kNaN;
   out.booster_separation_s = out.stage_separation_s = out.shroud_jettison_s = kNaN;
-  for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) *tr = PeakTracker{};
+  extremes_ = StepMaxima<kExtremeCount>{};
 
   mode_.boosters_attached = veh.boosters.has_value();
   mode_.stage1_burning = veh.stage1.has_value();
@@ -181,6 +195,7 @@ FlightResult FlightRun::run() {
   y.segment<3>(idx::v) = c_.planet.angular_velocity().cross(r0);
   y[idx::mass] = out.glow_kg;
   double t = 0.0;
+  below_alpha_ceiling_ = point(t, y).altitude_m < c_.limits.angle_of_attack_ceiling_m;
   if (dyn_.pad_weight_minus_thrust_n(point(t, y)) <= 0.0) {
     mode_.lifted_off = true;
     out.liftoff_time_s = 0.0;
@@ -210,6 +225,9 @@ FlightResult FlightRun::run() {
     g[kJettison] = (mode_.lifted_off && mode_.shroud_attached)
                        ? p.heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
     g[kGroundImpact] = mode_.lifted_off ? p.altitude_m + 0.01 : 1.0;  // 1 cm below the pad
+    // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.
+    const double above_ceiling_m = p.altitude_m - c_.limits.angle_of_attack_ceiling_m;
+    g[kAlphaCeiling] = below_alpha_ceiling_ ? -above_ceiling_m : above_ceiling_m;
   };
   auto on_step = [this](const ode::DenseStep<kStateSize>& d) {
     if (history_) {
@@ -218,7 +236,7 @@ FlightResult FlightRun::run() {
         next_sample_t_ += history_->interval_s;
       }
     }
-    track_extremes(point(d.t_end, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end)));
+    track_extremes(d, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end));
   };
 
   const std::vector<TimeEvent> events = time_events();
@@ -227,7 +245,6 @@ FlightResult FlightRun::run() {
   bool done = false;
   while (!done) {
     const double t_target = events[next].t_s;
-    for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) tr->new_segment();
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
                                                                        t_target, opt, ec, st);
     switch (seg.end) {
@@ -237,6 +254,11 @@ FlightResult FlightRun::run() {
         done = true;
         continue;
       case ode::SegmentEnd::StateEvent:
+        if (seg.event == kAlphaCeiling) {  // no change of the dynamics: only the alpha limit's region
+          below_alpha_ceiling_ = !below_alpha_ceiling_;
+          extremes_.break_continuity();
+          continue;
+        }
         sample(t, y);
         if (seg.event == kLiftoff) {
           mode_.lifted_off = true;
@@ -308,14 +330,14 @@ void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) 
   out.perigee_altitude_m = el.periapsis_radius_m - req;
   out.apogee_altitude_m = el.apoapsis_radius_m - req;
 
-  out.max_dynamic_pressure_pa = max_q_.value();
-  out.max_dynamic_pressure_time_s = max_q_.time();
-  out.max_alpha_rad = max_alpha_.value();
-  out.max_alpha_time_s = max_alpha_.time();
-  out.max_q_alpha_pa_rad = max_q_alpha_.value();
-  out.max_q_alpha_time_s = max_q_alpha_.time();
-  out.max_heating_w_m2 = max_heating_.value();
-  out.max_heating_time_s = max_heating_.time();
+  out.max_dynamic_pressure_pa = extremes_.value(kMaxQ);
+  out.max_dynamic_pressure_time_s = extremes_.time(kMaxQ);
+  out.max_alpha_rad = extremes_.value(kMaxAlpha);
+  out.max_alpha_time_s = extremes_.time(kMaxAlpha);
+  out.max_q_alpha_pa_rad = extremes_.value(kMaxQAlpha);
+  out.max_q_alpha_time_s = extremes_.time(kMaxQAlpha);
+  out.max_heating_w_m2 = extremes_.value(kMaxHeating);
+  out.max_heating_time_s = extremes_.time(kMaxHeating);
 
   const StructuralLimits& lim = c_.limits;
   out.dynamic_pressure_ok = out.max_dynamic_pressure_pa <= lim.max_dynamic_pressure_pa;
