@@ -173,13 +173,18 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   if (!s) return o;
   const std::string method = s->choice("method", {"adaptive", "rk4"}, "adaptive");
   o.method = method == "adaptive" ? IntegratorMethod::DormandPrince45 : IntegratorMethod::FixedRk4;
-  o.relative_tolerance = s->number_where("relative_tolerance", o.relative_tolerance,
-                                         [](double v) { return v >= 1e-14 && v <= 1e-2; },
-                                         "in [1e-14, 1e-2]");
-  o.fixed_step_s = s->number_where("step_s", o.fixed_step_s,
-                                   [](double v) { return v > 0 && v <= 10; }, "in (0, 10]");
-  o.max_step_s = s->number_where("max_step_s", o.max_step_s, is_positive, "> 0");
+  // Defaults from the struct; ranges from IntegratorOptions::validate (one place for each).
+  o.relative_tolerance = s->number("relative_tolerance", o.relative_tolerance);
+  o.position_tolerance_m = s->number("position_tolerance_m", o.position_tolerance_m);
+  o.velocity_tolerance_m_s = s->number("velocity_tolerance_m_s", o.velocity_tolerance_m_s);
+  o.mass_tolerance_kg = s->number("mass_tolerance_kg", o.mass_tolerance_kg);
+  o.fixed_step_s = s->number("step_s", o.fixed_step_s);
+  o.max_step_s = s->number("max_step_s", o.max_step_s);
   max_time_s = s->number_where("max_flight_time_s", max_time_s, is_positive, "> 0");
+  if (const auto v = o.violation()) {
+    const std::string field = v->field;
+    s->fail(field == "fixed_step_s" ? "step_s" : field, std::string("must be ") + v->constraint);
+  }
   s->finish();
   return o;
 }

@@ -78,6 +78,8 @@ class FlightRun {
   StepMaxima<kExtremeCount> extremes_;
   FlightPoint scratch_;             ///< off-cache evaluations of the extremum search
   bool below_alpha_ceiling_ = true; ///< the alpha limit applies (changed only at the located crossing)
+  double segment_start_t_ = kNaN;   ///< start of the current integration segment [s] …
+  StepMaxima<kExtremeCount>::Values segment_start_q_{};  ///< … and the limit quantities there
   double next_sample_t_ = 0;
   int mode_version_ = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
@@ -133,7 +135,8 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
   // The mode is constant on the step, so every evaluation below is the one-sided limit from inside.
   extremes_.add_step(d.t_begin, d.t_end, [&](double t) {
     if (t == d.t_end) return limit_quantities(point(t, y_end));
-    dyn_.evaluate(t, d.at(t), mode_, cursors_, scratch_);
+    if (t == segment_start_t_) return segment_start_q_;
+    dyn_.evaluate_kinematics(t, d.at(t), mode_, cursors_, scratch_);
     return limit_quantities(scratch_);
   });
 }
@@ -245,6 +248,9 @@ FlightResult FlightRun::run() {
   bool done = false;
   while (!done) {
     const double t_target = events[next].t_s;
+    // The integrator evaluates the start point anyway (cached): keep its limit quantities.
+    segment_start_t_ = t;
+    segment_start_q_ = limit_quantities(point(t, y));
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
                                                                        t_target, opt, ec, st);
     switch (seg.end) {

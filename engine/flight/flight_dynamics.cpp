@@ -17,12 +17,16 @@ Eigen::Vector3d horizontal(const Eigen::Vector3d& r, double azimuth_rad) {
 }  // namespace
 
 double pitch_angle_rad(const FlightPoint& p) {
-  return std::asin(std::clamp(p.body_axis.dot(p.up), -1.0, 1.0));
+  // atan2 of the vertical and horizontal components, not asin of the vertical one: asin's slope is
+  // infinite at 90 deg, where the primary pitch event starts, so asin turned the last bit of
+  // rounding of a unit vector into a 1e-8 rad pitch-angle jitter (0.4 m at burnout, which made
+  // burnout converge non-monotonically at tight tolerances).
+  const double vertical = p.body_axis.dot(p.up);
+  return std::atan2(vertical, (p.body_axis - vertical * p.up).norm());
 }
 
-void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,
-                              FlightCursors& cur, FlightPoint& p) const {
-  const Vehicle& veh = c_.vehicle;
+void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode,
+                                         FlightCursors& cur, FlightPoint& p) const {
   p.t_s = t;
   p.r = y.segment<3>(idx::r);
   p.v = y.segment<3>(idx::v);
@@ -36,24 +40,6 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   p.mach = p.air.speed_of_sound_m_s > 0 ? p.speed_rel_m_s / p.air.speed_of_sound_m_s : 0.0;
   p.dynamic_pressure_pa = 0.5 * p.air.density_kg_m3 * p.speed_rel_m_s * p.speed_rel_m_s;
   p.heating_w_m2 = c_.heating_k_factor * p.dynamic_pressure_pa * p.speed_rel_m_s;
-
-  // Propulsion.
-  double thrust = 0, flow = 0;
-  if (mode.boosters_attached) {
-    const BoosterOutput b = veh.boosters->output(t, p.air.pressure_pa, cur.booster_thrust, cur.booster_flow);
-    thrust += b.thrust_n;
-    flow += b.mass_flow_kg_s;
-  }
-  if (mode.stage1_burning) {
-    thrust += veh.stage1->engines.thrust_n(p.air.pressure_pa);
-    flow += veh.stage1->engines.mass_flow_kg_s();
-  }
-  if (mode.stage2_burning) {
-    thrust += veh.stage2->engines.thrust_n(p.air.pressure_pa);
-    flow += veh.stage2->engines.mass_flow_kg_s();
-  }
-  p.thrust_n = thrust;
-  p.mass_flow_kg_s = flow;
 
   // Attitude: body axis from the pitch law.
   const bool moving = p.speed_rel_m_s > 1e-9;
@@ -88,6 +74,30 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   const double cos_a = p.body_axis.dot(p.v_rel_hat);
   const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
   p.alpha_rad = sign * std::atan2(sin_a, cos_a);
+}
+
+void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,
+                              FlightCursors& cur, FlightPoint& p) const {
+  evaluate_kinematics(t, y, mode, cur, p);
+  const Vehicle& veh = c_.vehicle;
+
+  // Propulsion.
+  double thrust = 0, flow = 0;
+  if (mode.boosters_attached) {
+    const BoosterOutput b = veh.boosters->output(t, p.air.pressure_pa, cur.booster_thrust, cur.booster_flow);
+    thrust += b.thrust_n;
+    flow += b.mass_flow_kg_s;
+  }
+  if (mode.stage1_burning) {
+    thrust += veh.stage1->engines.thrust_n(p.air.pressure_pa);
+    flow += veh.stage1->engines.mass_flow_kg_s();
+  }
+  if (mode.stage2_burning) {
+    thrust += veh.stage2->engines.thrust_n(p.air.pressure_pa);
+    flow += veh.stage2->engines.mass_flow_kg_s();
+  }
+  p.thrust_n = thrust;
+  p.mass_flow_kg_s = flow;
 
   // Aerodynamics.
   p.reference_area_m2 =
@@ -96,7 +106,10 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   p.drag_coefficient = c_.aerodynamics.drag_coefficient(p.mach, cur.aero);
   p.drag_n = p.drag_coefficient * qa;
   Eigen::Vector3d aero = -p.drag_n * p.v_rel_hat;
+  const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;  // as for alpha
+  const double sin_a = normal.norm();
   if (c_.aerodynamics.lift_model() != LiftModelKind::None && sin_a > 1e-12) {
+    const double sign = p.alpha_rad < 0 ? -1.0 : 1.0;  // alpha's sign: atan2 > 0 when sin_a > 0
     p.lift_coefficient = c_.aerodynamics.lift_coefficient(p.mach, p.alpha_rad, cur.aero);
     p.lift_n = p.lift_coefficient * qa;
     // Positive CL lifts toward increasing flight-path angle: the upward normal of v_rel in the

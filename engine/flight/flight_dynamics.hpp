@@ -85,6 +85,11 @@ class FlightDynamics {
   /// All quantities at (t, y) in `mode`, written into `p` (no allocation, no copy).
   void evaluate(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
                 FlightPoint& p) const;
+  /// The part of `evaluate` that needs no forces: position, altitude, air data, q, heating,
+  /// attitude and alpha (thrust, aerodynamic coefficients, forces, gravity and acceleration are
+  /// left as they were). What the limit quantities need, at about half the cost.
+  void evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
+                           FlightPoint& p) const;
   /// dy/dt at (t, y) in `mode`.
   void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
   const FlightConfig& config() const { return c_; }

@@ -1,5 +1,7 @@
 #pragma once
 /// Integrator settings (study `[integrator]`).
+#include <optional>
+
 namespace theo {
 
 enum class IntegratorMethod {
@@ -9,6 +11,17 @@ enum class IntegratorMethod {
   FixedRk4,
 };
 
+/// A field of IntegratorOptions outside its allowed range.
+struct OptionViolation {
+  const char* field;       ///< member name
+  double value;
+  const char* constraint;  ///< "in [1e-14, 1e-2]", "> 0", ...
+};
+
+/// The local error allowed per adaptive step is, per component, atol + rtol |y|: the absolute
+/// tolerances set the floor that tightening `relative_tolerance` alone cannot go below (with the
+/// defaults, rtol |r| = 0.064 m already exceeds the 1 mm position floor at rtol 1e-8; below rtol
+/// ~1e-10 the floors rule). bench/README.md shows burnout converging as both are tightened.
 struct IntegratorOptions {
   IntegratorMethod method = IntegratorMethod::DormandPrince45;
   double relative_tolerance = 1e-8;  ///< local error per step relative to |y| [-] (bench/: meets the accuracy goal)
@@ -19,6 +32,11 @@ struct IntegratorOptions {
   double max_step_s = 50.0;          ///< largest adaptive step [s]
   double initial_step_s = 0.5;       ///< first adaptive step trial [s]
   int max_steps = 1000000;           ///< safety stop against step-size collapse
+
+  /// The first field outside its range (NaN is outside every range), or none.
+  std::optional<OptionViolation> violation() const;
+  /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
+  void validate() const;
 };
 
 }  // namespace theo

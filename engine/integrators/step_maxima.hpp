@@ -29,9 +29,11 @@ inline constexpr double kMinimumSearchStep_s = 1e-6;
 /// A candidate is searched when its Hermite estimate, with its rise above the step's ends taken
 /// this many times, could beat the running maximum (the Hermite's error is a fraction of the rise).
 inline constexpr double kCandidateRiseFactor = 2.0;
-/// Time tolerance of the peak search [s]: the value is then exact to Q'' (1e-6)^2, far below the
-/// integration error.
-inline constexpr double kPeakTimeTolerance_s = 1e-6;
+/// Time tolerance of the peak search [s]. Near a peak Q = Q_max (1 - (dt / tau)^2 / 2) with a
+/// curvature time scale tau >= 10 s for an ascent's q, alpha and heating, so 0.1 ms leaves the value
+/// exact to 5e-11 relative; the peak's time is itself only defined to ~tau sqrt(2 rtol) (1 ms at
+/// rtol 1e-8) by the integration, so a tighter search would buy nothing.
+inline constexpr double kPeakTimeTolerance_s = 1e-4;
 /// Evaluation cap of one peak search (Brent converges in about 10 from the Hermite guess).
 inline constexpr int kMaximumPeakEvaluations = 60;
 
