@@ -56,15 +56,28 @@ void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
         fixed(r.apogee_altitude_m / 1000, 3), "km", "above equatorial radius");
   t.row("eccentricity / inclination", fixed(r.eccentricity, 6) + " / " + fixed(r.inclination_rad * deg, 4),
         "- / deg", "");
-  t.row("max dynamic pressure", fixed(r.max_dynamic_pressure_pa, 1), "Pa",
-        fixed(r.max_dynamic_pressure_pa * psf, 1) + " psf at " + fixed(r.max_dynamic_pressure_time_s, 2) +
-        " s " + (r.dynamic_pressure_ok ? "ok" : "EXCEEDED"));
+  const auto verdict = [](bool ok) { return ok ? std::string(" ok") : std::string(" EXCEEDED"); };
+  t.row("max dynamic pressure", fixed(r.max_dynamic_pressure_pa * psf, 2), "psf",
+        fixed(r.max_dynamic_pressure_pa, 1) + " Pa at " + fixed(r.max_dynamic_pressure_time_s, 3) + " s" +
+        verdict(r.dynamic_pressure_ok));
+  t.row("  margin to q limit", fixed(r.dynamic_pressure_margin_pa * psf, 2), "psf", "limit - max");
   t.row("max alpha (below ceiling)", fixed(r.max_alpha_rad * deg, 3), "deg",
-        "at " + fixed(r.max_alpha_time_s, 2) + " s " + (r.alpha_ok ? "ok" : "EXCEEDED"));
+        "at " + fixed(r.max_alpha_time_s, 3) + " s" + verdict(r.alpha_ok));
+  t.row("  margin to alpha limit", fixed(r.alpha_margin_rad * deg, 3), "deg", "limit - max");
   t.row("max q*alpha", fixed(r.max_q_alpha_pa_rad * deg * psf, 1), "deg psf",
-        "at " + fixed(r.max_q_alpha_time_s, 2) + " s " + (r.q_alpha_ok ? "ok" : "EXCEEDED"));
-  t.row("max heating rate", fixed(r.max_heating_w_m2, 1), "W/m^2",
-        fixed(r.max_heating_w_m2 * btu, 3) + " BTU/ft^2/s at " + fixed(r.max_heating_time_s, 2) + " s");
+        "at " + fixed(r.max_q_alpha_time_s, 3) + " s" + verdict(r.q_alpha_ok));
+  t.row("  margin to q*alpha limit", fixed(r.q_alpha_margin_pa_rad * deg * psf, 1), "deg psf", "limit - max");
+  t.row("max heating indicator k*q*V", fixed(r.max_heating_w_m2 * btu, 3), "BTU/ft^2/s",
+        fixed(r.max_heating_w_m2, 1) + " W/m^2 at " + fixed(r.max_heating_time_s, 2) +
+        " s; free-molecular q*V (thesis Eq. 3.5) for shroud jettison, not a wall heat flux");
+  t.row("lift-off thrust / weight", fixed(r.liftoff_thrust_to_weight, 3), "-", "at ignition, on the pad");
+  t.row("stage 1 dry before boosters", r.stage1_dry_before_boosters ? "yes" : "no", "-",
+        r.stage1_dry_before_boosters
+            ? "stage 1 separates at " + fixed(r.stage_separation_s, 1) + " s; stage 2 ignites and carries the "
+              "burning boosters until they separate at " + fixed(r.booster_separation_s, 1) + " s (thesis 7.3)"
+            : "");
+  t.row("worst miss / tolerance", fixed(r.worst_miss_fraction, 3), "-",
+        r.success_at_tolerance_edge ? "success AT THE EDGE of a tolerance band" : "");
   t.row("lift-off", fixed(r.liftoff_time_s, 3), "s", "");
   t.row("primary pitch", fixed(r.primary_pitch_start_s, 3) + " - " + fixed(r.primary_pitch_end_s, 3), "s", "");
   t.row("booster separation", fixed(r.booster_separation_s, 3), "s", "");

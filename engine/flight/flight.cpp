@@ -199,6 +199,12 @@ FlightResult FlightRun::run() {
   y[idx::mass] = out.glow_kg;
   double t = 0.0;
   below_alpha_ceiling_ = point(t, y).altitude_m < c_.limits.angle_of_attack_ceiling_m;
+  {
+    const double thrust_n = point(t, y).thrust_n;
+    out.liftoff_thrust_to_weight = thrust_n / (thrust_n + dyn_.pad_weight_minus_thrust_n(point(t, y)));
+  }
+  out.stage1_dry_before_boosters =
+      veh.boosters && veh.stage1 && veh.stage1->burn_time_s() < veh.boosters->burn_time_s();
   if (dyn_.pad_weight_minus_thrust_n(point(t, y)) <= 0.0) {
     mode_.lifted_off = true;
     out.liftoff_time_s = 0.0;
@@ -346,9 +352,12 @@ void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) 
   out.max_heating_time_s = extremes_.time(kMaxHeating);
 
   const StructuralLimits& lim = c_.limits;
-  out.dynamic_pressure_ok = out.max_dynamic_pressure_pa <= lim.max_dynamic_pressure_pa;
-  out.alpha_ok = out.max_alpha_rad <= lim.max_angle_of_attack_rad;
-  out.q_alpha_ok = out.max_q_alpha_pa_rad <= lim.max_q_alpha_pa_rad;
+  out.dynamic_pressure_margin_pa = lim.max_dynamic_pressure_pa - out.max_dynamic_pressure_pa;
+  out.alpha_margin_rad = lim.max_angle_of_attack_rad - out.max_alpha_rad;
+  out.q_alpha_margin_pa_rad = lim.max_q_alpha_pa_rad - out.max_q_alpha_pa_rad;
+  out.dynamic_pressure_ok = out.dynamic_pressure_margin_pa >= 0;
+  out.alpha_ok = out.alpha_margin_rad >= 0;
+  out.q_alpha_ok = out.q_alpha_margin_pa_rad >= 0;
 
   // Target (thesis §2.5.1): altitude, circular speed at the target altitude, zero inertial FPA.
   const double r_target = c_.planet.surface_radius_m(p.r.z() / p.r.norm()) + c_.target.altitude_m;
@@ -361,6 +370,9 @@ void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) 
                         out.target_speed_m_s, out.fpa_miss_rad};
   out.normalized_miss = normalized_miss(miss, c_.tolerances);
   out.target_class = classify_target(miss, out.status, c_.tolerances);
+  out.worst_miss_fraction = worst_miss_fraction(miss, c_.tolerances);
+  out.success_at_tolerance_edge =
+      out.target_class == TargetClass::Success && out.worst_miss_fraction > kToleranceEdgeFraction;
 
   // Velocity budget (thesis Eq. 4.13–4.14). Along the Earth-relative velocity,
   //   dV/dt = T cos(alpha)/m - D/m + g . v_hat + (centrifugal) . v_hat   (lift, Coriolis: normal),

@@ -54,8 +54,22 @@ struct FlightResult {
   double max_alpha_time_s = 0.0;
   double max_q_alpha_pa_rad = 0.0;  ///< max q*|alpha|
   double max_q_alpha_time_s = 0.0;
-  double max_heating_w_m2 = 0.0;
+  double max_heating_w_m2 = 0.0;  ///< free-molecular heating indicator k q V (thesis Eq. 3.5), not a wall heat flux
   double max_heating_time_s = 0.0;
+
+  // Margins: limit minus maximum, in SI (negative: exceeded by that much).
+  double dynamic_pressure_margin_pa = 0.0;
+  double alpha_margin_rad = 0.0;
+  double q_alpha_margin_pa_rad = 0.0;
+
+  // Physical sanity flags.
+  double liftoff_thrust_to_weight = 0.0;  ///< thrust / apparent weight on the pad at ignition [-]
+  /// Stage 1 burns out while the boosters still burn: stage 2 ignites then and carries the burning
+  /// boosters until their separation (thesis §7.3's RSRM V case: a real design complication).
+  bool stage1_dry_before_boosters = false;
+  double worst_miss_fraction = 0.0;  ///< largest |miss| / its success tolerance (<= 1: success band)
+  /// Success, but some miss uses more than kToleranceEdgeFraction of its band.
+  bool success_at_tolerance_edge = false;
 
   // Event times (mission time since ignition) [s].
   double liftoff_time_s = 0.0;
@@ -74,7 +88,7 @@ struct FlightResult {
   double dv_required_m_s = 0.0;    ///< dv_orbit + steering + drag + gravity + rotation
   double dv_propellant_m_s = 0.0;  ///< integral of T/m (delivered by the propellant)
 
-  // Limits (values above, pass flags here).
+  // Limits (values and margins above; pass flags here: ok <=> margin >= 0).
   bool dynamic_pressure_ok = true;
   bool alpha_ok = true;
   bool q_alpha_ok = true;

@@ -1,5 +1,6 @@
 #include "engine/flight/target_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace theo {
@@ -23,6 +24,11 @@ TargetClass classify_target(const TargetMiss& m, FlightStatus status, const Succ
     return TargetClass::Partial;
   }
   return TargetClass::Fail;
+}
+
+double worst_miss_fraction(const TargetMiss& m, const SuccessTolerances& tol) {
+  const Scaled s = scaled(m, tol);
+  return std::max({std::abs(s.h), std::abs(s.v), std::abs(s.g)});
 }
 
 double normalized_miss(const TargetMiss& m, const SuccessTolerances& tol) {

@@ -19,5 +19,12 @@ struct TargetMiss {
 TargetClass classify_target(const TargetMiss& m, FlightStatus status, const SuccessTolerances& tol);
 /// RSS of the three misses, each divided by its success tolerance (1 = on the tolerance box).
 double normalized_miss(const TargetMiss& m, const SuccessTolerances& tol);
+/// Largest of the three |miss| / tolerance: how much of its band the worst miss uses.
+double worst_miss_fraction(const TargetMiss& m, const SuccessTolerances& tol);
+
+/// A success whose worst miss uses more than this fraction of its band sits at the edge of a
+/// tolerance: a small change of the model or the design may lose it (flag
+/// `success_at_tolerance_edge`).
+inline constexpr double kToleranceEdgeFraction = 0.9;
 
 }  // namespace theo
