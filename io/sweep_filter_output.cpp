@@ -77,22 +77,26 @@ FilterSelection write_sweep_filter(const std::filesystem::path& path, const Succ
   write_index("partial_index", sel.partial, "rows that are partial successes only");
   write_index("successful_within_limits_index", sel.successful_within_limits,
               "successful rows that respect max q, alpha and q*alpha");
-  // Copies of the successful rows, gathered column by column and block by block.
-  const io::Group copies = io::Group::create(g, "successful");
+  // Copies of the successful rows and of those within limits (with their limit margins), gathered
+  // column by column and block by block.
   const io::Group cases = io::Group::open(f, "cases");
-  for (const std::string& name : sweep_column_names(f)) {
-    std::vector<double> v;
-    v.reserve(sel.successful.size());
-    auto next = sel.successful.begin();
-    for (std::uint64_t off = 0; off < n && next != sel.successful.end(); off += kFilterBlockRows) {
-      const std::uint64_t count = std::min(kFilterBlockRows, n - off);
-      if (*next >= off + count) continue;
-      const SweepRows b = read_sweep_rows(f, {name}, off, count);
-      for (; next != sel.successful.end() && *next < off + count; ++next) v.push_back(b.columns[0][*next - off]);
+  for (const auto& [group, rows] : {std::pair{"successful", &sel.successful},
+                                    std::pair{"successful_within_limits", &sel.successful_within_limits}}) {
+    const io::Group copies = io::Group::create(g, group);
+    for (const std::string& name : sweep_column_names(f)) {
+      std::vector<double> v;
+      v.reserve(rows->size());
+      auto next = rows->begin();
+      for (std::uint64_t off = 0; off < n && next != rows->end(); off += kFilterBlockRows) {
+        const std::uint64_t count = std::min(kFilterBlockRows, n - off);
+        if (*next >= off + count) continue;
+        const SweepRows b = read_sweep_rows(f, {name}, off, count);
+        for (; next != rows->end() && *next < off + count; ++next) v.push_back(b.columns[0][*next - off]);
+      }
+      const io::Dataset src = io::Dataset::open(cases, name);
+      io::Dataset::create<double>(copies, name, std::span<const double>(v),
+                                  {src.attribute<std::string>("units"), src.attribute<std::string>("description")});
     }
-    const io::Dataset src = io::Dataset::open(cases, name);
-    io::Dataset::create<double>(copies, name, std::span<const double>(v),
-                                {src.attribute<std::string>("units"), src.attribute<std::string>("description")});
   }
 
   // Re-fly the top cases with full histories.

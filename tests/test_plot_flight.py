@@ -140,6 +140,26 @@ def main():
             close(columns["alpha_limit_applies"],
                   (h5["flight"]["altitude_m"][()] < 50000.0).astype(float))
 
+        # The max-|alpha| marker sits on the plotted (signed) alpha curve: with the ceiling at 3 km only
+        # the primary pitch-over counts, where alpha is negative (body ahead of the velocity, down to
+        # about -1 deg), so the marker must be at -max|alpha|, not +max|alpha|.
+        low = os.path.join(tmp, "low_ceiling.h5")
+        run(["fly", STUDY, "-o", low, "--set", "limits.angle_of_attack_ceiling_m=3000"])
+        data = os.path.join(tmp, "low_ceiling.csv")
+        run(["plot", low, "--csv", data, "--panels", "alpha"])
+        columns, meta = read_plot_csv(data)
+        with h5py.File(low, "r") as h5:
+            r = h5["flight"]["result"]
+            max_alpha_deg = math.degrees(r["max_alpha_rad"][0])
+            t_peak = r["max_alpha_time_s"][0]
+            t, alpha_deg = h5["flight"]["time_s"][()], np.degrees(h5["flight"]["alpha_rad"][()])
+            below = h5["flight"]["altitude_m"][()] < 3000.0
+        assert alpha_deg[below].min() < -0.5 and -alpha_deg[below].min() > alpha_deg[below].max()
+        assert abs(meta["peak"]["alpha_deg"] + max_alpha_deg) < 1e-9, (meta["peak"], max_alpha_deg)
+        # ... and on the curve: the sampled history bounds it from above by at most the 1 s sampling.
+        assert meta["peak"]["alpha_deg"] <= alpha_deg[below].min() + 1e-9
+        assert abs(t_peak - t[below][np.argmin(alpha_deg[below])]) < 1.0
+
         # Panel selection: the CSV holds only the chosen panels' columns; size follows the grid.
         png, data = os.path.join(tmp, "two.png"), os.path.join(tmp, "two.csv")
         run(["plot", flight, "-o", png, "--csv", data, "--panels", "q,qalpha"])

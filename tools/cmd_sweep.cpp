@@ -73,15 +73,17 @@ std::string given_text(const SweepArgs& a) {
 void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
   io::File f = io::File::open(path, io::FileMode::read_only);
   const std::vector<std::string> shown{"glow_kg", "altitude_m", "inertial_speed_m_s", "inertial_fpa_rad",
-                                       "max_dynamic_pressure_pa", "dynamic_pressure_ok", "alpha_ok", "q_alpha_ok"};
+                                       "max_dynamic_pressure_pa", "dynamic_pressure_margin_pa", "alpha_margin_rad",
+                                       "q_alpha_margin_pa_rad", "dynamic_pressure_ok", "alpha_ok", "q_alpha_ok"};
   std::cout << "successful: " << sel.successful.size() << " (within limits: " << sel.successful_within_limits.size()
             << "), partial: " << sel.partial.size() << " of " << sweep_row_count(f) << " cases\n";
   Table t;
-  t.row("case", "row", "GLOW kg", "altitude m", "inertial speed m/s", "inertial FPA deg", "max q Pa", "limits");
+  t.row("case", "row", "GLOW kg", "altitude m", "inertial speed m/s", "inertial FPA deg", "max q Pa",
+        "margins q psf / alpha deg / q*alpha deg psf", "limits");
   for (const auto& [label, idx] : {std::pair{"top (smallest miss)", sel.best_miss},
                                    std::pair{"min GLOW, successful, within limits", sel.min_glow}}) {
     if (!idx) {
-      t.row(label, "-", "-", "-", "-", "-", "-", "-");
+      t.row(label, "-", "-", "-", "-", "-", "-", "-", "-");
       continue;
     }
     const SweepRows row = read_sweep_rows(f, shown, *idx, 1);
@@ -89,7 +91,11 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
     const bool ok = v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0;
     t.row(label, std::to_string(*idx), fixed(v("glow_kg"), 0), fixed(v("altitude_m"), 1),
           fixed(v("inertial_speed_m_s"), 2), fixed(v("inertial_fpa_rad") * units::kDegPerRad, 3),
-          fixed(v("max_dynamic_pressure_pa"), 0), ok ? "ok" : "violated");
+          fixed(v("max_dynamic_pressure_pa"), 0),
+          fixed(v("dynamic_pressure_margin_pa") / units::kPascalPerPsf, 1) + " / " +
+              fixed(v("alpha_margin_rad") * units::kDegPerRad, 2) + " / " +
+              fixed(v("q_alpha_margin_pa_rad") * units::kDegPerRad / units::kPascalPerPsf, 0),
+          ok ? "ok" : "violated");
   }
   t.print(std::cout);
 }

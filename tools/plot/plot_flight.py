@@ -202,13 +202,25 @@ PEAKS = {
 }
 
 
-def peak_value(name, result, series):
-    """A recorded peak in the panel's units (the result's value, scaled like the series)."""
+def signed_at(time, values, t_peak):
+    """Sign of the plotted series at t_peak: of the sample nearest in time (at an event instant, of
+    the larger of the two rows before and after), so a peak of |alpha| is drawn on the curve."""
+    gap = np.abs(time - t_peak)
+    nearest = np.flatnonzero(gap <= gap.min() + 1e-9)
+    value = values[nearest[np.argmax(np.abs(values[nearest]))]]
+    return -1.0 if value < 0 else 1.0
+
+
+def peak_value(name, result, series, time):
+    """A recorded peak in the panel's units (the result's value, scaled like the series). The
+    alpha peak is of |alpha| while the panel plots signed alpha: it takes alpha's sign there."""
     raw = result.get(PEAKS[name][0], math.nan)
     if name == "q":
         return raw * series[0].scale
     if name == "alpha":
-        return raw * DEG_PER_RAD
+        t_peak = result.get(PEAKS[name][1], math.nan)
+        sign = signed_at(time, series[0].values, t_peak) if math.isfinite(t_peak) else 1.0
+        return sign * raw * DEG_PER_RAD
     return raw * DEG_PER_RAD * series[0].scale
 
 
@@ -240,10 +252,10 @@ def draw(path, meta, status, target, result, units, time, panels, spans, events)
             ax.axvline(t, color=color, ls=style, lw=0.9, alpha=0.8)
         if name in PEAKS:
             value_key, time_key, label = PEAKS[name]
-            t_peak, value = result.get(time_key, math.nan), peak_value(name, result, series)
+            t_peak, value = result.get(time_key, math.nan), peak_value(name, result, series, time)
             if math.isfinite(t_peak) and math.isfinite(value):
                 ax.plot([t_peak], [value], "o", color="tab:red", ms=5,
-                        label=f"{label} {value:.4g} at {t_peak:.1f} s")
+                        label=f"{label} {abs(value):.4g} at {t_peak:.1f} s")
         if name in flags and flags[name] in result:
             ok = result[flags[name]] != 0.0
             ax.set_title(f"{title} — {'within limit' if ok else 'LIMIT EXCEEDED'}", fontsize=10,
@@ -310,7 +322,7 @@ def main(argv):
         peaks = {}
         for name, _, _, series, _ in panels:
             if name in PEAKS:
-                t, value = result.get(PEAKS[name][1], math.nan), peak_value(name, result, series)
+                t, value = result.get(PEAKS[name][1], math.nan), peak_value(name, result, series, time)
                 if math.isfinite(t) and math.isfinite(value):
                     peaks[series[0].column] = (t, value)
         write_csv(args.csv, args.flight, meta, args.units, time, panels, alpha_applies, events,
