@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/models/orbit_elements.hpp"
-#include "engine/flight/peak_tracker.hpp"
+#include "engine/integrators/step_maxima.hpp"
 #include "engine/flight/target_check.hpp"
 
 namespace theo {
@@ -26,7 +26,10 @@ struct TimeEvent {
   int index;
 };
 
-enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kWitnessCount = 3 };
+enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
+
+/// The quantities whose maxima the flight reports, in StepMaxima order.
+enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
 
 /// Mutable state of one flight plus the callbacks the integrator needs.
 class FlightRun {
@@ -53,10 +56,12 @@ class FlightRun {
     ++mode_version_;
     cache_valid_ = false;
     stepper_.derivative_valid = false;
+    extremes_.break_continuity();
   }
   std::vector<TimeEvent> time_events() const;
   void sample(double t, const FlightStateVector& y);
-  void track_extremes(const FlightPoint& p);
+  StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
+  void track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end);
   void apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
              FlightResult& out);
   void finish(double t, const FlightStateVector& y, FlightResult& out);
@@ -73,7 +78,11 @@ class FlightRun {
   FlightStateVector cache_y_;
   bool cache_valid_ = false;
   ode::StepperState<kStateSize> stepper_;
-  PeakTracker max_q_, max_alpha_, max_q_alpha_, max_heating_;
+  StepMaxima<kExtremeCount> extremes_;
+  FlightPoint scratch_;             ///< off-cache evaluations of the extremum search
+  bool below_alpha_ceiling_ = true; ///< the alpha limit applies (changed only at the located crossing)
+  double segment_start_t_ = kNaN;   ///< start of the current integration segment [s] …
+  StepMaxima<kExtremeCount>::Values segment_start_q_{};  ///< … and the limit quantities there
   double next_sample_t_ = 0;
   int mode_version_ = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
@@ -118,13 +127,21 @@ void FlightRun::sample(double t, const FlightStateVector& y) {
   history_->samples.push_back(make_sample(p, y, mode_, c_.planet));
 }
 
-void FlightRun::track_extremes(const FlightPoint& p) {
-  if (!mode_.lifted_off) return;
+StepMaxima<kExtremeCount>::Values FlightRun::limit_quantities(const FlightPoint& p) const {
   const double abs_alpha = std::abs(p.alpha_rad);
-  max_q_.add(p.t_s, p.dynamic_pressure_pa);
-  max_alpha_.add(p.t_s, p.altitude_m < c_.limits.angle_of_attack_ceiling_m ? abs_alpha : 0.0);
-  max_q_alpha_.add(p.t_s, p.dynamic_pressure_pa * abs_alpha);
-  max_heating_.add(p.t_s, p.heating_w_m2);
+  return {p.dynamic_pressure_pa, below_alpha_ceiling_ ? abs_alpha : 0.0, p.dynamic_pressure_pa * abs_alpha,
+          p.heating_w_m2};
+}
+
+void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end) {
+  if (!mode_.lifted_off) return;
+  // The mode is constant on the step, so every evaluation below is the one-sided limit from inside.
+  extremes_.add_step(d.t_begin, d.t_end, [&](double t) {
+    if (t == d.t_end) return limit_quantities(point(t, y_end));
+    if (t == segment_start_t_) return segment_start_q_;
+    dyn_.evaluate_kinematics(t, d.at(t), mode_, cursors_, scratch_);
+    return limit_quantities(scratch_);
+  });
 }
 
 void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
@@ -171,7 +188,7 @@ FlightResult FlightRun::run() {
   out.glow_kg = veh.glow_kg();
   out.liftoff_time_s = out.primary_pitch_start_s = out.primary_pitch_end_s = kNaN;
   out.booster_separation_s = out.stage_separation_s = out.shroud_jettison_s = kNaN;
-  for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) *tr = PeakTracker{};
+  extremes_ = StepMaxima<kExtremeCount>{};
 
   mode_.boosters_attached = veh.boosters.has_value();
   mode_.stage1_burning = veh.stage1.has_value();
@@ -184,6 +201,13 @@ FlightResult FlightRun::run() {
   y.segment<3>(idx::v) = start.v;
   y[idx::mass] = out.glow_kg;
   double t = 0.0;
+  below_alpha_ceiling_ = point(t, y).altitude_m < c_.limits.angle_of_attack_ceiling_m;
+  out.stage1_dry_before_boosters =
+      veh.boosters && veh.stage1 && veh.stage1->burn_time_s() < veh.boosters->burn_time_s();
+  // Thrust over apparent weight on the pad at ignition (NaN for a flight that starts in the air).
+  const double thrust_n = point(t, y).thrust_n;
+  out.liftoff_thrust_to_weight =
+      c_.initial_state ? kNaN : thrust_n / (thrust_n + dyn_.pad_weight_minus_thrust_n(point(t, y)));
   if (c_.initial_state) {
     // In the air from t = 0: no pad, no lift-off event (liftoff_time_s stays NaN).
     mode_.lifted_off = true;
@@ -219,6 +243,9 @@ FlightResult FlightRun::run() {
     g[kJettison] = (mode_.lifted_off && mode_.shroud_attached)
                        ? p.heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
     g[kGroundImpact] = mode_.lifted_off ? p.altitude_m + 0.01 : 1.0;  // 1 cm below the pad
+    // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.
+    const double above_ceiling_m = p.altitude_m - c_.limits.angle_of_attack_ceiling_m;
+    g[kAlphaCeiling] = below_alpha_ceiling_ ? -above_ceiling_m : above_ceiling_m;
   };
   auto on_step = [this](const ode::DenseStep<kStateSize>& d) {
     if (history_) {
@@ -227,7 +254,7 @@ FlightResult FlightRun::run() {
         next_sample_t_ += history_->interval_s;
       }
     }
-    track_extremes(point(d.t_end, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end)));
+    track_extremes(d, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end));
   };
 
   const std::vector<TimeEvent> events = time_events();
@@ -236,7 +263,9 @@ FlightResult FlightRun::run() {
   bool done = false;
   while (!done) {
     const double t_target = events[next].t_s;
-    for (PeakTracker* tr : {&max_q_, &max_alpha_, &max_q_alpha_, &max_heating_}) tr->new_segment();
+    // The integrator evaluates the start point anyway (cached): keep its limit quantities.
+    segment_start_t_ = t;
+    segment_start_q_ = limit_quantities(point(t, y));
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
                                                                        t_target, opt, ec, st);
     switch (seg.end) {
@@ -246,6 +275,11 @@ FlightResult FlightRun::run() {
         done = true;
         continue;
       case ode::SegmentEnd::StateEvent:
+        if (seg.event == kAlphaCeiling) {  // no change of the dynamics: only the alpha limit's region
+          below_alpha_ceiling_ = !below_alpha_ceiling_;
+          extremes_.break_continuity();
+          continue;
+        }
         sample(t, y);
         if (seg.event == kLiftoff) {
           mode_.lifted_off = true;
@@ -319,19 +353,22 @@ void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) 
   out.perigee_altitude_m = el.periapsis_radius_m - req;
   out.apogee_altitude_m = el.apoapsis_radius_m - req;
 
-  out.max_dynamic_pressure_pa = max_q_.value();
-  out.max_dynamic_pressure_time_s = max_q_.time();
-  out.max_alpha_rad = max_alpha_.value();
-  out.max_alpha_time_s = max_alpha_.time();
-  out.max_q_alpha_pa_rad = max_q_alpha_.value();
-  out.max_q_alpha_time_s = max_q_alpha_.time();
-  out.max_heating_w_m2 = max_heating_.value();
-  out.max_heating_time_s = max_heating_.time();
+  out.max_dynamic_pressure_pa = extremes_.value(kMaxQ);
+  out.max_dynamic_pressure_time_s = extremes_.time(kMaxQ);
+  out.max_alpha_rad = extremes_.value(kMaxAlpha);
+  out.max_alpha_time_s = extremes_.time(kMaxAlpha);
+  out.max_q_alpha_pa_rad = extremes_.value(kMaxQAlpha);
+  out.max_q_alpha_time_s = extremes_.time(kMaxQAlpha);
+  out.max_heating_w_m2 = extremes_.value(kMaxHeating);
+  out.max_heating_time_s = extremes_.time(kMaxHeating);
 
   const StructuralLimits& lim = c_.limits;
-  out.dynamic_pressure_ok = out.max_dynamic_pressure_pa <= lim.max_dynamic_pressure_pa;
-  out.alpha_ok = out.max_alpha_rad <= lim.max_angle_of_attack_rad;
-  out.q_alpha_ok = out.max_q_alpha_pa_rad <= lim.max_q_alpha_pa_rad;
+  out.dynamic_pressure_margin_pa = lim.max_dynamic_pressure_pa - out.max_dynamic_pressure_pa;
+  out.alpha_margin_rad = lim.max_angle_of_attack_rad - out.max_alpha_rad;
+  out.q_alpha_margin_pa_rad = lim.max_q_alpha_pa_rad - out.max_q_alpha_pa_rad;
+  out.dynamic_pressure_ok = out.dynamic_pressure_margin_pa >= 0;
+  out.alpha_ok = out.alpha_margin_rad >= 0;
+  out.q_alpha_ok = out.q_alpha_margin_pa_rad >= 0;
 
   // Target (thesis §2.5.1): altitude, circular speed at the target altitude, zero inertial FPA.
   const double r_target = c_.planet.surface_radius_m(p.r.z() / p.r.norm()) + c_.target.altitude_m;
@@ -344,6 +381,9 @@ void FlightRun::finish(double t, const FlightStateVector& y, FlightResult& out) 
                         out.target_speed_m_s, out.fpa_miss_rad};
   out.normalized_miss = normalized_miss(miss, c_.tolerances);
   out.target_class = classify_target(miss, out.status, c_.tolerances);
+  out.worst_miss_fraction = worst_miss_fraction(miss, c_.tolerances);
+  out.success_at_tolerance_edge =
+      out.target_class == TargetClass::Success && out.worst_miss_fraction > kToleranceEdgeFraction;
 
   // Velocity budget (thesis Eq. 4.13–4.14). Along the Earth-relative velocity,
   //   dV/dt = T cos(alpha)/m - D/m + g . v_hat + (centrifugal) . v_hat   (lift, Coriolis: normal),
