@@ -93,11 +93,13 @@ def seed_sweep_and_file():
             # Every solver call of the run is in its history and in /evaluations.
             calls = np.sum((ev["run"][:] == r) & (ev["gradient"][:] == 0))
             assert g["history"]["objective"].shape[0] == calls
-        # The converged, feasible seeds agree on the optimum: GLOW within 1e-5 (32 kg of 3.2 Mkg).
+        # With the 2nd and 3rd secondary pitch rates free, configuration A has several local minima
+        # (0.1-2 % apart in GLOW), so seeds need not agree here (the staging and targeting tests check
+        # that seeds converge to one design where it is unique); the best design is the lightest
+        # converged feasible run, and no feasible evaluation flown is lighter than it.
         ok = (runs["termination"][:] == 0) & (runs["feasible"][:] == 1)
         assert np.sum(ok) >= 2, runs["termination"][:]
         glow = runs["objective"][:][ok]
-        assert np.ptp(glow) <= 1e-5 * glow.min(), glow
         assert abs(best["glow_kg"] - glow.min()) <= 1e-9 * glow.min()
         variables = {k: float(v) for k, v in f["best"].attrs.items() if k != "run"}
     # `theo fly` of the reported design reproduces /best.
