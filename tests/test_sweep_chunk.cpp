@@ -57,7 +57,7 @@ TEST_CASE("sweep chunks flown apart and written with write_encoded equal the wri
     opt.end = n;
     opt.chunk_cases = 5;  // blocks that do not divide the grid
     theo::run_sweep(st.flight, spec.grid, spec.configure, opt, [&](const theo::SweepBlock& b) { w.append(b); });
-    w.finish(true, 0);
+    w.finish();
   }
 
   const auto chunk = theo::fly_sweep_chunk(st.flight, spec.grid, spec.configure, 0, 3, nullptr, 4);
@@ -83,7 +83,7 @@ TEST_CASE("sweep chunks flown apart and written with write_encoded equal the wri
       theo::SweepWriter w = theo::SweepWriter::create(out, st, spec.grid, "test", "test", 1);
       w.write_encoded(*chunk);
       CHECK(w.committed_rows() == n);
-      w.finish(true, 0);
+      w.finish();
     }
     CHECK(case_bytes(out) == case_bytes(ref));
     fs::remove(out);
@@ -95,7 +95,7 @@ TEST_CASE("sweep chunks flown apart and written with write_encoded equal the wri
     theo::EncodedChunk later = *chunk;
     later.index = 1;
     CHECK_THROWS_WITH(w.write_encoded(later), Catch::Contains("chunk 1 out of order"));
-    w.finish(false, 0);
+    w.finish();
     fs::remove(out);
   }
 
@@ -112,7 +112,7 @@ TEST_CASE("sweep chunks flown apart and written with write_encoded equal the wri
       theo::SweepWriter w = theo::SweepWriter::resume(out, st, spec.grid);
       REQUIRE(w.committed_rows() == 5);
       w.write_encoded(*chunk);
-      w.finish(true, 0);
+      w.finish();
     }
     CHECK(case_bytes(out) == case_bytes(ref));
     fs::remove(out);
