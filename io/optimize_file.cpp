@@ -146,10 +146,8 @@ std::size_t trajectory_count(const OptimizationRecord& record) {
 }
 
 void write_optimization_file(const std::filesystem::path& path, const Study& study, const OptimizationRecord& rec) {
-  std::filesystem::path partial = path;
-  partial += ".partial";
   {
-    io::File f = io::File::create(partial);
+    io::File f = io::File::create(path);
     write_provenance(f, study);
     f.set_attribute("file_kind", std::string_view("optimization"));
     f.set_attribute("format_version", kOptimizeFormatVersion);
@@ -176,7 +174,6 @@ void write_optimization_file(const std::filesystem::path& path, const Study& stu
     }
     f.close();
   }
-  std::filesystem::rename(partial, path);
 }
 
 }  // namespace theo

@@ -67,8 +67,9 @@ struct OptimizationRecord {
 /// Total trajectories in the record (seed sweep + every run's evaluations).
 std::size_t trajectory_count(const OptimizationRecord& record);
 
-/// Writes `record` to `path` via a temporary file renamed into place (a reader never sees half
-/// a file; an existing file is replaced only when the new one is complete).
+/// Writes `record` to a new HDF5 file at `path`. Callers write to an io::AtomicOutput's temp_path()
+/// and commit it, so a reader never sees half a file and an existing one is replaced only when the
+/// new one is complete (io/atomic_output.hpp).
 void write_optimization_file(const std::filesystem::path& path, const Study& study, const OptimizationRecord& record);
 
 }  // namespace theo
