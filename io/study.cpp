@@ -7,10 +7,13 @@
 #include <cmath>
 #include <functional>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
+#include "engine/sweep/design_parameters.hpp"
 #include "io/atmosphere_csv.hpp"
 #include "io/catalog.hpp"
 #include "io/csv_table.hpp"
@@ -22,19 +25,38 @@ namespace {
 
 constexpr double kDeg = units::kRadPerDeg;
 
-bool is_throttle(double v) { return v > 0.0 && v <= 1.2; }
 bool is_latitude_deg(double v) { return v >= -90.0 && v <= 90.0; }
 bool is_longitude_deg(double v) { return v >= -180.0 && v <= 360.0; }
-bool is_azimuth_deg(double v) { return v >= 0.0 && v < 360.0; }
-bool is_angle_90_deg(double v) { return v > 0.0 && v <= 90.0; }
+bool is_any_number(double) { return true; }  // TomlSection::number already rejects NaN and inf
 
-Planet read_planet(const std::optional<TomlSection>& s) {
-  if (!s) return Planet(wgs84_constants(), GravityModelKind::CentralJ2);
-  const std::string constants = s->choice("constants", {"wgs84", "thesis_table_2_2"}, "wgs84");
-  const std::string shape = s->choice("shape", {"ellipsoid", "sphere"}, "ellipsoid");
-  const std::string gravity = s->choice("gravity", {"j2", "inverse_square", "thesis_inverse_square"}, "j2");
-  const bool rotating = s->boolean("rotating", true);
-  s->finish();
+/// `key` of `s` (a design key: sweepable and optimizable), checked against the design-parameter
+/// registry's rule for its key path, the one statement of its bounds; `fallback` (the struct's
+/// default) when the study leaves it out.
+double design_number(const TomlSection& s, const std::string& key, std::optional<double> fallback = std::nullopt) {
+  const DesignParameter rule = design_parameter_rule(s.key_path(key));
+  if (fallback && !s.has(key)) {
+    s.ignore(key);
+    return *fallback;
+  }
+  const double v = rule.integer ? double(s.integer_at_least(key, std::numeric_limits<long>::min())) : s.number(key);
+  if (!rule.admits(v)) s.fail(key, "must be " + rule.constraint());
+  return v;
+}
+
+/// `key` of `s` in edge units (psf, deg, BTU/ft^2/s) times `si_per_unit`, or `default_si` (the
+/// struct's default, kept bit for bit) when the study leaves it out.
+double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si,
+                   bool (*ok)(double), const char* what) {
+  s.ignore(key);
+  return s.has(key) ? s.number_where(key, ok, what) * si_per_unit : default_si;
+}
+
+Planet read_planet(const TomlSection& s) {
+  const std::string constants = s.choice("constants", {"wgs84", "thesis_table_2_2"}, "wgs84");
+  const std::string shape = s.choice("shape", {"ellipsoid", "sphere"}, "ellipsoid");
+  const std::string gravity = s.choice("gravity", {"j2", "inverse_square", "thesis_inverse_square"}, "j2");
+  const bool rotating = s.boolean("rotating", true);
+  s.finish();
   PlanetConstants c = constants == "wgs84" ? wgs84_constants() : thesis_table_2_2_constants();
   if (shape == "sphere") c = spherical(c);
   if (gravity == "inverse_square") c = without_j2(c);
@@ -130,9 +152,9 @@ LiquidEngineSpec engine_with_overrides(const TomlSection& s, const Catalog& cat)
 CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
   CoreStage st;
   st.engines.engine = engine_with_overrides(s, cat);
-  st.engines.engine_count = static_cast<int>(s.integer_at_least("engine_count", 1));
-  st.engines.throttle = s.number_where("throttle", 1.0, is_throttle, "in (0, 1.2]");
-  const double propellant = s.number_where("propellant_mass_kg", is_positive, "> 0");
+  st.engines.engine_count = static_cast<int>(design_number(s, "engine_count"));
+  st.engines.throttle = design_number(s, "throttle", st.engines.throttle);
+  const double propellant = design_number(s, "propellant_mass_kg");
   if (s.has("inert_mass_kg") && s.has("inert_fraction")) {
     s.fail("inert_mass_kg", "give exactly one of inert_mass_kg or inert_fraction");
   }
@@ -142,7 +164,7 @@ CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
   if (s.has("inert_fraction")) {
     st.inert_fraction = s.number_where("inert_fraction", is_fraction_open, "in (0, 1)");
   } else {
-    st.inert_mass_kg = s.number_where("inert_mass_kg", is_non_negative, ">= 0");
+    st.inert_mass_kg = design_number(s, "inert_mass_kg");
   }
   st.set_propellant_mass(propellant);
   s.finish();
@@ -155,9 +177,9 @@ BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
   if (it == cat.boosters.end()) s.fail("motor", "not in the booster catalog " + cat.boosters_file.string());
   BoosterSet b;
   b.motor = it->second;
-  b.count = static_cast<int>(s.integer_at_least("count", 1));
-  b.thrust_factor = s.number_where("thrust_factor", 1.0, is_positive, "> 0");
-  b.burn_time_scale = s.number_where("burn_time_scale", 1.0, is_positive, "> 0");
+  b.count = static_cast<int>(design_number(s, "count"));
+  b.thrust_factor = design_number(s, "thrust_factor", b.thrust_factor);
+  b.burn_time_scale = design_number(s, "burn_time_scale", b.burn_time_scale);
   b.motor.vacuum_isp_s = s.number_where("vacuum_isp_s", b.motor.vacuum_isp_s, is_positive, "> 0");
   b.motor.nozzle_exit_area_m2 =
       s.number_where("nozzle_exit_area_m2", b.motor.nozzle_exit_area_m2, is_non_negative, ">= 0");
@@ -184,12 +206,12 @@ Vehicle read_unpowered_body(const TomlSection& s) {
 Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   if (s.boolean("unpowered", false)) return read_unpowered_body(s);
   Vehicle v;
-  v.payload_mass_kg = s.number_where("payload_mass_kg", is_non_negative, ">= 0");
+  v.payload_mass_kg = design_number(s, "payload_mass_kg");
   const auto require_final_mass = [&] {
     if (v.final_stage_inert_mass_kg() + v.payload_mass_kg > 0) return;
     s.fail("payload_mass_kg", "must be > 0 when the last stage's inert mass is 0 (the vehicle would burn out with no mass left)");
   };
-  v.shroud_mass_kg = s.number_where("shroud_mass_kg", is_non_negative, ">= 0");
+  v.shroud_mass_kg = design_number(s, "shroud_mass_kg");
   v.core_diameter_m = s.number_where("core_diameter_m", is_positive, "> 0");
   if (auto b = s.optional_section("boosters")) v.boosters = read_boosters(*b, cat);
   if (auto st = s.optional_section("stage1")) v.stage1 = read_stage(*st, cat);
@@ -208,13 +230,13 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
 /// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes).
 PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
   PitchEvent e;
-  e.start_s = s.number_where("start_s", is_non_negative, ">= 0");
+  e.start_s = design_number(s, "start_s");
   if (may_run_until_burnout) e.until_burnout = s.boolean("until_burnout", false);
   if (e.until_burnout && s.has("duration_s")) {
     s.fail("duration_s", "give duration_s or until_burnout = true, not both");
   }
-  if (!e.until_burnout) e.duration_s = s.number_where("duration_s", is_positive, "> 0");
-  e.rate_rad_s = s.number("rate_deg_s") * kDeg;
+  if (!e.until_burnout) e.duration_s = design_number(s, "duration_s");
+  e.rate_rad_s = design_number(s, "rate_deg_s") * kDeg;
   s.finish();
   return e;
 }
@@ -374,7 +396,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   }
 
   FlightConfig& fc = st.flight;
-  fc.planet = read_planet(root.optional_section("planet"));
+  if (const auto planet = root.optional_section("planet")) fc.planet = read_planet(*planet);
   fc.atmosphere = read_atmosphere(root.optional_section("atmosphere"));
 
   // Start: on the pad ([launch_site], flown with a [pitch] program) or in the air ([initial_state]).
@@ -393,14 +415,14 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     fc.site.geocentric_latitude_rad =
         site.number_where("geocentric_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
     fc.site.longitude_rad = site.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
-    fc.site.azimuth_rad = site.number_where("azimuth_deg", is_azimuth_deg, "in [0, 360)") * kDeg;
+    fc.site.azimuth_rad = design_number(site, "azimuth_deg") * kDeg;
     site.finish();
     if (unpowered) vehicle_s.fail("unpowered", "an unpowered body cannot lift off: give an [initial_state]");
     fc.pitch = read_pitch(root.section("pitch"));
   }
 
   if (const auto target = unpowered ? root.optional_section("target") : root.section("target")) {
-    fc.target.altitude_m = target->number_where("altitude_m", is_positive, "> 0");
+    fc.target.altitude_m = design_number(*target, "altitude_m");
     target->finish();
   }
 
@@ -409,9 +431,9 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     t.altitude_fraction = tol->number_where("altitude_fraction", t.altitude_fraction, is_fraction_open, "in (0, 1)");
     t.velocity_fraction = tol->number_where("velocity_fraction", t.velocity_fraction, is_fraction_open, "in (0, 1)");
     t.flight_path_angle_rad =
-        tol->number_where("flight_path_angle_deg", 0.5, is_angle_90_deg, "in (0, 90]") * kDeg;
-    t.partial_fpa_min_rad = tol->number("partial_fpa_min_deg", -2.0) * kDeg;
-    t.partial_fpa_max_rad = tol->number("partial_fpa_max_deg", 5.0) * kDeg;
+        edge_number(*tol, "flight_path_angle_deg", kDeg, t.flight_path_angle_rad, is_angle_up_to_90_deg, "in (0, 90]");
+    t.partial_fpa_min_rad = edge_number(*tol, "partial_fpa_min_deg", kDeg, t.partial_fpa_min_rad, is_any_number, "finite");
+    t.partial_fpa_max_rad = edge_number(*tol, "partial_fpa_max_deg", kDeg, t.partial_fpa_max_rad, is_any_number, "finite");
     if (!(t.partial_fpa_min_rad < t.partial_fpa_max_rad)) {
       tol->fail("partial_fpa_max_deg", "must be greater than partial_fpa_min_deg");
     }
@@ -419,21 +441,23 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   }
   if (auto lim = root.optional_section("limits")) {
     StructuralLimits& l = fc.limits;
-    l.max_dynamic_pressure_pa =
-        lim->number_where("max_dynamic_pressure_psf", 800.0, is_positive, "> 0") * units::kPascalPerPsf;
-    l.max_angle_of_attack_rad = lim->number_where("max_angle_of_attack_deg", 6.0, is_angle_90_deg, "in (0, 90]") * kDeg;
-    l.angle_of_attack_ceiling_m = lim->number_where("angle_of_attack_ceiling_m", 100000.0, is_positive, "> 0");
-    l.max_q_alpha_pa_rad = lim->number_where("max_q_alpha_deg_psf", 4800.0, is_positive, "> 0") *
-                           units::kPascalPerPsf * kDeg;
+    l.max_dynamic_pressure_pa = edge_number(*lim, "max_dynamic_pressure_psf", units::kPascalPerPsf,
+                                            l.max_dynamic_pressure_pa, is_positive, "> 0");
+    l.max_angle_of_attack_rad =
+        edge_number(*lim, "max_angle_of_attack_deg", kDeg, l.max_angle_of_attack_rad, is_angle_up_to_90_deg, "in (0, 90]");
+    l.angle_of_attack_ceiling_m =
+        lim->number_where("angle_of_attack_ceiling_m", l.angle_of_attack_ceiling_m, is_positive, "> 0");
+    l.max_q_alpha_pa_rad = edge_number(*lim, "max_q_alpha_deg_psf", units::kPascalPerPsf * kDeg,
+                                       l.max_q_alpha_pa_rad, is_positive, "> 0");
     lim->finish();
   }
   fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));
   fc.vehicle = read_vehicle(vehicle_s, cat);
   fc.integrator = read_integrator(root.optional_section("integrator"), fc.max_flight_time_s);
   if (auto sh = root.optional_section("shroud")) {
-    fc.shroud_jettison_heating_w_m2 =
-        sh->number_where("jettison_heating_btu_ft2_s", 0.1, is_positive, "> 0") * units::kWattPerM2PerBtuPerFt2S;
-    fc.heating_k_factor = sh->number_where("heating_k_factor", 2.0, is_positive, "> 0");
+    fc.shroud_jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
+                                                  fc.shroud_jettison_heating_w_m2, is_positive, "> 0");
+    fc.heating_k_factor = sh->number_where("heating_k_factor", fc.heating_k_factor, is_positive, "> 0");
     sh->finish();
   }
   if (auto out = root.optional_section("output")) {

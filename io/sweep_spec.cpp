@@ -16,6 +16,10 @@ namespace theo {
 
 namespace {
 
+/// Up to this many combinations of the pitch axes are checked for overlapping events up front;
+/// beyond it the check would take longer than it saves (flights report any overlap as they fly).
+constexpr std::uint64_t kMaxPitchCombinationsChecked = 5000000;
+
 /// Pitch events must stay ordered and disjoint for every combination of the pitch axes.
 void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepAxis>& axes,
                               const std::vector<DesignParameter>& params, const std::filesystem::path& file) {
@@ -25,7 +29,7 @@ void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepA
   }
   std::uint64_t combos = 1;
   for (std::size_t k : pitch_axes) combos *= axes[k].values.size();
-  if (combos > 5000000) return;  // too many to enumerate; flights report any overlap as they fly
+  if (combos > kMaxPitchCombinationsChecked) return;
   FlightConfig cfg = base;
   for (std::uint64_t c = 0; c < combos; ++c) {
     std::uint64_t rest = c;
@@ -120,7 +124,8 @@ SweepSpec read_sweep_spec(const Study& study) {
   const toml::table* sweep = study.resolved["sweep"].as_table();
   if (!sweep) throw ConfigError(study.file.string() + ": sweep: missing (a sweep needs a [sweep] table)");
   const TomlSection s(*sweep, study.file, "sweep");
-  const auto case_limit = static_cast<std::uint64_t>(s.integer_at_least("case_limit", 10000000, 1));
+  const auto case_limit =
+      static_cast<std::uint64_t>(s.integer_at_least("case_limit", long(SweepSpec{}.case_limit), 1));
   const TomlSection axes_s = s.section("axes");
   s.finish();
   SweepSpec spec = read_sweep_axes(study, *(*sweep)["axes"].as_table(), axes_s);

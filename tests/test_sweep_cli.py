@@ -303,7 +303,12 @@ def test_filter(a1):
     none = check_filter(a1, dict(alt=0.0001), "filter --altitude-tol 0.0001")
     assert none["min_glow"] is None
 
-    refused(["filter", a1, "--altitude-tol", "1.5"], "--altitude-tol = 1.5", "must be in (0, 1")
+    refused(["filter", a1, "--altitude-tol", "1.5"], "--altitude-tol: value 1.5", "must be in (0, 1)")
+    # The same ranges as the study's [tolerances]: -1 is no "unset" sentinel, 90 deg is allowed.
+    refused(["filter", a1, "--velocity-tol", "-1"], "--velocity-tol: value -1", "must be in (0, 1)")
+    refused(["filter", a1, "--fpa-tol-deg", "90.5"], "--fpa-tol-deg: value 90.5", "must be in (0, 90]")
+    ok("filter", a1, "--fpa-tol-deg", "90")
+    check_filter(a1, dict(fpa_deg=90.0), "filter --fpa-tol-deg 90")
     refused(["filter", a1, "--partial-fpa", "5:1"], "--partial-fpa", "MIN:MAX")
     ok("filter", a1)  # back to the study's tolerances
     check_filter(a1, {}, "theo filter (defaults)")

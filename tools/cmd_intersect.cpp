@@ -33,6 +33,7 @@
 #include "engine/analysis/intersection_curves.hpp"
 #include "engine/analysis/poly_surface.hpp"
 #include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "io/atomic_output.hpp"
@@ -314,18 +315,21 @@ void register_intersect(CLI::App& app, Action& action) {
       "three are within tolerance. Targets come from the file (target_altitude_m,\n"
       "target_speed_m_s, FPA 0); tolerances from the recorded study unless overridden.\n"
       "--plot runs /usr/bin/python3 tools/plot/plot_intersections.py.");
-  const CLI::Validator fraction = detail::number_check([](double v) { return v > 0.0 && v < 1.0; }, "in (0, 1)");
+  const SuccessTolerances thesis;
   cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
   cmd->add_option("--x", o->x, "Axis along x")->required();
   cmd->add_option("--y", o->y, "Axis along y")->required();
   cmd->add_option("--group-by", o->group_by, "Axis whose values give one group of curves each");
   cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
-  cmd->add_option("--altitude-tol", o->altitude_tol, "Altitude tolerance as a fraction of the target (0.005)")
-      ->check(fraction);
-  cmd->add_option("--velocity-tol", o->velocity_tol,
-                  "Inertial speed tolerance as a fraction of the target (0.005)")->check(fraction);
-  cmd->add_option("--fpa-tol-deg", o->fpa_tol_deg, "Inertial flight-path angle tolerance [deg] (0.5)")
-      ->check(detail::number_check([](double v) { return v > 0.0 && v <= 90.0; }, "in (0, 90]"));
+  cmd->add_option("--altitude-tol", o->altitude_tol, "Altitude tolerance as a fraction of the target (thesis: " +
+                                                        number_text(thesis.altitude_fraction) + ")")
+      ->check(tolerance_fraction());
+  cmd->add_option("--velocity-tol", o->velocity_tol, "Inertial speed tolerance as a fraction of the target (thesis: " +
+                                                        number_text(thesis.velocity_fraction) + ")")
+      ->check(tolerance_fraction());
+  cmd->add_option("--fpa-tol-deg", o->fpa_tol_deg, "Inertial flight-path angle tolerance [deg] (thesis: " +
+                                                      fixed(thesis.flight_path_angle_rad * units::kDegPerRad, 1) + ")")
+      ->check(fpa_tolerance_deg());
   cmd->add_option("--csv", o->csv_path, "Write the curves as CSV (group,quantity,curve,x,y)");
   cmd->add_option("--candidates", o->candidates_path, "Write the candidate solutions as CSV");
   cmd->add_option("--plot", o->plot_path, "Render all groups' curves and candidates as PNG");

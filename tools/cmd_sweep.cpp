@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "io/atomic_output.hpp"
@@ -31,6 +32,7 @@
 #include "tools/cli_format.hpp"
 #include "tools/cli_progress.hpp"
 #include "tools/cli_sweep_ranks.hpp"
+#include "tools/cli_validators.hpp"
 
 namespace theo::cli {
 
@@ -287,14 +289,6 @@ int run_filter_command(const FilterArgs& a) {
     require_sweep_file(f, a.file);
     tol = study_from_sweep_file(f).flight.tolerances;
   }
-  const auto check = [](double v, const char* name, double hi) {
-    if (v != -1 && !(v > 0 && v < hi)) {
-      throw ConfigError(std::string(name) + " = " + std::to_string(v) + ": must be in (0, " + std::to_string(hi) + ")");
-    }
-  };
-  check(a.altitude_tol, "--altitude-tol", 1);
-  check(a.velocity_tol, "--velocity-tol", 1);
-  check(a.fpa_tol_deg, "--fpa-tol-deg", 90);
   if (a.altitude_tol != -1) tol.altitude_fraction = a.altitude_tol;
   if (a.velocity_tol != -1) tol.velocity_fraction = a.velocity_tol;
   if (a.fpa_tol_deg != -1) tol.flight_path_angle_rad = a.fpa_tol_deg * units::kRadPerDeg;
@@ -404,10 +398,20 @@ void register_sweep(CLI::App& app, Action& action, SweepRanks* ranks) {
   auto fa = std::make_shared<FilterArgs>();
   CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");
   filter->add_option("results", fa->file, "sweep results file")->required()->check(CLI::ExistingFile);
-  filter->add_option("--altitude-tol", fa->altitude_tol, "altitude tolerance, fraction of the target altitude (thesis: 0.005)");
-  filter->add_option("--velocity-tol", fa->velocity_tol, "velocity tolerance, fraction of circular speed (thesis: 0.005)");
-  filter->add_option("--fpa-tol-deg", fa->fpa_tol_deg, "inertial flight-path-angle tolerance [deg] (thesis: 0.5)");
-  filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: -2:5)");
+  const SuccessTolerances thesis;  // the study's tolerances apply unless overridden; these are their defaults
+  const auto deg = [](double rad) { return fixed(rad * units::kDegPerRad, 1); };
+  filter->add_option("--altitude-tol", fa->altitude_tol, "altitude tolerance, fraction of the target altitude (thesis: " +
+                                                            number_text(thesis.altitude_fraction) + ")")
+      ->check(tolerance_fraction());
+  filter->add_option("--velocity-tol", fa->velocity_tol, "velocity tolerance, fraction of circular speed (thesis: " +
+                                                            number_text(thesis.velocity_fraction) + ")")
+      ->check(tolerance_fraction());
+  filter->add_option("--fpa-tol-deg", fa->fpa_tol_deg, "inertial flight-path-angle tolerance [deg] (thesis: " +
+                                                          deg(thesis.flight_path_angle_rad) + ")")
+      ->check(fpa_tolerance_deg());
+  filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: " +
+                                                      deg(thesis.partial_fpa_min_rad) + ":" +
+                                                      deg(thesis.partial_fpa_max_rad) + ")");
   filter->add_flag("--within-limits", fa->within_limits,
                    "list the lightest successful cases within the limits, with their margins");
   filter->add_option("--top", fa->top, "how many of the lightest successful cases to list (default 10)")

@@ -2,8 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
+#include <optional>
 #include <regex>
+#include <stdexcept>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
@@ -48,11 +52,13 @@ DesignParameter make(std::string key, std::string units, bool integer, double lo
   return p;
 }
 
-/// Secondary pitch event index of `text` (decimal digits), range-checked before use.
-std::size_t event_index(const std::string& text, std::size_t count,
+/// Secondary pitch event index of `text` (decimal digits), range-checked against `shape`'s events
+/// (no range check without a shape).
+std::size_t event_index(const std::string& text, const FlightConfig* shape,
                         const std::function<void(const std::string&)>& fail) {
   std::size_t i = 0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), i);
+  const std::size_t count = shape ? shape->pitch.secondary.size() : std::numeric_limits<std::size_t>::max();
   if (res.ec != std::errc() || res.ptr != text.data() + text.size() || i >= count) {
     fail("secondary pitch event index " + text + " is out of range: the study has " +
          std::to_string(count) + " secondary pitch events (indices 0.." +
@@ -95,21 +101,22 @@ std::string canonical_design_key(const std::string& key) {
   return alias == aliases.end() ? key : alias->second;
 }
 
-DesignParameter find_design_parameter(const std::string& key_in, const FlightConfig& base,
-                                      const std::string& where) {
-  const auto fail = [&](const std::string& why) { throw ConfigError(where + ": " + why); };
-  const std::string k = canonical_design_key(key_in);
+namespace {
+
+/// The parameter for canonical key `k`. With a `shape`, also checks that the stage, booster set or
+/// pitch event it names exists there (and may be varied); without one, only the key's pattern.
+DesignParameter lookup_design_parameter(const std::string& k, const FlightConfig* shape,
+                                        const std::function<void(const std::string&)>& fail) {
   constexpr double kDeg = units::kRadPerDeg;
   constexpr double inf = kUnbounded;
   std::smatch m;
-  if (base.initial_state && (k.starts_with("pitch.") || k.starts_with("launch_site."))) {
+  if (shape && shape->initial_state && (k.starts_with("pitch.") || k.starts_with("launch_site."))) {
     fail(k + ": the study starts from [initial_state]: it has no pitch program and no launch site");
   }
 
   static const std::regex pitch_re(R"(pitch\.(primary|secondary\[(\d+)\])\.(start_s|duration_s|rate_deg_s))");
   if (std::regex_match(k, m, pitch_re)) {
-    const int i = m[1] == "primary" ? -1
-                                    : static_cast<int>(event_index(m[2], base.pitch.secondary.size(), fail));
+    const int i = m[1] == "primary" ? -1 : static_cast<int>(event_index(m[2], shape, fail));
     const std::string field = m[3];
     if (field == "start_s") {
       return make(k, "s", false, 0, false, inf, false, i,
@@ -117,7 +124,7 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
                   [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).start_s = v; });
     }
     if (field == "duration_s") {
-      if (i >= 0 && base.pitch.secondary[static_cast<std::size_t>(i)].until_burnout) {
+      if (shape && i >= 0 && shape->pitch.secondary[static_cast<std::size_t>(i)].until_burnout) {
         fail("pitch.secondary[" + std::to_string(i) +
              "] runs until burnout (until_burnout = true): its end follows the vehicle, it has no duration_s");
       }
@@ -133,8 +140,8 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
   static const std::regex stage_re(R"(vehicle\.stage([12])\.(propellant_mass_kg|inert_mass_kg|engine_count|throttle))");
   if (std::regex_match(k, m, stage_re)) {
     const int n = m[1] == "1" ? 1 : 2;
-    const auto& st = n == 1 ? base.vehicle.stage1 : base.vehicle.stage2;
-    if (!st) fail("the vehicle has no stage" + std::to_string(n));
+    const std::optional<CoreStage>* st = !shape ? nullptr : n == 1 ? &shape->vehicle.stage1 : &shape->vehicle.stage2;
+    if (st && !*st) fail("the vehicle has no stage" + std::to_string(n));
     const std::string field = m[2];
     if (field == "propellant_mass_kg") {
       return make(k, "kg", false, 0, true, inf, false, n,
@@ -142,7 +149,7 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
                   [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).set_propellant_mass(v); });
     }
     if (field == "inert_mass_kg") {
-      if (st->inert_fraction) fail("stage" + std::to_string(n) + " inert mass is given as inert_fraction");
+      if (st && (*st)->inert_fraction) fail("stage" + std::to_string(n) + " inert mass is given as inert_fraction");
       return make(k, "kg", false, 0, false, inf, false, n,
                   [](const FlightConfig& c, const DesignParameter& p) { return stage(c, p).inert_mass_kg; },
                   [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).inert_mass_kg = v; });
@@ -159,7 +166,7 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
 
   static const std::regex booster_re(R"(vehicle\.boosters\.(count|thrust_factor|burn_time_scale))");
   if (std::regex_match(k, m, booster_re)) {
-    if (!base.vehicle.boosters) fail("the vehicle has no boosters");
+    if (shape && !shape->vehicle.boosters) fail("the vehicle has no boosters");
     const std::string field = m[1];
     if (field == "count") {
       return make(k, "1", true, 1, false, inf, false, 0,
@@ -199,6 +206,23 @@ DesignParameter find_design_parameter(const std::string& key_in, const FlightCon
   for (const auto& p : design_parameter_list()) list += "\n  " + p;
   fail("not a design parameter; these can be swept or optimized:" + list);
   return {};
+}
+
+}  // namespace
+
+DesignParameter find_design_parameter(const std::string& key, const FlightConfig& base,
+                                      const std::string& where) {
+  return lookup_design_parameter(canonical_design_key(key), &base,
+                                 [&](const std::string& why) { throw ConfigError(where + ": " + why); });
+}
+
+DesignParameter design_parameter_rule(const std::string& key) {
+  DesignParameter p = lookup_design_parameter(canonical_design_key(key), nullptr, [&](const std::string& why) {
+    throw std::logic_error("design_parameter_rule(\"" + key + "\"): " + why);
+  });
+  p.read = nullptr;  // bound to no configuration shape: a rule, not an accessor
+  p.write = nullptr;
+  return p;
 }
 
 std::vector<std::string> design_parameter_list() {

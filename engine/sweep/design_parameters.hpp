@@ -48,6 +48,13 @@ std::string canonical_design_key(const std::string& key);
 DesignParameter find_design_parameter(const std::string& key, const FlightConfig& base,
                                       const std::string& where);
 
+/// The rule for `key` (alias or canonical; a secondary event's index is not range-checked): its
+/// units, integer rule and bounds, with no accessors (`read`/`write` are null). The study loader
+/// checks each design key's value with it while it reads the study, before the configuration whose
+/// shape find_design_parameter needs exists. `key` must name a design parameter (std::logic_error
+/// otherwise: a caller's bug, not bad input).
+DesignParameter design_parameter_rule(const std::string& key);
+
 /// Every design key with its units, for messages and documentation.
 std::vector<std::string> design_parameter_list();
 
