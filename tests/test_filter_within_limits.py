@@ -1,6 +1,6 @@
 """`theo filter --within-limits --top N` and `theo export --within-limits --top N`: the ranked table
 of the lightest successful cases within the limits, checked against a numpy recomputation from
-/cases (success by the thesis's §2.5.1 tolerances, limits of the study, margins 1 - value/limit).
+/cases (success by the thesis's §2.5.1 tolerances, limits of the study, margins limit - maximum from the record).
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import csv
 import math
@@ -60,13 +60,21 @@ try:
             rows = list(csv.DictReader(f))
         assert [int(r["rank"]) for r in rows] == [1, 2]
         assert [int(float(r["case_index"])) for r in rows] == list(expected[:2])
+        margins = ("dynamic_pressure_margin_pa", "alpha_margin_rad", "q_alpha_margin_pa_rad")
         for r in rows:
             i = int(float(r["case_index"]))
-            assert float(r["dynamic_pressure_margin"]) == 1 - c["max_dynamic_pressure_pa"][i] / Q_MAX
-            assert abs(float(r["alpha_margin"]) - (1 - c["max_alpha_rad"][i] / ALPHA_MAX)) <= 1e-15
-            assert abs(float(r["q_alpha_margin"]) - (1 - c["max_q_alpha_pa_rad"][i] / QALPHA_MAX)) <= 1e-15
+            # The record's margins, limit - maximum (rounding of the subtraction only).
+            for margin, peak, limit in zip(margins, ("max_dynamic_pressure_pa", "max_alpha_rad", "max_q_alpha_pa_rad"),
+                                           (Q_MAX, ALPHA_MAX, QALPHA_MAX)):
+                assert abs(float(r[margin]) - (limit - c[peak][i])) <= 1e-12 * limit, (margin, r[margin])
             if within:
-                assert min(float(r[k]) for k in ("dynamic_pressure_margin", "alpha_margin", "q_alpha_margin")) >= 0
+                assert min(float(r[k]) for k in margins) >= 0
+        # The table prints the same margins at the edge: q psf / alpha deg / q*alpha deg psf.
+        first = table[0].split()
+        i = expected[0]
+        assert abs(float(first[7]) - (Q_MAX - c["max_dynamic_pressure_pa"][i]) / PSF) <= 0.05, first
+        assert abs(float(first[9]) - (ALPHA_MAX - c["max_alpha_rad"][i]) / DEG) <= 0.005, first
+        assert abs(float(first[11]) - (QALPHA_MAX - c["max_q_alpha_pa_rad"][i]) / (PSF * DEG)) <= 0.5, first
     out_csv = os.path.join(TMP, "wl.csv")
     run(["export", h5, "--csv", out_csv, "--within-limits"])
     with open(out_csv) as f:

@@ -7,7 +7,6 @@
 
 #include <sys/resource.h>
 
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -23,6 +22,7 @@
 #include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
+#include "engine/sweep/case_ranking.hpp"
 #include "io/atomic_output.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_filter_output.hpp"
@@ -112,6 +112,13 @@ std::string resume_command(const SweepArgs& a) {
   return c + " --resume";
 }
 
+/// The record's limit margins (limit - maximum) of row `i` at the edge: "q psf / alpha deg / q*alpha deg psf".
+std::string margins_text(const SweepRows& row, std::size_t i) {
+  return fixed(row.column("dynamic_pressure_margin_pa")[i] / units::kPascalPerPsf, 1) + " / " +
+         fixed(row.column("alpha_margin_rad")[i] * units::kDegPerRad, 2) + " / " +
+         fixed(row.column("q_alpha_margin_pa_rad")[i] * units::kDegPerRad / units::kPascalPerPsf, 0);
+}
+
 void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
   io::File f = io::File::open(path, io::FileMode::read_only);
   const std::vector<std::string> shown{"glow_kg", "altitude_m", "inertial_speed_m_s", "inertial_fpa_rad",
@@ -133,30 +140,18 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
     const bool ok = v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0;
     t.row(label, std::to_string(*idx), fixed(v("glow_kg"), 0), fixed(v("altitude_m"), 1),
           fixed(v("inertial_speed_m_s"), 2), fixed(v("inertial_fpa_rad") * units::kDegPerRad, 3),
-          fixed(v("max_dynamic_pressure_pa"), 0),
-          fixed(v("dynamic_pressure_margin_pa") / units::kPascalPerPsf, 1) + " / " +
-              fixed(v("alpha_margin_rad") * units::kDegPerRad, 2) + " / " +
-              fixed(v("q_alpha_margin_pa_rad") * units::kDegPerRad / units::kPascalPerPsf, 0),
-          ok ? "ok" : "violated");
+          fixed(v("max_dynamic_pressure_pa"), 0), margins_text(row, 0), ok ? "ok" : "violated");
   }
   t.print(std::cout);
 }
 
-/// Rows of `pick` ordered by GLOW (lightest first), at most `top` of them.
+/// Rows of `pick` (a selection already on target) ranked lightest first, at most `top` of them.
 std::vector<std::uint64_t> lightest(const io::File& f, const std::vector<std::uint64_t>& pick, std::size_t top) {
-  std::vector<std::pair<double, std::uint64_t>> glow;
-  for (std::uint64_t row : pick) glow.emplace_back(read_sweep_rows(f, {"glow_kg"}, row, 1).columns[0][0], row);
-  std::stable_sort(glow.begin(), glow.end());
-  std::vector<std::uint64_t> rows;
-  for (std::size_t k = 0; k < glow.size() && k < top; ++k) rows.push_back(glow[k].second);
-  return rows;
-}
-
-/// The limit margins of a row: 1 - value / limit for max q, alpha (below the ceiling), q*alpha.
-std::array<double, 3> limit_margins(const SweepRows& row, std::size_t i, const StructuralLimits& lim) {
-  return {1.0 - row.column("max_dynamic_pressure_pa")[i] / lim.max_dynamic_pressure_pa,
-          1.0 - row.column("max_alpha_rad")[i] / lim.max_angle_of_attack_rad,
-          1.0 - row.column("max_q_alpha_pa_rad")[i] / lim.max_q_alpha_pa_rad};
+  std::vector<RankedCase> cases;
+  for (std::uint64_t row : pick) {
+    cases.push_back({.row = row, .glow_kg = read_sweep_rows(f, {"glow_kg"}, row, 1).columns[0][0]});
+  }
+  return rank_cases(std::move(cases), top);
 }
 
 /// The selection `--within-limits` / `--top` name: successful (within limits) rows from /filter.
@@ -171,22 +166,21 @@ std::vector<std::uint64_t> filter_rows(const io::File& f, const std::string& fil
 /// Ranked table of the `top` lightest successful (within-limits) cases with their misses and margins.
 void print_lightest(const std::filesystem::path& path, bool within_limits, std::size_t top) {
   io::File f = io::File::open(path, io::FileMode::read_only);
-  const StructuralLimits lim = study_from_sweep_file(f).flight.limits;
   const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, path.string(), within_limits), top);
   std::cout << "lightest " << rows.size() << " successful cases" << (within_limits ? " within limits" : "")
-            << " (margin = 1 - value / limit)\n";
+            << " (margin = limit - maximum; negative: exceeded)\n";
   Table t;
-  t.row("rank", "row", "GLOW kg", "altitude miss m", "speed miss m/s", "FPA miss deg", "max q Pa", "q margin",
-        "alpha margin", "q*alpha margin");
+  t.row("rank", "row", "GLOW kg", "altitude miss m", "speed miss m/s", "FPA miss deg", "max q Pa",
+        "margins q psf / alpha deg / q*alpha deg psf");
   const std::vector<std::string> shown{"glow_kg", "altitude_miss_m", "speed_miss_m_s", "fpa_miss_rad",
-                                       "max_dynamic_pressure_pa", "max_alpha_rad", "max_q_alpha_pa_rad"};
+                                       "max_dynamic_pressure_pa", "dynamic_pressure_margin_pa", "alpha_margin_rad",
+                                       "q_alpha_margin_pa_rad"};
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRows r = read_sweep_rows(f, shown, rows[k], 1);
-    const auto m = limit_margins(r, 0, lim);
     t.row(std::to_string(k + 1), std::to_string(rows[k]), fixed(r.column("glow_kg")[0], 0),
           fixed(r.column("altitude_miss_m")[0], 1), fixed(r.column("speed_miss_m_s")[0], 2),
           fixed(r.column("fpa_miss_rad")[0] * units::kDegPerRad, 3), fixed(r.column("max_dynamic_pressure_pa")[0], 0),
-          fixed(100 * m[0], 1) + " %", fixed(100 * m[1], 1) + " %", fixed(100 * m[2], 1) + " %");
+          margins_text(r, 0));
   }
   t.print(std::cout);
 }
@@ -315,23 +309,22 @@ struct ExportArgs {
 };
 
 
-/// --top: the N lightest rows of the selection, ranked, with the limit margins appended.
+/// --top: the N lightest rows of the selection, ranked (`rank` first, then every record column,
+/// the limit margins `*_margin_pa`/`_rad` included).
 int export_ranked(const ExportArgs& a, const io::File& f, const std::vector<std::string>& names, std::ofstream& out) {
-  const StructuralLimits lim = study_from_sweep_file(f).flight.limits;
   const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, a.file, a.within_limits), a.top);
   out << "rank";
   for (const auto& n : names) out << "," << n;
-  out << ",dynamic_pressure_margin,alpha_margin,q_alpha_margin\n" << std::setprecision(17);
+  out << "\n" << std::setprecision(17);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRows r = read_sweep_rows(f, names, rows[k], 1);
     out << k + 1;
     for (const auto& c : r.columns) out << "," << c[0];
-    for (double m : limit_margins(r, 0, lim)) out << "," << m;
     out << "\n";
   }
   if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
   std::cout << "wrote the " << rows.size() << " lightest successful cases" << (a.within_limits ? " within limits" : "")
-            << " to " << a.csv << " (ranked by GLOW, with limit margins)\n";
+            << " to " << a.csv << " (ranked by GLOW)\n";
   return 0;
 }
 

@@ -2,20 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
+
+#include "engine/sweep/case_ranking.hpp"
 
 namespace theo {
 
 std::vector<std::uint64_t> best_seed_rows(std::vector<SeedCandidate> candidates, std::size_t count) {
-  std::erase_if(candidates, [](const SeedCandidate& c) { return !c.burnout || !std::isfinite(c.normalized_miss); });
-  const auto key = [](const SeedCandidate& c) {
-    return std::tuple(std::max(c.normalized_miss, 1.0), !c.limits_ok, c.glow_kg);
-  };
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [&](const SeedCandidate& a, const SeedCandidate& b) { return key(a) < key(b); });
-  std::vector<std::uint64_t> rows;
-  for (std::size_t k = 0; k < candidates.size() && k < count; ++k) rows.push_back(candidates[k].row);
-  return rows;
+  std::vector<RankedCase> ranked;
+  for (const SeedCandidate& c : candidates) {
+    if (!c.burnout || !std::isfinite(c.normalized_miss)) continue;  // never a seed
+    // Inside the success box every miss counts alike (1): limits and GLOW decide there.
+    ranked.push_back({c.row, std::max(c.normalized_miss, 1.0), c.limits_ok, c.glow_kg});
+  }
+  return rank_cases(std::move(ranked), count);
 }
 
 }  // namespace theo

@@ -1,7 +1,9 @@
 #pragma once
 /// Which cases of a sweep make the best starting points for the optimizer: the cases that reached
 /// burnout, ordered by normalized miss (every case inside the success box counts as 1, a tie),
-/// then limits respected before violated, then by GLOW; ties keep row order (deterministic).
+/// then limits respected before violated, then by GLOW; ties keep row order (deterministic): the
+/// shared case ranking of engine/sweep/case_ranking.hpp with the seed policy (burnout only, the
+/// success box tied) on top.
 #include <cstdint>
 #include <vector>
 
