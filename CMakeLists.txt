@@ -10,6 +10,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# CI (scripts/run.sh test) turns warnings into errors, so the build stays warning-free on the
+# Debian 12 toolchain; off by default, so a newer compiler's new warnings do not stop a user's build.
+option(THEO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
+if(THEO_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
 
 # Every dependency comes from a Debian 12 package (see scripts/run.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

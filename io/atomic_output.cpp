@@ -22,7 +22,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+/// 'path' for messages. Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string
+/// (a false positive of its inlined operator+, GCC bug 105329).
+std::string quoted(const fs::path& p) {
+  std::string text(1, '\'');
+  text.append(p.native()).push_back('\'');
+  return text;
+}
 
 /// "pid 123 on host (theo sweep s.toml -o r.h5) since 2026-12-15T08:00:00Z": who holds a lock.
 std::string holder_text() {
