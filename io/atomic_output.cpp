@@ -1,6 +1,7 @@
 #include "io/atomic_output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -59,7 +60,41 @@ std::string read_all(int fd) {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
+std::string this_host() {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  return host;
+}
+
+/// True when `target`'s lock file names a writer ("pid P on HOST ...", holder_text) that is still
+/// running on this host. Reading the record and kill(P, 0) leave the lock alone (no flock probe,
+/// which could make a starting writer fail); a writer on another host counts as running (its
+/// process cannot be checked from here).
+bool recorded_writer_running(const fs::path& target) {
+  std::ifstream in(WriteLock::lock_path(target));
+  std::string record;
+  if (!std::getline(in, record)) return false;
+  long pid = 0;
+  char host[256] = "";
+  if (std::sscanf(record.c_str(), "pid %ld on %255s", &pid, host) != 2 || pid <= 0) return false;
+  if (host != this_host()) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
 }  // namespace
+
+std::string temp_file_note(const fs::path& target) {
+  const fs::path temp = AtomicOutput::temp_path_for(target);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(temp, ec))) return "";
+  if (recorded_writer_running(target)) {
+    return quoted(temp) + " beside it is the unfinished copy of a write in progress (lock " +
+           quoted(WriteLock::lock_path(target)) + ")";
+  }
+  return quoted(temp) + " beside it is an unfinished copy left by an interrupted write (killed, or the disk " +
+         "was full); it is never a result: the next write of " + quoted(target.filename()) +
+         " removes it, or delete it";
+}
 
 void fsync_path(const fs::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -88,7 +123,10 @@ void check_output(const fs::path& target, const OutputRule& rule) {
     }
   }
   if (!fs::is_regular_file(ts)) throw ConfigError(what + ": exists and is not a regular file");
-  if (!rule.overwrite) throw ConfigError(what + ": exists: use --overwrite to replace it");
+  if (!rule.overwrite) {
+    const std::string note = temp_file_note(target);
+    throw ConfigError(what + ": exists: use --overwrite to replace it" + (note.empty() ? "" : "; " + note));
+  }
 }
 
 fs::path WriteLock::lock_path(const fs::path& target) {
@@ -152,16 +190,23 @@ AtomicOutput::AtomicOutput(fs::path target, OutputRule rule)
     : target_(std::move(target)), temp_(temp_path_for(target_)), rule_(std::move(rule)) {
   check_output(target_, rule_);
   lock_.emplace(target_);
-  std::error_code ec;
-  fs::remove(temp_, ec);  // left by a killed writer of the same target (we hold its lock)
+  remove_leftover_temp();
 }
 
 AtomicOutput::AtomicOutput(fs::path target, OutputRule rule, const WriteLock& held)
     : target_(std::move(target)), temp_(temp_path_for(target_)), rule_(std::move(rule)) {
   if (!held.locks(target_)) throw std::logic_error("AtomicOutput: the lock held is not the one of " + target_.string());
   check_output(target_, rule_);
+  remove_leftover_temp();
+}
+
+void AtomicOutput::remove_leftover_temp() {
+  // We hold the target's lock, so a temporary file here is no running writer's: it was left by an
+  // interrupted one. Removed, and said so: the user may have wondered what it was.
   std::error_code ec;
-  fs::remove(temp_, ec);
+  if (!fs::exists(fs::symlink_status(temp_, ec)) || !fs::remove(temp_, ec)) return;
+  std::fprintf(stderr, "theo: removed %s, an unfinished copy left by an interrupted write of %s\n",
+               quoted(temp_).c_str(), quoted(target_).c_str());
 }
 
 AtomicOutput::~AtomicOutput() {

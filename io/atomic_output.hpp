@@ -11,8 +11,9 @@
 ///   3. write beside, then rename (`AtomicOutput`): the content goes to a temporary file in the
 ///      target's directory, is fsynced, and is renamed into place only when complete (then the
 ///      directory is fsynced). A kill, a full disk or an error at any instant leaves either the old
-///      file or the new one at the target, never a mixture; the temporary file of a killed run is
-///      removed by the next writer of the same target.
+///      file or the new one at the target, never a mixture. The temporary file of a killed run
+///      is removed by the next writer of the same target, which says so on stderr; until then a
+///      refusal to replace the target ("exists: use --overwrite") names it (temp_file_note).
 ///
 /// Typical use (the writer needs only a path, so HDF5, CSV and plot scripts all fit):
 ///
@@ -41,6 +42,12 @@ struct OutputRule {
 /// No side effects: commands call it for every output before any long work.
 void check_output(const std::filesystem::path& target, const OutputRule& rule);
 
+/// What the temporary file beside `target` (AtomicOutput::temp_path_for) is, for messages: ""
+/// when there is none; the copy of a write in progress when the writer recorded in the lock file
+/// still runs; else an unfinished copy left by an interrupted write, which the next write of
+/// `target` removes. No side effects.
+std::string temp_file_note(const std::filesystem::path& target);
+
 /// Exclusive advisory lock for writing `target`, held from construction to destruction: flock on
 /// the sidecar file "<target>.lock", which records the holder. The kernel releases it when the
 /// holder dies (kill -9 included), so a stale lock file never blocks; the file is removed on
@@ -66,7 +73,8 @@ class WriteLock {
 /// A file written beside its target and renamed into place when complete (the rule, steps 1-3).
 class AtomicOutput {
  public:
-  /// Checks `target` against `rule`, takes its WriteLock and removes a stale temporary file.
+  /// Checks `target` against `rule`, takes its WriteLock and removes a temporary file left by an
+  /// interrupted writer (noting it on stderr).
   AtomicOutput(std::filesystem::path target, OutputRule rule);
   /// The same for a command that already holds `held`, the WriteLock of `target` (a sweep that
   /// locked its results file for the whole run and now writes its completed version).
@@ -91,6 +99,9 @@ class AtomicOutput {
  private:
   std::filesystem::path target_, temp_;
   OutputRule rule_;
+  /// Called with the lock held: any temporary file is a killed writer's; removes it, says so.
+  void remove_leftover_temp();
+
   std::optional<WriteLock> lock_;  ///< empty when the caller holds the lock
   bool committed_ = false;
 };

@@ -280,8 +280,19 @@ def test_overwrite_rules(ref_path, rng):
         assert "exists: use --overwrite" in r.stderr or "is an input of this command" in r.stderr, r.stderr
         assert digest(p) == before, f"theo {' '.join(args)} changed {p}"
     assert digest(good) == good_digest
+    # The temporary file a kill -9 leaves beside its target (no writer holds the target's lock):
+    # the refusal names it, the next writer of the target removes it and says so.
+    leftover = path("export.theo-writing.csv")
+    with open(leftover, "w") as f:
+        f.write("case_index,glow_kg\n0,")  # cut short, as a killed writer leaves it
+    r = expect(2, ["export", good, "--csv", table])
+    assert f"'{leftover}' beside it is an unfinished copy left by an interrupted write" in r.stderr, r.stderr
+    assert "the next write of 'export.csv' removes it" in r.stderr, r.stderr
+    assert os.path.exists(leftover)
     # With --overwrite each is replaced (the new content is complete: the CSV re-reads).
-    expect(0, ["export", good, "--csv", table, "--overwrite", "--successful"])
+    r = expect(0, ["export", good, "--csv", table, "--overwrite", "--successful"])
+    assert f"theo: removed '{leftover}', an unfinished copy left by an interrupted write of '{table}'" in r.stderr, r.stderr
+    assert not os.path.exists(leftover)
     with open(table) as f:
         assert sum(1 for _ in f) == 1 + len(np.frombuffer(read_all(good)["filter/successful_index"], dtype="<i8"))
     expect(0, ["fly", VALIDATION, "-o", flight, "--csv", hist, "--overwrite"])
