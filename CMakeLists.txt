@@ -64,6 +64,19 @@ target_link_libraries(theo_cli PUBLIC theo_io CLI11::CLI11)
 add_executable(theo tools/main.cpp)
 target_link_libraries(theo PRIVATE theo_cli)
 
+# Installation (cmake --install BUILD --prefix PREFIX): PREFIX/bin/theo and its plot scripts in
+# PREFIX/share/theo/plot, which an installed theo finds relative to its executable
+# (tools/cli_python_plot.hpp); a theo in this build directory uses the source tree's scripts.
+include(GNUInstallDirs)
+set(THEO_PLOT_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/theo/plot)
+file(RELATIVE_PATH THEO_PLOT_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${THEO_PLOT_INSTALL_DIR})
+set_source_files_properties(tools/cli_python_plot.cpp PROPERTIES COMPILE_DEFINITIONS
+  "THEO_SOURCE_TREE=\"${CMAKE_SOURCE_DIR}\";THEO_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";THEO_PLOT_DIR_FROM_BIN=\"${THEO_PLOT_DIR_FROM_BIN}\"")
+install(TARGETS theo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(GLOB THEO_PLOT_SCRIPTS CONFIGURE_DEPENDS tools/plot/*.py)
+install(FILES ${THEO_PLOT_SCRIPTS} DESTINATION ${THEO_PLOT_INSTALL_DIR})
+
 # mpi/: sweeps over MPI ranks (Open MPI's C API), on by default where MPI is installed; the same
 # binary runs without mpirun (tools/main.cpp initializes MPI only under an MPI launcher).
 find_package(MPI COMPONENTS C)
@@ -108,7 +121,7 @@ foreach(script ${THEO_SCRIPT_TESTS})
   add_test(NAME script.${name} COMMAND /usr/bin/python3 ${script}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(script.${name} PROPERTIES ENVIRONMENT
-    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR};THEO_BUILD_DIR=${CMAKE_BINARY_DIR}"
     SKIP_RETURN_CODE 77)  # exit 77: skipped (e.g. the shared NESC reference data are absent)
 endforeach()
 

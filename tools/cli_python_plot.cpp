@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 extern char** environ;
 
@@ -13,20 +14,38 @@ namespace {
 
 constexpr const char* kPython = "/usr/bin/python3";
 
-std::filesystem::path plot_directory() {
+namespace fs = std::filesystem;
+
+/// The directory of the running executable (/proc/self/exe), or "" if it cannot be read.
+fs::path executable_directory() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+/// Where the plot scripts are (the order of tools/cli_python_plot.hpp) and, for messages, how
+/// that place was chosen.
+std::pair<fs::path, std::string> plot_directory() {
   if (const char* source = std::getenv("THEO_SOURCE_DIR"); source && *source) {
-    return std::filesystem::path(source) / "tools" / "plot";
+    return {fs::path(source) / "tools" / "plot", "$THEO_SOURCE_DIR"};
   }
-  return std::filesystem::path(__FILE__).parent_path() / "plot";
+  const fs::path exe_dir = executable_directory();
+  std::error_code ec;
+  if (exe_dir.empty() || fs::equivalent(exe_dir, THEO_BUILD_DIR, ec)) {
+    return {fs::path(THEO_SOURCE_TREE) / "tools" / "plot", "the source tree of this build"};
+  }
+  return {(exe_dir / THEO_PLOT_DIR_FROM_BIN).lexically_normal(), "the installation of " + (exe_dir / "theo").string()};
 }
 
 }  // namespace
 
-std::filesystem::path plot_script_path(const std::string& script_name) {
-  const auto path = plot_directory() / script_name;
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error("plot script " + path.string() +
-                             " not found (set THEO_SOURCE_DIR to the THEO source tree)");
+fs::path plot_script_path(const std::string& script_name) {
+  const auto [directory, origin] = plot_directory();
+  const fs::path path = directory / script_name;
+  if (!fs::is_regular_file(path)) {
+    throw std::runtime_error("plot script " + path.string() + " not found (looked in " + origin +
+                             "; install theo with `cmake --install BUILD --prefix PREFIX`, which puts "
+                             "its scripts in PREFIX/share/theo/plot, or set THEO_SOURCE_DIR to a THEO source tree)");
   }
   return path;
 }

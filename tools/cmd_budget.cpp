@@ -283,8 +283,8 @@ void register_budget(CLI::App& app, Action& action) {
       "stage, f_C = 1 - f_A - f_B. Booster propellant is fixed; the core supplies the rest of\n"
       "phase A (Eq. 6.14). Inert masses: eps m_p / (1 - eps) (Eq. 7.1).\n"
       "Infeasible points (eps exp(dV / (Isp g0)) >= 1) are reported, and left empty in the CSV.\n"
-      "--plot runs /usr/bin/python3 tools/plot/plot_budget.py (found via $THEO_SOURCE_DIR or the\n"
-      "source tree theo was built from).");
+      "--plot runs /usr/bin/python3 tools/plot/plot_budget.py ($THEO_SOURCE_DIR/tools/plot, the\n"
+      "source tree of a build-tree theo, or PREFIX/share/theo/plot of an installed one).");
   const CLI::Validator positive = positive_value();
   const CLI::Validator fraction = unit_fraction();
   cmd->add_option("--dv", o->delta_v_m_s, "Total propellant dV the budget must supply [m/s]")
