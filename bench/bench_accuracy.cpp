@@ -39,10 +39,12 @@ struct Worst {
 
 int main(int argc, char** argv) {
   std::vector<std::string> positional, sets;
-  bool with_reference = true;
+  bool with_reference = true, per_case = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-reference") == 0) {
       with_reference = false;
+    } else if (std::strcmp(argv[i], "--per-case") == 0) {
+      per_case = true;
     } else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
       sets.push_back(argv[++i]);
     } else {
@@ -85,6 +87,12 @@ int main(int argc, char** argv) {
     }
     if (ref.status != theo::FlightStatus::Burnout) continue;
     ++compared;
+    if (per_case)
+      std::printf("C %llu h %.0f fpa %.3f v %.1f dh %.4f dv %.4f dg %.4f ev %ld\n", static_cast<unsigned long long>(c),
+                  r.altitude_m, r.inertial_fpa_rad * theo::units::kDegPerRad, r.inertial_speed_m_s,
+                  std::abs(r.altitude_m - ref.altitude_m) / kGoalAltitude_m,
+                  std::abs(r.inertial_speed_m_s - ref.inertial_speed_m_s) / kGoalSpeed_m_s,
+                  std::abs(r.inertial_fpa_rad - ref.inertial_fpa_rad) * theo::units::kDegPerRad / kGoalFpa_deg, r.rhs_evaluations);
     dh.add(std::abs(r.altitude_m - ref.altitude_m) / kGoalAltitude_m, c);
     dv.add(std::abs(r.inertial_speed_m_s - ref.inertial_speed_m_s) / kGoalSpeed_m_s, c);
     dg.add(std::abs(r.inertial_fpa_rad - ref.inertial_fpa_rad) * theo::units::kDegPerRad / kGoalFpa_deg, c);

@@ -249,6 +249,7 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   o.mass_tolerance_kg = s->number("mass_tolerance_kg", o.mass_tolerance_kg);
   o.fixed_step_s = s->number("step_s", o.fixed_step_s);
   o.max_step_s = s->number("max_step_s", o.max_step_s);
+  o.low_order_forced_steps = s->boolean("low_order_forced_steps", o.low_order_forced_steps);
   max_time_s = s->number_where("max_flight_time_s", max_time_s, is_positive, "> 0");
   if (const auto v = o.violation()) {
     const std::string field = v->field;

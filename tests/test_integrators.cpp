@@ -16,14 +16,26 @@ using theo::IntegratorOptions;
 namespace ode = theo::ode;
 constexpr double kPi = std::numbers::pi;
 
-const char* name(IntegratorMethod m) {
-  return m == IntegratorMethod::DormandPrince45 ? "DormandPrince45" : "FixedRk4";
+/// Every stepping scheme the driver has: Dormand–Prince alone, Dormand–Prince with RK4(3) on
+/// steps forced short by a segment end (the default), fixed-step RK4.
+struct Scheme {
+  IntegratorMethod method;
+  bool low_order_forced_steps;
+};
+const Scheme kDormandPrince{IntegratorMethod::DormandPrince45, false};
+const Scheme kDormandPrinceRk43{IntegratorMethod::DormandPrince45, true};
+const Scheme kFixedRk4{IntegratorMethod::FixedRk4, false};
+
+const char* name(Scheme m) {
+  if (m.method == IntegratorMethod::FixedRk4) return "FixedRk4";
+  return m.low_order_forced_steps ? "DormandPrince45 + RK4(3) forced steps" : "DormandPrince45";
 }
 
-/// Options for either method: RK4 step `h`, DP45 tolerance `tol` (relative and absolute).
-IntegratorOptions options(IntegratorMethod m, double h, double tol) {
+/// Options for a scheme: RK4 step `h`, DP45 tolerance `tol` (relative and absolute).
+IntegratorOptions options(Scheme m, double h, double tol) {
   IntegratorOptions o;
-  o.method = m;
+  o.method = m.method;
+  o.low_order_forced_steps = m.low_order_forced_steps;
   o.fixed_step_s = h;
   o.relative_tolerance = tol;
   o.max_step_s = 1.0;
@@ -76,7 +88,7 @@ auto oscillator = [](double, const ode::Vec<2>& y, ode::Vec<2>& dy) {
 }  // namespace
 
 TEST_CASE("integrators: exponential decay y' = -y matches exp(-t)", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // RK4, h = 0.01: global error ~ t e^-t h^4 / 120 = 3e-12 at t = 5; DP45 at tol 1e-11: a few
   // tolerances per unit time. Both bounded by 1e-9 relative to exp(-5) = 6.7e-3.
@@ -85,7 +97,7 @@ TEST_CASE("integrators: exponential decay y' = -y matches exp(-t)", "[integrator
 }
 
 TEST_CASE("integrators: harmonic oscillator keeps energy and phase over 100 periods", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // x = cos t, v = -sin t. After 100 periods: RK4 (h = 0.01) loses amplitude by h^6/144 per step
   // (|R(ih)|^2 = 1 - h^6/72), i.e. 2*62832*1e-12/144 = 8.7e-10 in energy, and its phase lags by
@@ -100,7 +112,7 @@ TEST_CASE("integrators: harmonic oscillator keeps energy and phase over 100 peri
 }
 
 TEST_CASE("integrators: a linear-in-time right-hand side is integrated exactly", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // y' = a + b t  =>  y = y0 + a t + b t^2 / 2. Both methods integrate polynomials of degree <= 3
   // (RK4: Simpson's rule) exactly, so only rounding remains: 1e-12 relative to |y| ~ 1e3.
@@ -123,7 +135,7 @@ TEST_CASE("integrators: a linear-in-time right-hand side is integrated exactly",
 }
 
 TEST_CASE("integrators: the segment ends exactly on t_end and never evaluates beyond it", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // A known time event (e.g. a pitch-event end) at an instant that is not a multiple of the step:
   // t must equal it bit for bit, and no right-hand side may be sampled past it (a discontinuity
@@ -153,7 +165,7 @@ TEST_CASE("integrators: the segment ends exactly on t_end and never evaluates be
   // local error once |y| < 1, so the global error is a few tolerances absolute (bound 10 tol).
   const double err = std::abs(y[0] - std::exp(-8.7));
   INFO("error " << err);
-  if (m == IntegratorMethod::FixedRk4) {
+  if (m.method == IntegratorMethod::FixedRk4) {
     CHECK(err <= 1e-5 * std::exp(-8.7));
   } else {
     CHECK(err <= 10 * 1e-10);
@@ -166,7 +178,7 @@ TEST_CASE("integrators: the segment ends exactly on t_end and never evaluates be
 }
 
 TEST_CASE("integrators: state events are located on the dense output to 1e-8 s", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // x = cos t. Witness 0: x + 1/2 (root 2 pi / 3); witness 1: x - 1/2 (root pi / 3); witness 2:
   // x (root pi / 2). The earliest root (witness 1) must win. Event-time error = interpolation
@@ -202,7 +214,7 @@ TEST_CASE("integrators: state events are located on the dense output to 1e-8 s",
 }
 
 TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // y' = -y on [0, 3], coarse: RK4 h = 0.1, DP45 tol 1e-8 (steps ~0.1-0.2).
   Recorder<1> rec;
@@ -216,7 +228,7 @@ TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") 
       const double tm = d.t0 + frac * d.h;
       const double exact = std::exp(-tm);
       double bound;
-      if (m == IntegratorMethod::FixedRk4) {
+      if (m.method == IntegratorMethod::FixedRk4) {
         // Cubic Hermite error |y''''(xi)|/4! (t-t0)^2 (t-t1)^2 <= h^4/384 e^-t0 at mid-step, plus
         // the perturbation of its end data by RK4's global error t e^-t h^4/120 <= h^4/326
         // (max of t e^-t is 1/e); bounded by h^4/250.
@@ -231,7 +243,7 @@ TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") 
       CHECK(std::abs(d.at(tm)[0] - exact) <= bound);
     }
   }
-  if (m == IntegratorMethod::FixedRk4) {
+  if (m.method == IntegratorMethod::FixedRk4) {
     // The Hermite bound is sharp (the check above can fail): at the mid-point of the first step
     // the error is close to h^4/384 (the y''''/4! coefficient is 1/24 e^-xi).
     const auto& d = rec.steps.front();
@@ -241,14 +253,14 @@ TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") 
 }
 
 TEST_CASE("integrators: convergence order", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // Oscillator over t = 10 (errors well above rounding).
   const auto err = [&](double h, double tol) {
     const ode::Vec<2> y = run<2>(oscillator, ode::Vec<2>(1.0, 0.0), 10.0, options(m, h, tol), tol);
     return std::hypot(y[0] - std::cos(10.0), y[1] + std::sin(10.0));
   };
-  if (m == IntegratorMethod::FixedRk4) {
+  if (m.method == IntegratorMethod::FixedRk4) {
     // 4th order: halving h divides the global error by 2^4 = 16; within [14, 18] allows the
     // O(h^5) remainder at h = 0.1 (10 is a multiple of both steps, no clipped last step).
     const double e1 = err(0.1, 0), e2 = err(0.05, 0);
@@ -269,7 +281,7 @@ TEST_CASE("integrators: convergence order", "[integrators]") {
 }
 
 TEST_CASE("integrators: StepperState counters are sane", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   ode::StepperState<1> st;
   // y' = -50 y from a too-large first trial step (1 s): the adaptive method must reject.
@@ -279,7 +291,7 @@ TEST_CASE("integrators: StepperState counters are sane", "[integrators]") {
   const double y = run<1>(stiff, ode::Vec<1>(1.0), 1.0, o, 1e-8, &st)[0];
   // Both are stable here (RK4 at h*lambda = -0.5); exp(-50) ~ 2e-22, so the result must be tiny.
   CHECK(std::abs(y - std::exp(-50.0)) < 1e-5);
-  if (m == IntegratorMethod::FixedRk4) {
+  if (m.method == IntegratorMethod::FixedRk4) {
     // 100 steps of 0.01 (the last one clipped to land on 1.0), 4 evaluations each + the first.
     CHECK(st.accepted_steps == 100);
     CHECK(st.rejected_steps == 0);
@@ -287,8 +299,12 @@ TEST_CASE("integrators: StepperState counters are sane", "[integrators]") {
   } else {
     CHECK(st.accepted_steps > 10);
     CHECK(st.rejected_steps >= 1);
-    // FSAL: 6 new evaluations per attempted step, plus the first.
-    CHECK(st.rhs_evaluations == 1 + 6 * (st.accepted_steps + st.rejected_steps));
+    // FSAL: 6 new evaluations per attempted Dormand–Prince step and 4 per RK4(3) try, plus the
+    // first. Only the first trial (1 s, clipped onto t = 1) and the last step are forced, so at
+    // most two RK4(3) tries.
+    const long tries = st.accepted_steps + st.rejected_steps;
+    CHECK(st.low_order_attempts <= (m.low_order_forced_steps ? 2 : 0));
+    CHECK(st.rhs_evaluations == 1 + 6 * (tries - st.low_order_attempts) + 4 * st.low_order_attempts);
     CHECK(st.next_h > 0.0);
   }
   // The max_steps guard stops the segment.
@@ -305,7 +321,7 @@ TEST_CASE("integrators: StepperState counters are sane", "[integrators]") {
 }
 
 TEST_CASE("integrators: a non-finite right-hand side is reported, not integrated", "[integrators]") {
-  const auto m = GENERATE(IntegratorMethod::DormandPrince45, IntegratorMethod::FixedRk4);
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));
   // y' = 1/(1 - t) has a pole at t = 1; with t_end = 2 the step that reaches it returns NaN/inf.
   auto pole = [](double t, const ode::Vec<1>&, ode::Vec<1>& dy) {
@@ -320,4 +336,66 @@ TEST_CASE("integrators: a non-finite right-hand side is reported, not integrated
   CHECK((res.end == ode::SegmentEnd::NonFinite || res.end == ode::SegmentEnd::StepFailure));
   CHECK(t < 1.0);
   CHECK(std::isfinite(y[0]));
+}
+
+TEST_CASE("integrators: RK4(3)'s embedded estimate is the O(h^4) local error of the RK4 step", "[integrators]") {
+  // One step of the oscillator from (1, 0): the estimate h/6 (k4 - f1) must scale as h^4 (halving
+  // h divides it by 16, within [14, 18] for the O(h^5) remainder at h = 0.2), and it must bound the
+  // true local error of the propagated 4th-order step (which is O(h^5): smaller by a factor ~h).
+  ode::ErrorControl<2> ec = control<2>(1.0);
+  ec.rtol = 0.0;  // error norm = RMS of the absolute estimate
+  const ode::Vec<2> y0(1.0, 0.0);
+  const auto estimate = [&](double h, double* true_error) {
+    ode::Vec<2> k1;
+    oscillator(0.0, y0, k1);
+    ode::StepAttempt<2> a;
+    ode::DenseStep<2> d;
+    ode::classical_rk4_step(oscillator, 0.0, y0, k1, h, &ec, a, d);
+    if (true_error) *true_error = std::hypot(a.y1[0] - std::cos(h), a.y1[1] + std::sin(h));
+    CHECK(a.evaluations == 4);
+    return a.error_norm * std::sqrt(2.0);  // back from RMS to the Euclidean norm
+  };
+  double e_true = 0.0;
+  const double e1 = estimate(0.2, &e_true), e2 = estimate(0.1, nullptr);
+  INFO("estimate(0.2) = " << e1 << ", estimate(0.1) = " << e2 << ", true error(0.2) = " << e_true);
+  CHECK(e1 / e2 > 14.0);
+  CHECK(e1 / e2 < 18.0);
+  CHECK(e_true < e1);
+}
+
+TEST_CASE("integrators: steps forced short by time events take RK4(3) at 4 evaluations and keep the accuracy", "[integrators]") {
+  // The booster-phase situation: a time event every 0.05 s (a thrust-curve breakpoint every
+  // 1-4 s of a 600 s flight, scaled to the oscillator's period), far shorter than the step the
+  // tolerance allows. y' = oscillator over 10 s in 200 segments at tol 1e-6; the first trial
+  // step (1 s) is clipped too, so every step is forced.
+  constexpr double kTol = 1e-6;
+  const auto fly = [&](bool low_order, ode::StepperState<2>& st) {
+    IntegratorOptions o = options(low_order ? kDormandPrinceRk43 : kDormandPrince, 0.0, kTol);
+    o.initial_step_s = 1.0;
+    NoWitness w;
+    Recorder<2> rec;
+    double t = 0.0;
+    ode::Vec<2> y(1.0, 0.0);
+    for (int i = 1; i <= 200; ++i) {
+      const auto res = ode::integrate_segment<2, 0>(oscillator, w, rec, t, y, 0.05 * i, o, control<2>(kTol), st);
+      REQUIRE(res.end == ode::SegmentEnd::ReachedEnd);
+      st.derivative_valid = true;  // the right-hand side is continuous at each segment end (FSAL)
+    }
+    return std::hypot(y[0] - std::cos(10.0), y[1] + std::sin(10.0));
+  };
+  ode::StepperState<2> with, without;
+  const double e_with = fly(true, with), e_without = fly(false, without);
+  INFO("error with RK4(3) " << e_with << ", Dormand-Prince only " << e_without << "; evaluations "
+                            << with.rhs_evaluations << " vs " << without.rhs_evaluations);
+  // Every step is forced, and RK4(3)'s estimate (the error of its 3rd-order embedded solution,
+  // ~5e-3 h^4 = 3e-8 at h = 0.05 for the oscillator) is below tol: all 200 steps are RK4(3),
+  // 4 evaluations each (plus the first), against Dormand–Prince's 6.
+  CHECK(with.low_order_attempts == 200);
+  CHECK(with.rejected_steps == 0);
+  CHECK(with.rhs_evaluations == 1 + 4 * 200);
+  CHECK(without.rhs_evaluations == 1 + 6 * 200);
+  // Both meet the requested accuracy: 200 steps of local error <= tol give a global error
+  // <= 200 tol (the oscillator neither grows nor damps errors).
+  CHECK(e_with <= 200 * kTol);
+  CHECK(e_without <= 200 * kTol);
 }

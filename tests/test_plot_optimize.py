@@ -14,7 +14,8 @@ SOURCE = os.environ["THEO_SOURCE_DIR"]
 
 tmp = tempfile.mkdtemp(prefix="theo_plot_optimize_")
 h5 = os.path.join(tmp, "opt.h5")
-run(["optimize", os.path.join(SOURCE, "studies/optimize/config_a_optimize.toml"), "-o", h5, "--study-seed"])
+# The study's own seed sweep and its best seeds (the main job's run): several runs in one file.
+run(["optimize", os.path.join(SOURCE, "studies/optimize/config_a_optimize.toml"), "-o", h5])
 png, table = os.path.join(tmp, "opt.png"), os.path.join(tmp, "opt.csv")
 subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "tools/plot/plot_optimize.py"), h5, "-o", png,
                 "--csv", table], check=True)
@@ -22,13 +23,20 @@ check_png(png)
 rows = csv_rows(table)
 with h5py.File(h5, "r") as f:
     ev = f["evaluations"]
-    calls = (ev["run"][:] == 0) & (ev["gradient"][:] == 0)
-    glow = ev["glow_kg"][:][calls]
-    violation = f["runs/run_0/history/violation"][:]
+    runs = sorted({int(r["run"]) for r in rows})
+    assert runs == sorted(int(k[4:]) for k in f["runs"] if k.startswith("run_")) and len(runs) > 1, runs
+    for k in runs:
+        calls = (ev["run"][:] == k) & (ev["gradient"][:] == 0)
+        glow = ev["glow_kg"][:][calls]
+        violation = f[f"runs/run_{k}/history/violation"][:]
+        mine = [r for r in rows if int(r["run"]) == k]
+        assert len(mine) == glow.size == violation.size > 0
+        assert np.array_equal([float(r["glow_kg"]) for r in mine], glow)
+        assert np.array_equal([float(r["violation"]) for r in mine], violation)
+    best_run = int(f["best"].attrs["run"])
     best = float(f["best/result/glow_kg"][0])
-assert len(rows) == glow.size == violation.size > 0
-assert np.array_equal([float(r["glow_kg"]) for r in rows], glow)
-assert np.array_equal([float(r["violation"]) for r in rows], violation)
+    glow = ev["glow_kg"][:][(ev["run"][:] == best_run) & (ev["gradient"][:] == 0)]
+    violation = f[f"runs/run_{best_run}/history/violation"][:]
 feasible = glow[violation == 0.0]
 assert feasible.size > 0 and abs(feasible.min() - best) <= 1e-6 * best, (feasible.min(), best)
 print("plot_optimize: ok")

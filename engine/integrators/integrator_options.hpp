@@ -32,6 +32,11 @@ struct IntegratorOptions {
   double max_step_s = 50.0;          ///< largest adaptive step [s]
   double initial_step_s = 0.5;       ///< first adaptive step trial [s]
   int max_steps = 1000000;           ///< safety stop against step-size collapse
+  /// Adaptive only: a step cut short to land on a time event is first tried with RK4(3)
+  /// (4 evaluations instead of Dormand–Prince's 6) when that pair's last error estimate says it
+  /// meets the same tolerance over that length; the error test decides, and a failed try falls
+  /// back to Dormand–Prince on the same step. Off: Dormand–Prince only.
+  bool low_order_forced_steps = true;
 
   /// The first field outside its range (NaN is outside every range), or none.
   std::optional<OptionViolation> violation() const;
