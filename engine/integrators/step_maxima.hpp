@@ -10,6 +10,7 @@
 /// peak. A call of `break_continuity()` marks an event instant: the next step's start is then
 /// evaluated afresh (the one-sided limit after the event), and no Hermite or search ever spans
 /// the instant, so nothing is fitted across a discontinuity.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -34,6 +35,9 @@ inline constexpr double kCandidateRiseFactor = 2.0;
 /// exact to 5e-11 relative; the peak's time is itself only defined to ~tau sqrt(2 rtol) (1 ms at
 /// rtol 1e-8) by the integration, so a tighter search would buy nothing.
 inline constexpr double kPeakTimeTolerance_s = 1e-4;
+/// Relative slack of the hull rejection: the root-based test evaluates the cubic with rounding of
+/// a few ulps, so the hull bound only rejects below the running maximum by more than this.
+inline constexpr double kHullRounding = 1e-12;
 /// Evaluation cap of one peak search (Brent converges in about 10 from the Hermite guess).
 inline constexpr int kMaximumPeakEvaluations = 60;
 
@@ -134,6 +138,14 @@ class StepMaxima {
   template <class Eval>
   void search(int j, double a, double b, double qa, double dqa, double qb, double dqb, Eval& eval) {
     const double h = b - a;
+    // Quick rejection without roots: the cubic lies inside the convex hull of its Bernstein
+    // control points (qa, qa + ma/3, qb - mb/3, qb), so the candidate test below cannot pass when
+    // it fails for their maximum (the test is increasing in the predicted value). Same decisions,
+    // a fraction of the cost on the many steps far below the running maximum.
+    const double ends = std::max(qa, qb);
+    const double hull = std::max({ends, qa + h * dqa / 3.0, qb - h * dqb / 3.0});
+    const double margin = kHullRounding * std::abs(best_[j]);
+    if (!(hull + (kCandidateRiseFactor - 1.0) * (hull - ends) > best_[j] - margin)) return;
     double s_max, s_min;
     if (!hermite_maximum(qa, h * dqa, qb, h * dqb, s_max, s_min)) return;
     const double predicted = hermite(qa, h * dqa, qb, h * dqb, s_max);
