@@ -33,7 +33,6 @@
 #include "engine/analysis/intersection_curves.hpp"
 #include "engine/analysis/poly_surface.hpp"
 #include "engine/core/config_error.hpp"
-#include "engine/core/number_text.hpp"
 #include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "io/atomic_output.hpp"
@@ -42,6 +41,7 @@
 #include "tools/cli_format.hpp"
 #include "tools/cli_python_plot.hpp"
 #include "tools/cli_sweep_plane.hpp"
+#include "tools/cli_tolerance_options.hpp"
 #include "tools/cli_validators.hpp"
 
 namespace theo::cli {
@@ -56,7 +56,7 @@ struct IntersectOptions {
   std::string file;
   std::string x, y, group_by;
   std::vector<std::string> fixes;
-  std::optional<double> altitude_tol, velocity_tol, fpa_tol_deg;
+  ToleranceOverrides tolerances;
   std::string csv_path, candidates_path, plot_path;
   bool overwrite = false;
 };
@@ -106,10 +106,8 @@ int run_intersect(const IntersectOptions& o) {
 
   SuccessTolerances tol = file.tolerances;
   std::string tol_source = file.tolerance_source;
-  if (o.altitude_tol || o.velocity_tol || o.fpa_tol_deg) tol_source += ", overridden on the command line";
-  if (o.altitude_tol) tol.altitude_fraction = *o.altitude_tol;
-  if (o.velocity_tol) tol.velocity_fraction = *o.velocity_tol;
-  if (o.fpa_tol_deg) tol.flight_path_angle_rad = *o.fpa_tol_deg * units::kRadPerDeg;
+  if (o.tolerances.any()) tol_source += ", overridden on the command line";
+  tol = o.tolerances.applied_to(tol);
   const double fpa_tol_deg = tol.flight_path_angle_rad * units::kDegPerRad;
 
   std::vector<GroupResult> groups;
@@ -315,21 +313,12 @@ void register_intersect(CLI::App& app, Action& action) {
       "three are within tolerance. Targets come from the file (target_altitude_m,\n"
       "target_speed_m_s, FPA 0); tolerances from the recorded study unless overridden.\n"
       "--plot runs /usr/bin/python3 tools/plot/plot_intersections.py.");
-  const SuccessTolerances thesis;
   cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
   cmd->add_option("--x", o->x, "Axis along x")->required();
   cmd->add_option("--y", o->y, "Axis along y")->required();
   cmd->add_option("--group-by", o->group_by, "Axis whose values give one group of curves each");
   cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
-  cmd->add_option("--altitude-tol", o->altitude_tol, "Altitude tolerance as a fraction of the target (thesis: " +
-                                                        number_text(thesis.altitude_fraction) + ")")
-      ->check(tolerance_fraction());
-  cmd->add_option("--velocity-tol", o->velocity_tol, "Inertial speed tolerance as a fraction of the target (thesis: " +
-                                                        number_text(thesis.velocity_fraction) + ")")
-      ->check(tolerance_fraction());
-  cmd->add_option("--fpa-tol-deg", o->fpa_tol_deg, "Inertial flight-path angle tolerance [deg] (thesis: " +
-                                                      fixed(thesis.flight_path_angle_rad * units::kDegPerRad, 1) + ")")
-      ->check(fpa_tolerance_deg());
+  add_tolerance_options(*cmd, o->tolerances);
   cmd->add_option("--csv", o->csv_path, "Write the curves as CSV (group,quantity,curve,x,y)");
   cmd->add_option("--candidates", o->candidates_path, "Write the candidate solutions as CSV");
   cmd->add_option("--plot", o->plot_path, "Render all groups' curves and candidates as PNG");

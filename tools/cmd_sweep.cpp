@@ -19,7 +19,6 @@
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
-#include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "engine/sweep/case_ranking.hpp"
@@ -32,7 +31,7 @@
 #include "tools/cli_format.hpp"
 #include "tools/cli_progress.hpp"
 #include "tools/cli_sweep_ranks.hpp"
-#include "tools/cli_validators.hpp"
+#include "tools/cli_tolerance_options.hpp"
 
 namespace theo::cli {
 
@@ -269,7 +268,7 @@ constexpr std::size_t kDefaultTop = 10;
 
 struct FilterArgs {
   std::string file;
-  double altitude_tol = -1, velocity_tol = -1, fpa_tol_deg = -1;
+  ToleranceOverrides tolerances;
   std::string partial;
   bool within_limits = false;
   std::size_t top = 0;  ///< 0: no ranked table
@@ -283,9 +282,7 @@ int run_filter_command(const FilterArgs& a) {
     require_sweep_file(f, a.file);
     tol = study_from_sweep_file(f).flight.tolerances;
   }
-  if (a.altitude_tol != -1) tol.altitude_fraction = a.altitude_tol;
-  if (a.velocity_tol != -1) tol.velocity_fraction = a.velocity_tol;
-  if (a.fpa_tol_deg != -1) tol.flight_path_angle_rad = a.fpa_tol_deg * units::kRadPerDeg;
+  tol = a.tolerances.applied_to(tol);
   if (!a.partial.empty()) {
     double lo, hi;
     char colon;
@@ -391,17 +388,9 @@ void register_sweep(CLI::App& app, Action& action, SweepRanks* ranks) {
   auto fa = std::make_shared<FilterArgs>();
   CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");
   filter->add_option("results", fa->file, "sweep results file")->required()->check(CLI::ExistingFile);
-  const SuccessTolerances thesis;  // the study's tolerances apply unless overridden; these are their defaults
+  add_tolerance_options(*filter, fa->tolerances);
+  const SuccessTolerances thesis;
   const auto deg = [](double rad) { return fixed(rad * units::kDegPerRad, 1); };
-  filter->add_option("--altitude-tol", fa->altitude_tol, "altitude tolerance, fraction of the target altitude (thesis: " +
-                                                            number_text(thesis.altitude_fraction) + ")")
-      ->check(tolerance_fraction());
-  filter->add_option("--velocity-tol", fa->velocity_tol, "velocity tolerance, fraction of circular speed (thesis: " +
-                                                            number_text(thesis.velocity_fraction) + ")")
-      ->check(tolerance_fraction());
-  filter->add_option("--fpa-tol-deg", fa->fpa_tol_deg, "inertial flight-path-angle tolerance [deg] (thesis: " +
-                                                          deg(thesis.flight_path_angle_rad) + ")")
-      ->check(fpa_tolerance_deg());
   filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: " +
                                                       deg(thesis.partial_fpa_min_rad) + ":" +
                                                       deg(thesis.partial_fpa_max_rad) + ")");
