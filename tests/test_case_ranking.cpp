@@ -23,7 +23,7 @@ TEST_CASE("cases rank by miss, then limits respected, then GLOW; ties keep input
   CHECK(theo::rank_cases({}, 3).empty());
 }
 
-TEST_CASE("--top ranking: a selection on target ranks by GLOW alone", "[sweep][ranking]") {
+TEST_CASE("the ranking of filter/export top N: a selection on target ranks by GLOW alone", "[sweep][ranking]") {
   // As theo filter/export --top build it: miss and limits left at their defaults (all alike).
   std::vector<RankedCase> c;
   const double glow[] = {3.1e6, 2.9e6, 3.0e6, 2.9e6};
