@@ -72,56 +72,61 @@ FilterSelection write_sweep_filter(const std::filesystem::path& source, const st
     }
   }
 
-  remove_if_present(f, "filter");
-  const io::Group g = io::Group::create(f, "filter");
-  g.set_attribute("altitude_fraction", tol.altitude_fraction);
-  g.set_attribute("velocity_fraction", tol.velocity_fraction);
-  g.set_attribute("flight_path_angle_deg", tol.flight_path_angle_rad * units::kDegPerRad);
-  g.set_attribute("partial_fpa_min_deg", tol.partial_fpa_min_rad * units::kDegPerRad);
-  g.set_attribute("partial_fpa_max_deg", tol.partial_fpa_max_rad * units::kDegPerRad);
-  g.set_attribute("rows_filtered", static_cast<std::int64_t>(n));
-  const auto write_index = [&](const char* name, const std::vector<std::uint64_t>& idx, const char* what) {
-    io::Dataset::create<std::int64_t>(g, name, std::span<const std::int64_t>(as_int64(idx)), {"1", what});
-  };
-  write_index("successful_index", sel.successful, "rows within the success tolerances");
-  write_index("partial_index", sel.partial, "rows that are partial successes only");
-  write_index("successful_within_limits_index", sel.successful_within_limits,
-              "successful rows that respect max q, alpha and q*alpha");
-  // Copies of the successful rows and of those within limits (with their limit margins), gathered
-  // column by column and block by block.
-  const io::Group cases = io::Group::open(f, "cases");
-  for (const auto& [group, rows] : {std::pair{"successful", &sel.successful},
-                                    std::pair{"successful_within_limits", &sel.successful_within_limits}}) {
-    const io::Group copies = io::Group::create(g, group);
-    for (const std::string& name : sweep_column_names(f)) {
-      std::vector<double> v;
-      v.reserve(rows->size());
-      auto next = rows->begin();
-      for (std::uint64_t off = 0; off < n && next != rows->end(); off += kFilterBlockRows) {
-        const std::uint64_t count = std::min(kFilterBlockRows, n - off);
-        if (*next >= off + count) continue;
-        const SweepRows b = read_sweep_rows(f, {name}, off, count);
-        for (; next != rows->end() && *next < off + count; ++next) v.push_back(b.columns[0][*next - off]);
+  // Every group handle is closed before f.close(): HDF5 closes a file for real (and clears its
+  // superblock's "open for writing" flag) only when its last object is closed, so a group still
+  // open at commit() would rename a file that a kill at that instant leaves marked as open.
+  {
+    remove_if_present(f, "filter");
+    const io::Group g = io::Group::create(f, "filter");
+    g.set_attribute("altitude_fraction", tol.altitude_fraction);
+    g.set_attribute("velocity_fraction", tol.velocity_fraction);
+    g.set_attribute("flight_path_angle_deg", tol.flight_path_angle_rad * units::kDegPerRad);
+    g.set_attribute("partial_fpa_min_deg", tol.partial_fpa_min_rad * units::kDegPerRad);
+    g.set_attribute("partial_fpa_max_deg", tol.partial_fpa_max_rad * units::kDegPerRad);
+    g.set_attribute("rows_filtered", static_cast<std::int64_t>(n));
+    const auto write_index = [&](const char* name, const std::vector<std::uint64_t>& idx, const char* what) {
+      io::Dataset::create<std::int64_t>(g, name, std::span<const std::int64_t>(as_int64(idx)), {"1", what});
+    };
+    write_index("successful_index", sel.successful, "rows within the success tolerances");
+    write_index("partial_index", sel.partial, "rows that are partial successes only");
+    write_index("successful_within_limits_index", sel.successful_within_limits,
+                "successful rows that respect max q, alpha and q*alpha");
+    // Copies of the successful rows and of those within limits (with their limit margins), gathered
+    // column by column and block by block.
+    const io::Group cases = io::Group::open(f, "cases");
+    for (const auto& [group, rows] : {std::pair{"successful", &sel.successful},
+                                      std::pair{"successful_within_limits", &sel.successful_within_limits}}) {
+      const io::Group copies = io::Group::create(g, group);
+      for (const std::string& name : sweep_column_names(f)) {
+        std::vector<double> v;
+        v.reserve(rows->size());
+        auto next = rows->begin();
+        for (std::uint64_t off = 0; off < n && next != rows->end(); off += kFilterBlockRows) {
+          const std::uint64_t count = std::min(kFilterBlockRows, n - off);
+          if (*next >= off + count) continue;
+          const SweepRows b = read_sweep_rows(f, {name}, off, count);
+          for (; next != rows->end() && *next < off + count; ++next) v.push_back(b.columns[0][*next - off]);
+        }
+        const io::Dataset src = io::Dataset::open(cases, name);
+        io::Dataset::create<double>(copies, name, std::span<const double>(v),
+                                    {src.attribute<std::string>("units"), src.attribute<std::string>("description")});
       }
-      const io::Dataset src = io::Dataset::open(cases, name);
-      io::Dataset::create<double>(copies, name, std::span<const double>(v),
-                                  {src.attribute<std::string>("units"), src.attribute<std::string>("description")});
     }
-  }
 
-  // Re-fly the top cases with full histories.
-  remove_if_present(f, "top");
-  const io::Group top = io::Group::create(f, "top");
-  const Study study = study_from_sweep_file(f);
-  const SweepSpec spec = read_sweep_spec(study);
-  for (const auto& [name, index] : {std::pair{"best_miss", sel.best_miss}, std::pair{"min_glow", sel.min_glow}}) {
-    if (!index) continue;
-    const FlightConfig cfg = case_config(study.flight, spec.grid, spec.configure, *index);
-    FlightHistory history;
-    history.interval_s = study.history_interval_s;
-    const FlightResult r = fly(cfg, &history);
-    write_flight_group(top, name, history, r);
-    io::Group::open(top, name).set_attribute("case_index", static_cast<std::int64_t>(*index));
+    // Re-fly the top cases with full histories.
+    remove_if_present(f, "top");
+    const io::Group top = io::Group::create(f, "top");
+    const Study study = study_from_sweep_file(f);
+    const SweepSpec spec = read_sweep_spec(study);
+    for (const auto& [name, index] : {std::pair{"best_miss", sel.best_miss}, std::pair{"min_glow", sel.min_glow}}) {
+      if (!index) continue;
+      const FlightConfig cfg = case_config(study.flight, spec.grid, spec.configure, *index);
+      FlightHistory history;
+      history.interval_s = study.history_interval_s;
+      const FlightResult r = fly(cfg, &history);
+      write_flight_group(top, name, history, r);
+      io::Group::open(top, name).set_attribute("case_index", static_cast<std::int64_t>(*index));
+    }
   }
   if (also) also(f);
   f.close();
