@@ -299,7 +299,13 @@ FlightResult FlightRun::run() {
     }
     // Apply every time event at this instant, in kind order.
     sample(t, y);
-    const double pitch_now = pitch_angle_rad(point(t, y));
+    // delta before the events of this instant (a pitch event starts from it); only a pitch start
+    // needs it, so it is not computed at the many thrust-curve breakpoints.
+    bool pitch_starts = false;  // events are sorted by time: only this instant's are looked at
+    for (std::size_t i = next; i < events.size() && events[i].t_s <= t; ++i) {
+      pitch_starts = pitch_starts || events[i].kind == TimeEventKind::PitchStart;
+    }
+    const double pitch_now = pitch_starts ? pitch_angle_rad(point(t, y)) : kNaN;
     while (next < events.size() && events[next].t_s <= t) {
       const TimeEvent& e = events[next++];
       if (!mode_.lifted_off && e.kind != TimeEventKind::BoosterBreakpoint) {

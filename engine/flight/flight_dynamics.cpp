@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/core/angle_from_sine_cosine.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
@@ -81,7 +82,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
     const double cos_a = p.body_axis.dot(p.v_rel_hat);
     const double sin_a = (p.body_axis - cos_a * p.v_rel_hat).norm();
     const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
-    p.alpha_rad = sign * std::atan2(sin_a, cos_a);
+    p.alpha_rad = sign * angle_from_sine_cosine(sin_a, cos_a);
   }
 }
 

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Issue 10: instructions per trajectory of today's engine and the new one (callgrind: this VM has no
+# hardware counters, and instruction counts do not move with the machine's load).
+#   bench/callgrind_engine_compare.sh OLD_THEO NEW_THEO
+# Flies one slice of the Table 2.4 grid (stage-1 propellant 850 t, stage-2 500 t: 11 x 12 x 27 =
+# 3,564 cases, every pitch start, length and rate) on one thread through `theo sweep`, collecting
+# only inside theo::fly (the sweep's writing and set-up are excluded); old at 1e-8, new at 1e-8 and
+# at the study's rule (1e-7). Prints instructions per trajectory and the ratios.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+old=${1:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
+new=${2:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
+study=studies/sweeps/table_2_4_validation.toml
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+slice=(--set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' --set 'sweep.axes.stage2_propellant_kg={values=[500000.0]}')
+count() {  # label binary extra-args...
+  local label=$1 theo=$2; shift 2
+  valgrind --tool=callgrind --callgrind-out-file="$out/$label.cg" --toggle-collect='theo::fly*' \
+    "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads 1 "${slice[@]}" "$@" \
+    >"$out/$label.log" 2>"$out/$label.err"
+  local cases instr
+  cases=$(grep '^flew' "$out/$label.log" | sed -E 's/flew ([0-9]+) cases.*/\1/')
+  instr=$(grep -E 'Collected' "$out/$label.err" | sed -E 's/.*Collected : ([0-9]+).*/\1/')
+  awk -v l="$label" -v c="$cases" -v i="$instr" 'BEGIN { printf "%-10s %6d cases  %10.0f instructions / trajectory\n", l, c, i / c }'
+  awk -v c="$cases" -v i="$instr" 'BEGIN { printf "%.0f", i / c }' >"$out/$label.ipt"
+}
+echo "old: $("$old" --version), new: $("$new" --version)"
+count old_1e-8 "$old" --set integrator.relative_tolerance=1e-8
+count new_1e-8 "$new" --set integrator.relative_tolerance=1e-8
+count new_rule "$new"
+o=$(cat "$out/old_1e-8.ipt")
+for l in new_1e-8 new_rule; do
+  awk -v l="$l" -v o="$o" -v n="$(cat "$out/$l.ipt")" 'BEGIN { printf "%s: %.2fx fewer instructions per trajectory than old at 1e-8\n", l, o / n }'
+done
