@@ -58,16 +58,16 @@ target_link_libraries(theo_cli PUBLIC theo_io CLI11::CLI11)
 add_executable(theo tools/main.cpp)
 target_link_libraries(theo PRIVATE theo_cli)
 
-# mpi/: sweeps over MPI ranks (Open MPI's C API), on by default where MPI is installed; the same
+# mpi/: sweeps and optimizations over MPI ranks (Open MPI's C API), on by default where MPI is installed; the same
 # binary runs without mpirun (tools/main.cpp initializes MPI only under an MPI launcher).
 find_package(MPI COMPONENTS C)
 option(THEO_WITH_MPI "Build the MPI layer (mpi/) into theo" ${MPI_C_FOUND})
 if(THEO_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   add_library(theo_mpi STATIC
-    mpi/chunk_queue.cpp
     mpi/mpi_session.cpp
     mpi/mpi_sweep_ranks.cpp
+    mpi/mpi_task_ranks.cpp
     mpi/sweep_messages.cpp)
   target_link_libraries(theo_mpi PUBLIC theo_cli MPI::MPI_C)
   # The C API from C++: no deprecated MPI C++ bindings (they would need libmpi_cxx).

@@ -90,7 +90,7 @@ void write_runs(const io::File& f, const OptimizationRecord& rec) {
     t.add({v.key, io::ElementType::float64, v.units, v.integer ? "enumerated value of the run" : "value at the run's best point"});
   }
   t.add(integer_column("termination", "why the run stopped: 0 converged, 1 infeasible, 2 evaluation_limit, "
-                                      "3 seed_undefined, 4 failure"));
+                                      "3 seed_undefined, 4 failure, 5 interrupted"));
   t.add({"feasible", io::ElementType::int8, "1", "1: the best point meets every target and limit"});
   t.add({"violation", io::ElementType::float64, "1",
          "largest constraint excess at the best point (scaled: misses over their bands, limits over themselves)"});
@@ -161,6 +161,10 @@ void write_optimization_file(const std::filesystem::path& path, const Study& stu
     f.set_attribute("wall_time_s", rec.wall_time_s);
     f.set_attribute("best_run", rec.best_run ? static_cast<std::int64_t>(*rec.best_run) : std::int64_t{-1});
     f.set_attribute("best_feasible", std::int64_t{rec.best_run && rec.runs[*rec.best_run].summary.feasible});
+    if (rec.mpi_ranks > 0) {
+      f.set_attribute("mpi_ranks", static_cast<std::int64_t>(rec.mpi_ranks));
+      f.set_attribute("mpi_hosts", std::string_view(rec.mpi_hosts));
+    }
     write_evaluations(f, rec);
     write_runs(f, rec);
     if (rec.best_run) {

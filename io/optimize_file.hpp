@@ -4,7 +4,8 @@
 ///   /                    attributes: creator, file_kind = "optimization", format_version, engine
 ///                        version, study text, resolved study, overrides, created_utc, objective,
 ///                        algorithm, target_fraction, options_given, threads, seed_source,
-///                        trajectories, wall_time_s, best_run (-1: none), best_feasible
+///                        trajectories, wall_time_s, best_run (-1: none), best_feasible; under
+///                        MPI also mpi_ranks and mpi_hosts (one line per rank)
 ///   /evaluations/<col>   every trajectory flown, in a deterministic order (seed sweep cases first,
 ///                        then run by run in solver order): run (-1 for the seed sweep), iteration,
 ///                        gradient (1: a finite-difference neighbour), each variable, then every
@@ -55,7 +56,9 @@ struct OptimizationRecord {
   std::vector<OptimizationVariable> variables;  ///< continuous first, then integer
   std::string objective, algorithm, options_given, seed_source;
   double target_fraction = 0.0;
-  int threads = 1;
+  int threads = 1;           ///< oneTBB threads (per rank under MPI)
+  int mpi_ranks = 0;         ///< MPI ranks of the run; 0: one process (no mpi_* attributes)
+  std::string mpi_hosts;     ///< one line per rank: host, threads, tasks done
   double wall_time_s = 0.0;
   std::vector<SeedSweepFlight> seed_sweep;
   std::vector<OptimizationRun> runs;

@@ -66,10 +66,10 @@ EncodedChunk unpack_chunk(const std::vector<std::uint8_t>& bytes, std::size_t ex
   return c;
 }
 
-bool try_receive(Message& out) {
+bool try_receive(Message& out, int source) {
   int flag = 0;
   MPI_Status status;
-  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
   if (!flag) return false;
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);

@@ -21,10 +21,16 @@
 
 namespace theo::mpi {
 
-enum Tag : int { kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kAssign = 10 };
+/// kResult, kPartial, kTask and kHalt belong to the task farm of `theo optimize`
+/// (mpi/mpi_task_ranks.hpp), which uses the other tags and kAssign values the same way.
+enum Tag : int {
+  kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kResult = 5, kPartial = 6,
+  kAssign = 10, kTask = 11, kHalt = 12,
+};
 /// kAssign values that are not chunk indices.
-inline constexpr std::int64_t kStop = -1;    ///< no more work: end normally
-inline constexpr std::int64_t kCancel = -2;  ///< rank 0 failed (it reports why): end with exit 2
+inline constexpr std::int64_t kStop = -1;         ///< no more work: end normally
+inline constexpr std::int64_t kCancel = -2;       ///< rank 0 failed (it reports why): end with exit 2
+inline constexpr std::int64_t kInterrupted = -3;  ///< the run was interrupted: end with exit 130
 
 /// An EncodedChunk as one byte message: index, rows, successes, column count, column sizes (uint64
 /// each), then the column bytes.
@@ -38,8 +44,9 @@ struct Message {
   std::vector<std::uint8_t> bytes;
   std::string text() const { return std::string(bytes.begin(), bytes.end()); }
 };
-/// Receives one pending message if there is one (MPI_Iprobe, then MPI_Recv).
-bool try_receive(Message& out);
+/// Receives one pending message from `source` (any rank by default) if there is one (MPI_Iprobe,
+/// then MPI_Recv).
+bool try_receive(Message& out, int source = MPI_ANY_SOURCE);
 
 /// Sends `bytes` to `dest` with `tag`, sleeping while the send is pending.
 void send_bytes(int dest, int tag, const void* bytes, std::size_t size);

@@ -19,6 +19,8 @@ void register_plot(CLI::App& app, Action& action);
 class SweepRanks;
 /// `ranks`: the MPI ranks of this run (mpi/), or null when the sweep runs in this process alone.
 void register_sweep(CLI::App& app, Action& action, SweepRanks* ranks = nullptr);
-void register_optimize(CLI::App& app, Action& action);
+class TaskRanks;
+/// `ranks`: the MPI ranks of this run (mpi/), or null when the optimization runs in this process alone.
+void register_optimize(CLI::App& app, Action& action, TaskRanks* ranks = nullptr);
 
 }  // namespace theo::cli

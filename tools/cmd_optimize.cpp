@@ -2,15 +2,17 @@
 ///                [--overwrite] [--set ...]`
 /// Seeds (first that applies): --study-seed (the study's own values), --seeds FILE (its best K
 /// cases), the study's [optimize.seed_sweep] (run first, its best K cases), the study's values.
+/// The seed sweep's blocks of cases and the runs (one per seed) are independent tasks, spread over
+/// the MPI ranks under mpirun (tools/cli_task_ranks.hpp) or run in parallel here. SIGINT/SIGTERM:
+/// no task starts, running optimizations stop at their next trajectory, the file is written with
+/// those runs "interrupted" (not when the seed sweep was cut short: then nothing), exit 130.
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
-#include <oneapi/tbb/parallel_for.h>
 
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
@@ -18,20 +20,25 @@
 #include "engine/core/units.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/optimize/seed_ranking.hpp"
+#include "engine/flight/flight_result_columns.hpp"
 #include "io/atomic_output.hpp"
 #include "io/optimize_file.hpp"
 #include "io/optimize_spec.hpp"
-#include "engine/flight/flight_result_columns.hpp"
+#include "io/optimize_tasks.hpp"
 #include "io/sweep_file.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
+#include "tools/cli_interrupt.hpp"
 #include "tools/cli_progress.hpp"
+#include "tools/cli_task_ranks.hpp"
 
 namespace theo::cli {
 
 namespace {
 
-/// Cases per parallel task of the seed sweep: small, because seed sweeps are small.
+/// Cases per task of the seed sweep (a block one rank flies; 240 cases: 4 blocks), and per
+/// oneTBB task within a block: small, because seed sweeps are small.
+constexpr std::uint64_t kSeedSweepTaskCases = 64;
 constexpr std::size_t kSeedSweepChunkCases = 16;
 
 struct OptimizeArgs {
@@ -72,22 +79,56 @@ SeedCandidate candidate(std::uint64_t row, const FlightResult& r) {
   return {row, r.status == FlightStatus::Burnout, r.normalized_miss, r.limits_ok(), r.glow_kg};
 }
 
-/// Runs the seed sweep on each combination (in memory, recorded), returns its best `top` cases.
-std::vector<Seed> seeds_from_sweep(const OptimizeSpec& spec, const std::vector<Combination>& combos,
-                                   std::size_t top, OptimizationRecord& rec) {
-  std::vector<Seed> seeds;
+/// Flies one block of seed-sweep cases (a task on any rank): its flights in case order, fewer
+/// when `stop` was raised.
+TaskBytes fly_seed_sweep_block(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                               const TaskBytes& input, const std::atomic<bool>* stop) {
+  const SeedSweepTask task = decode_seed_sweep_task(input);
+  std::vector<FlightResult> results;
+  SweepRunOptions opt;
+  opt.begin = task.begin;
+  opt.end = task.end;
+  opt.chunk_cases = kSeedSweepChunkCases;
+  opt.stop = stop;
+  run_sweep(combos.at(task.combination).problem->base(), spec.seed_sweep->grid, spec.seed_sweep->configure, opt,
+            [&](const SweepBlock& b) { results.insert(results.end(), b.results.begin(), b.results.end()); });
+  return encode_flights(results);
+}
+
+/// Runs the seed sweep on each combination (in memory, recorded; its blocks are tasks flown by
+/// `fly_block`), returns its best `top` cases; empty when interrupted before every case was flown.
+std::optional<std::vector<Seed>> seeds_from_sweep(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                                                  std::size_t top, OptimizationRecord& rec, TaskRanks& tasks,
+                                                  const TaskWork& fly_block) {
   const SweepGrid& grid = spec.seed_sweep->grid;
   std::cout << "seed sweep: " << grid.case_count() << " cases x " << combos.size() << " combination(s)\n"
             << grid.describe();
+  std::cout.flush();
+  std::vector<SeedSweepTask> blocks;
+  std::vector<TaskBytes> inputs;
+  for (std::uint64_t k = 0; k < combos.size(); ++k) {
+    for (std::uint64_t b = 0; b < grid.case_count(); b += kSeedSweepTaskCases) {
+      blocks.push_back({k, b, std::min(grid.case_count(), b + kSeedSweepTaskCases)});
+      inputs.push_back(encode_seed_sweep_task(blocks.back()));
+    }
+  }
+  std::vector<std::vector<FlightResult>> flown(blocks.size());
+  tasks.lead("seed sweep blocks", inputs, fly_block, interrupt_flag(),
+             [&](std::size_t i, TaskBytes out) { flown[i] = decode_flights(out); });
+  std::uint64_t cases = 0;
+  for (const auto& f : flown) cases += f.size();
+  if (cases < grid.case_count() * combos.size()) {
+    std::cout << "interrupted during the seed sweep (" << cases << " of " << grid.case_count() * combos.size()
+              << " cases flown), before any optimization: nothing written\n";
+    return std::nullopt;
+  }
+  std::vector<Seed> seeds;
   for (std::size_t k = 0; k < combos.size(); ++k) {
     const FlightConfig& base = combos[k].problem->base();
     std::vector<FlightResult> results;
-    SweepRunOptions opt;
-    opt.end = grid.case_count();
-    opt.chunk_cases = kSeedSweepChunkCases;
-    run_sweep(base, grid, spec.seed_sweep->configure, opt, [&](const SweepBlock& b) {
-      results.insert(results.end(), b.results.begin(), b.results.end());
-    });
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      if (blocks[i].combination == k) results.insert(results.end(), flown[i].begin(), flown[i].end());
+    }
     std::vector<SeedCandidate> cands;
     std::size_t successes = 0;
     for (std::uint64_t i = 0; i < results.size(); ++i) {
@@ -170,6 +211,33 @@ std::vector<Seed> seeds_from_file(const std::string& path, const OptimizeSpec& s
   return seeds;
 }
 
+/// One run (a task on any rank): the solve from its seed, its flights and objective. Ends
+/// `interrupted` at its next trajectory once `stop` is raised.
+TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combination>& combos, const TaskBytes& input,
+                             const std::atomic<bool>* stop) {
+  const RunTask task = decode_run_task(input);
+  const FlightDesignProblem& problem = *combos.at(task.combination).problem;
+  NlpOptions options = spec.solver;
+  options.stop = stop;
+  OptimizationRun run;
+  run.summary = make_nlp_solver(options)->solve(problem.nlp(), task.x0);
+  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
+  run.objective = run.summary.evaluated.empty() ? NAN
+                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
+  return encode_run_outcome(run);
+}
+
+/// A run interrupted before it started: its seed, no trajectory.
+NlpSummary not_started(const std::vector<double>& x0) {
+  NlpSummary s;
+  s.termination = NlpTermination::Interrupted;
+  s.message = "interrupted before it started";
+  s.x = x0;
+  s.values.defined = false;
+  s.violation = INFINITY;
+  return s;
+}
+
 /// Best run: feasible with the best objective, else the smallest violation.
 std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, ObjectiveSense sense) {
   std::optional<std::size_t> best;
@@ -179,7 +247,7 @@ std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, Ob
     return sense == ObjectiveSense::Maximize ? a.objective > b.objective : a.objective < b.objective;
   };
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    if (runs[r].summary.termination == NlpTermination::SeedUndefined) continue;
+    if (!runs[r].summary.values.defined) continue;  // seed undefined, or interrupted before a flight
     if (!best || better(runs[r], runs[*best])) best = r;
   }
   return best;
@@ -250,16 +318,8 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   t.print(std::cout);
 }
 
-int run_optimize_command(const OptimizeArgs& a) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Study st = load_study(a.study, a.sets);
-  const OptimizeSpec spec = read_optimize_spec(st);
-  // Checked and locked before flying (io/atomic_output.hpp); the file is written only at the end.
-  io::AtomicOutput output(a.output, {a.overwrite, {a.study, a.seeds_file}, "-o"});
-  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
-  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
-  const std::size_t top = a.top > 0 ? a.top : spec.seeds;
-
+/// The integer combinations of `spec`, each with its design problem (every rank builds the same).
+std::vector<Combination> combinations(const Study& st, const OptimizeSpec& spec) {
   std::vector<Combination> combos;
   for (std::size_t k = 0; k < spec.combination_count(); ++k) {
     Combination c{spec.combination(k), nullptr};
@@ -268,6 +328,38 @@ int run_optimize_command(const OptimizeArgs& a) {
     c.problem = std::make_unique<FlightDesignProblem>(std::move(base), spec.design);
     combos.push_back(std::move(c));
   }
+  return combos;
+}
+
+int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Study st = load_study(a.study, a.sets);
+  const OptimizeSpec spec = read_optimize_spec(st);
+  const bool distributed = ranks && ranks->size() > 1;
+  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  const bool seed_sweep = !a.study_seed && a.seeds_file.empty() && spec.seed_sweep;
+  const std::atomic<bool>* stop = interrupt_flag();
+  std::vector<Combination> combos;
+  const TaskWork fly_block = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return fly_seed_sweep_block(spec, combos, in, halt);
+  };
+  const TaskWork optimize_run = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return optimize_from_seed(spec, combos, in, halt);
+  };
+  if (distributed && ranks->rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
+    std::optional<InterruptHandlers> handlers(std::in_place);
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+    combos = combinations(st, spec);
+    const int rc = seed_sweep ? ranks->follow(fly_block, stop) : 0;
+    return rc != 0 ? rc : ranks->follow(optimize_run, stop);
+  }
+  // Checked and locked before flying (io/atomic_output.hpp); the file is written only at the end.
+  io::AtomicOutput output(a.output, {a.overwrite, {a.study, a.seeds_file}, "-o"});
+  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+  const std::size_t top = a.top > 0 ? a.top : spec.seeds;
+  LocalTasks here;
+  TaskRanks& tasks = distributed ? *ranks : here;
+  combos = combinations(st, spec);
 
   OptimizationRecord rec;
   for (const DesignVariable& v : spec.design.variables) rec.variables.push_back({v.parameter.key, v.parameter.units, false});
@@ -287,41 +379,53 @@ int run_optimize_command(const OptimizeArgs& a) {
 
   std::cout << "optimize study " << st.name << " (" << st.file.string() << "): " << rec.objective << ", "
             << spec.design.variables.size() << " continuous variable(s), " << combos.size()
-            << " integer combination(s), algorithm " << spec.solver.algorithm << ", threads " << threads << "\n";
+            << " integer combination(s), algorithm " << spec.solver.algorithm << ", "
+            << (distributed ? "ranks " + std::to_string(tasks.size()) + " (MPI), " : std::string()) << "threads "
+            << threads << (distributed ? " per rank" : "") << "\n";
+  std::optional<InterruptHandlers> handlers(std::in_place);
   std::vector<Seed> seeds;
-  if (a.study_seed || (a.seeds_file.empty() && !spec.seed_sweep)) {
-    rec.seed_source = "study";
-    for (std::size_t k = 0; k < combos.size(); ++k) seeds.push_back({k, study_values(spec, combos[k].problem->base()), "study"});
+  if (seed_sweep) {
+    rec.seed_source = "seed sweep";
+    auto swept = seeds_from_sweep(spec, combos, top, rec, tasks, fly_block);
+    if (!swept) return 130;  // interrupted: nothing written (the AtomicOutput removes its temporary file)
+    seeds = std::move(*swept);
   } else if (!a.seeds_file.empty()) {
     rec.seed_source = "file " + a.seeds_file;
     seeds = seeds_from_file(a.seeds_file, spec, combos, top);
   } else {
-    rec.seed_source = "seed sweep";
-    seeds = seeds_from_sweep(spec, combos, top, rec);
+    rec.seed_source = "study";
+    for (std::size_t k = 0; k < combos.size(); ++k) seeds.push_back({k, study_values(spec, combos[k].problem->base()), "study"});
   }
   if (seeds.empty()) throw ConfigError(st.file.string() + ": optimize.seed_sweep: no case reached burnout: widen the sweep");
   std::cout << "optimizing " << seeds.size() << " seed(s), up to " << spec.solver.max_evaluations
             << " trajectories each\n";
   std::cout.flush();
 
-  const auto solver = make_nlp_solver(spec.solver);
   rec.runs.resize(seeds.size());
-  std::mutex print_mutex;
-  std::size_t finished = 0;
-  oneapi::tbb::parallel_for(std::size_t{0}, seeds.size(), [&](std::size_t r) {
-    const FlightDesignProblem& problem = *combos[seeds[r].combination].problem;
+  std::vector<TaskBytes> inputs;
+  std::vector<bool> ran(seeds.size(), false);
+  for (std::size_t r = 0; r < seeds.size(); ++r) {
     OptimizationRun& run = rec.runs[r];
     run.integer_values = combos[seeds[r].combination].integer_values;
     run.seed_origin = seeds[r].origin;
     run.x0 = seeds[r].x;
-    run.summary = solver->solve(problem.nlp(), run.x0);
-    for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
-    run.objective = run.summary.x.empty() ? NAN : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
-    const std::lock_guard lock(print_mutex);
-    ++finished;
-    std::cerr << "  run " << r << " done (" << finished << "/" << seeds.size() << "): " << to_string(run.summary.termination)
-              << ", " << run.summary.evaluations << " trajectories\n";
+    inputs.push_back(encode_run_task({seeds[r].combination, run.x0}));
+  }
+  std::size_t finished = 0;
+  tasks.lead("runs", inputs, optimize_run, stop, [&](std::size_t r, TaskBytes out) {
+    OptimizationRun& run = rec.runs[r];
+    decode_run_outcome(out, run);
+    ran[r] = true;
+    std::cerr << "  run " << r << " done (" << ++finished << "/" << seeds.size() << "): "
+              << to_string(run.summary.termination) << ", " << run.summary.evaluations << " trajectories\n";
   });
+  const bool interrupted = stop->load();
+  handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
+  for (std::size_t r = 0; r < seeds.size(); ++r) {
+    if (ran[r]) continue;
+    rec.runs[r].summary = not_started(rec.runs[r].x0);
+    rec.runs[r].objective = NAN;
+  }
 
   rec.best_run = best_run(rec.runs, spec.design.objective.sense);
   if (rec.best_run) {
@@ -330,21 +434,32 @@ int run_optimize_command(const OptimizeArgs& a) {
     rec.best_history.interval_s = st.history_interval_s;
     rec.best_result = fly(problem.config_at(best.summary.x), &rec.best_history);
   }
+  if (distributed) {
+    rec.mpi_ranks = tasks.size();
+    rec.mpi_hosts = tasks.hosts();
+  }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_optimization_file(output.temp_path(), st, rec);
   output.commit();
   std::cout << "\n";
   print_result(spec, rec, rec.best_run ? combos[seeds[*rec.best_run].combination].problem->base() : st.flight);
   std::cout << "flew " << trajectory_count(rec) << " trajectories in " << format_duration(rec.wall_time_s) << " ("
-            << fixed(rec.wall_time_s, 2) << " s) on " << threads << " thread(s)\n"
-            << "results: " << a.output << " (/evaluations every trajectory, /runs per-seed history and stop reason, "
+            << fixed(rec.wall_time_s, 2) << " s) on "
+            << (distributed ? std::to_string(tasks.size()) + " ranks x " : std::string()) << threads << " thread(s)\n";
+  tasks.print_summary(std::cout);
+  std::cout << "results: " << a.output << " (/evaluations every trajectory, /runs per-seed history and stop reason, "
             << "/best the best design re-flown)\n";
+  if (interrupted) {
+    std::cout << "interrupted: runs that had not finished are recorded with termination \"interrupted\" "
+                 "(the best point each reached); run the same command again (--overwrite) for the complete result\n";
+    return 130;
+  }
   return 0;
 }
 
 }  // namespace
 
-void register_optimize(CLI::App& app, Action& action) {
+void register_optimize(CLI::App& app, Action& action, TaskRanks* ranks) {
   auto a = std::make_shared<OptimizeArgs>();
   CLI::App* cmd = app.add_subcommand("optimize", "Find the lightest design that reaches the target within the limits ([optimize])");
   cmd->add_option("study", a->study, "study file (TOML) with an [optimize] table")->required();
@@ -352,10 +467,10 @@ void register_optimize(CLI::App& app, Action& action) {
   cmd->add_option("--seeds", a->seeds_file, "sweep results file: start from its best cases")->check(CLI::ExistingFile);
   cmd->add_option("--top", a->top, "seeds per integer combination (default: optimize.seeds)")->check(CLI::Range(1, 10000));
   cmd->add_flag("--study-seed", a->study_seed, "start from the study's own values only (skip any seed sweep)");
-  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", a->threads, "worker threads (per MPI rank; default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
   cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
-  cmd->callback([a, &action] { action = [a] { return run_optimize_command(*a); }; });
+  cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_optimize_command(*a, ranks); }; });
 }
 
 }  // namespace theo::cli

@@ -10,7 +10,6 @@
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -29,30 +28,13 @@
 #include "io/sweep_spec.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_format.hpp"
+#include "tools/cli_interrupt.hpp"
 #include "tools/cli_progress.hpp"
 #include "tools/cli_sweep_ranks.hpp"
 
 namespace theo::cli {
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-/// SIGINT / SIGTERM raise g_interrupted while it lives (a clean, resumable stop).
-struct InterruptHandlers {
-  InterruptHandlers() {
-    g_interrupted = false;
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
-  }
-  ~InterruptHandlers() {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-  }
-  InterruptHandlers(const InterruptHandlers&) = delete;
-  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
-};
 
 struct SweepArgs {
   std::string study, output;
@@ -195,7 +177,7 @@ int run_sweep_command(const SweepArgs& a, SweepRanks* ranks) {
   const std::uint64_t n = spec.grid.case_count();
   const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
   const bool distributed = ranks && ranks->size() > 1;
-  const SweepJob job{st.flight, spec.grid, spec.configure, a.chunk, threads, &g_interrupted};
+  const SweepJob job{st.flight, spec.grid, spec.configure, a.chunk, threads, interrupt_flag()};
   if (distributed && ranks->rank() != 0) {
     const InterruptHandlers handlers;
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
@@ -234,7 +216,7 @@ int run_sweep_command(const SweepArgs& a, SweepRanks* ranks) {
   opt.begin = start;
   opt.end = n;
   opt.chunk_cases = a.chunk;
-  opt.stop = &g_interrupted;
+  opt.stop = interrupt_flag();
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t done =
       distributed ? ranks->lead(job, writer, [&](std::uint64_t rows, std::uint64_t ok) { progress.update(rows, successes = ok); })

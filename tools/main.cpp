@@ -9,6 +9,7 @@
 #include "theo/version.hpp"
 #if THEO_WITH_MPI
 #include "mpi/mpi_sweep_ranks.hpp"
+#include "mpi/mpi_task_ranks.hpp"
 #endif
 
 int main(int argc, char** argv) {
@@ -17,9 +18,12 @@ int main(int argc, char** argv) {
   // Under mpirun/srun: MPI for the whole process (before parsing: MPI_Init may edit argv).
   theo::mpi::Session mpi(argc, argv);
   theo::mpi::MpiSweepRanks mpi_ranks(mpi);
+  theo::mpi::MpiTaskRanks mpi_tasks(mpi);
   theo::cli::SweepRanks* ranks = mpi.size() > 1 ? &mpi_ranks : nullptr;
+  theo::cli::TaskRanks* tasks = mpi.size() > 1 ? &mpi_tasks : nullptr;
 #else
   theo::cli::SweepRanks* ranks = nullptr;
+  theo::cli::TaskRanks* tasks = nullptr;
 #endif
   CLI::App app{"THEO: launch-vehicle ascent trajectories and design-space sweeps"};
   app.require_subcommand(1);
@@ -33,7 +37,7 @@ int main(int argc, char** argv) {
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
   theo::cli::register_sweep(app, action, ranks);
-  theo::cli::register_optimize(app, action);
+  theo::cli::register_optimize(app, action, tasks);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,8 +60,9 @@ int main(int argc, char** argv) {
   theo::io::terminate_hdf5();
   if (error.empty()) return rc;
 #if THEO_WITH_MPI
-  // A sweep's failure on one rank must not leave the others waiting; rank 0 reports for all.
+  // A failure on one rank must not leave the others waiting; rank 0 reports for all.
   if (ranks && app.got_subcommand("sweep") && !mpi_ranks.settle_failure(error)) return rc;
+  if (tasks && app.got_subcommand("optimize") && !mpi_tasks.settle_failure(error)) return rc;
 #endif
   std::cerr << "theo: " << error << "\n";
   return rc;

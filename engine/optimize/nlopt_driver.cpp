@@ -29,8 +29,10 @@ struct ScaledPoint {
   std::vector<std::vector<double>> equality_gradient, inequality_gradient;  ///< [constraint][coordinate]
 };
 
-/// Thrown inside a callback when the evaluation budget is spent (NLopt turns it into a forced stop).
+/// Thrown inside a callback when the evaluation budget is spent or NlpOptions::stop is raised
+/// (NLopt turns either into a forced stop).
 struct BudgetSpent : nlopt::forced_stop {};
+struct StopRaised : nlopt::forced_stop {};
 
 /// Points kept for reuse: NLopt asks for the objective and each constraint group separately at
 /// the same point.
@@ -38,12 +40,19 @@ constexpr std::size_t kCachedPoints = 4;
 
 class Driver {
  public:
-  Driver(const NlpProblem& p, const NlpOptions& o) : problem_(p), options_(o), n_(p.lower.size()) {}
+  /// `seed`: the starting point (x units), reported as the best point if the solve is
+  /// interrupted before its first evaluation.
+  Driver(const NlpProblem& p, const NlpOptions& o, std::vector<double> seed)
+      : problem_(p), options_(o), n_(p.lower.size()), seed_(std::move(seed)) {}
 
   const ScaledPoint& point(const double* u_in, bool need_gradient) {
     std::vector<double> u(u_in, u_in + n_);
     for (auto& c : cache_) {
       if (c.u == u && (c.has_gradient || !need_gradient)) return c;
+    }
+    if (options_.stop && options_.stop->load()) {
+      interrupted_ = true;
+      throw StopRaised();
     }
     const std::size_t needed = need_gradient ? n_ + 1 : 1;
     if (summary_.evaluations + needed > options_.max_evaluations) {
@@ -77,6 +86,7 @@ class Driver {
   }
 
   bool budget_spent() const { return budget_spent_; }
+  bool interrupted() const { return interrupted_; }
   std::size_t equality_count() const { return problem_.equality_count; }
   std::size_t inequality_count() const { return problem_.inequality_count; }
 
@@ -180,7 +190,9 @@ class Driver {
       }
     }
     if (!best) {
-      summary_.termination = NlpTermination::SeedUndefined;
+      if (summary_.termination != NlpTermination::Interrupted) summary_.termination = NlpTermination::SeedUndefined;
+      summary_.values.defined = false;
+      summary_.x = seed_;
       if (!summary_.evaluated.empty()) {
         summary_.x = summary_.evaluated.front().x;
         summary_.values = summary_.evaluated.front().values;
@@ -199,8 +211,9 @@ class Driver {
   std::size_t n_;
   std::deque<ScaledPoint> cache_;
   NlpSummary summary_;
+  std::vector<double> seed_;
   double last_defined_objective_ = 0.0;
-  bool budget_spent_ = false;
+  bool budget_spent_ = false, interrupted_ = false;
 };
 
 double objective_callback(unsigned, const double* u, double* grad, void* data) {
@@ -239,7 +252,9 @@ const char* nlopt_result_text(nlopt::result r) {
 NlpSummary solve_with_nlopt(nlopt::opt& opt, const NlpProblem& problem, const NlpOptions& options,
                             const std::vector<double>& x0) {
   const std::size_t n = problem.lower.size();
-  Driver driver(problem, options);
+  std::vector<double> seed(n);
+  for (std::size_t i = 0; i < n; ++i) seed[i] = std::clamp(x0[i], problem.lower[i], problem.upper[i]);
+  Driver driver(problem, options, seed);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_xtol_abs(options.x_tolerance);
@@ -263,6 +278,7 @@ NlpSummary solve_with_nlopt(nlopt::opt& opt, const NlpProblem& problem, const Nl
   } catch (const nlopt::roundoff_limited&) {
     return driver.finish(NlpTermination::Failure, "roundoff limited: no further progress possible");
   } catch (const nlopt::forced_stop&) {
+    if (driver.interrupted()) return driver.finish(NlpTermination::Interrupted, "interrupted (SIGINT or SIGTERM)");
     if (driver.budget_spent()) {
       return driver.finish(NlpTermination::EvaluationLimit,
                            "max_evaluations = " + std::to_string(options.max_evaluations) + " spent");

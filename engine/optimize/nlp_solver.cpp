@@ -40,6 +40,7 @@ const char* to_string(NlpTermination t) {
     case NlpTermination::EvaluationLimit: return "evaluation_limit";
     case NlpTermination::SeedUndefined: return "seed_undefined";
     case NlpTermination::Failure: return "failure";
+    case NlpTermination::Interrupted: return "interrupted";
   }
   return "failure";
 }

@@ -4,6 +4,7 @@
 /// constraints directly) and `auglag` (augmented Lagrangian, Birgin & Martinez, with MMA
 /// subproblems: constraints as penalties). Gradients are forward differences in the unit box,
 /// evaluated in parallel with oneTBB; the result is identical for any thread count.
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -24,6 +25,9 @@ struct NlpOptions {
   double gradient_step = 1e-5;
   /// An inequality constraint counts as met up to g <= this.
   double inequality_tolerance = 1e-6;
+  /// Raised by SIGINT / SIGTERM (null: never): no new evaluation starts, the solve ends
+  /// `Interrupted` with what it has (evaluations already started are finished).
+  const std::atomic<bool>* stop = nullptr;
   /// Throws ConfigError naming the field, its value and the constraint.
   void validate() const;
 };
@@ -38,6 +42,7 @@ enum class NlpTermination {
   EvaluationLimit,  ///< max_evaluations spent
   SeedUndefined,    ///< the model gives no values at the starting point
   Failure,          ///< the method gave up (roundoff, invalid step); message says why
+  Interrupted,      ///< NlpOptions::stop was raised: the best point so far (the seed if none was flown)
 };
 const char* to_string(NlpTermination t);
 

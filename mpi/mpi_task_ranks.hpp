@@ -1,0 +1,65 @@
+#pragma once
+/// Independent tasks over MPI ranks (tools/cli_task_ranks.hpp): `theo optimize`'s seed-sweep
+/// blocks and local optimizations. Rank 0 hands the tasks out one at a time to whichever rank is
+/// free and collects their outputs; a thread of rank 0 does tasks too. Each rank does its task
+/// with its own oneTBB threads (a run's finite-difference neighbours in parallel). Messages on
+/// MPI_COMM_WORLD (tags of mpi/sweep_messages.hpp):
+///
+///   follower -> rank 0   kRequest  "host\nthreads"      first message of each phase (lead/follow)
+///                        kResult   index, output        task done; also asks for the next one
+///                        kPartial  index, output        done early because this rank was
+///                                                       interrupted: this rank ends
+///                        kAbandon  index (uint64)       interrupted before starting: this rank ends
+///                        kFailed   error text           this rank cannot go on (it ends)
+///   rank 0 -> follower   kTask     index, input         do this task
+///                        kAssign   kStop / kInterrupted / kCancel: the phase is over
+///                        kHalt     (empty)              rank 0 was interrupted: end the task early
+///
+/// Interrupts: when rank 0 sees SIGINT/SIGTERM, no task starts, running tasks are told to end
+/// early (kHalt) and their partial outputs are kept, every rank exits 130. A rank interrupted on
+/// its own (rank 0 is not) ends; its task goes to another rank and is done whole, its partial
+/// output kept only in case no rank completes it. A rank that fails is reported by rank 0, its
+/// task goes to another rank, and later phases go on without it.
+#include <string>
+#include <vector>
+
+#include "mpi/mpi_session.hpp"
+#include "tools/cli_task_ranks.hpp"
+
+namespace theo::mpi {
+
+class MpiTaskRanks final : public cli::TaskRanks {
+ public:
+  explicit MpiTaskRanks(const Session& session) : session_(session), ranks_(std::size_t(session.size())) {}
+  int size() const override { return session_.size(); }
+  int rank() const override { return session_.rank(); }
+  void lead(const std::string& phase, const std::vector<cli::TaskBytes>& inputs, const cli::TaskWork& work,
+            const std::atomic<bool>* stop, const cli::TaskDone& done) override;
+  int follow(const cli::TaskWork& work, const std::atomic<bool>* stop) override;
+  void print_summary(std::ostream& out) const override;
+  std::string hosts() const override;
+
+  /// The command failed on this rank with `message`: makes sure no rank waits for it forever.
+  /// Rank 0 between phases cancels every rank still alive (each sends one message first); another
+  /// rank tells rank 0, which reports it and goes on without it. Returns whether this process
+  /// should print the message (rank 0 only: one report per failure).
+  bool settle_failure(const std::string& message);
+
+ private:
+  /// before: no phase running on this rank (before the first, between two); leading/following:
+  /// in a phase; settled: this rank ended its part (failure handled, or the run is over).
+  enum class State { before, leading, following, settled };
+  struct RankRecord {
+    std::string host;
+    int threads = 0;
+    std::vector<std::size_t> tasks;  ///< tasks done in each phase
+    bool failed = false;             ///< reported an error
+    bool gone = false;               ///< ended its process (failed or interrupted): no later phase
+  };
+  const Session& session_;
+  State state_ = State::before;
+  std::vector<std::string> phases_;
+  std::vector<RankRecord> ranks_;
+};
+
+}  // namespace theo::mpi

@@ -1,0 +1,58 @@
+#pragma once
+/// The processes one `theo optimize` runs its independent tasks on: the seed sweep's blocks of
+/// cases, then the local optimizations (one per seed). Under an MPI launcher with more than one
+/// rank the MPI layer provides them (mpi/mpi_task_ranks.hpp): rank 0 hands the tasks out one at a
+/// time to whichever rank is free, itself included, and collects the outputs. Otherwise
+/// LocalTasks runs them in this process, in parallel with oneTBB. A task's output depends on its
+/// input alone, so the outputs are the same bytes for any rank and thread count.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace theo::cli {
+
+using TaskBytes = std::vector<std::uint8_t>;
+/// One task: its index and input (made by rank 0) give its output. `stop` raised: end early
+/// with what is done (the output says how far it got).
+using TaskWork = std::function<TaskBytes(std::size_t index, const TaskBytes& input, const std::atomic<bool>* stop)>;
+/// Receives a task's output on rank 0.
+using TaskDone = std::function<void(std::size_t index, TaskBytes output)>;
+
+class TaskRanks {
+ public:
+  virtual ~TaskRanks() = default;
+  virtual int size() const = 0;
+  virtual int rank() const = 0;
+  /// Rank 0: runs task i on inputs[i] for every i (`phase` names them in the summary, e.g.
+  /// "runs"). Calls `done(i, output)` once for each task that ran, serially, in completion order;
+  /// once `stop` is raised no task starts, tasks running end early (their output is the partial
+  /// one), and a task that never started gets no call.
+  virtual void lead(const std::string& phase, const std::vector<TaskBytes>& inputs, const TaskWork& work,
+                    const std::atomic<bool>* stop, const TaskDone& done) = 0;
+  /// Every other rank, once for each lead of rank 0 and in the same order: runs the tasks rank 0
+  /// hands out until it says stop. Returns 0 (go on), 130 (interrupted: end) or 2 (rank 0 failed
+  /// and reports why: end).
+  virtual int follow(const TaskWork& work, const std::atomic<bool>* stop) = 0;
+  /// Rank 0, after the last lead: one line per rank (host, threads, tasks of each phase).
+  virtual void print_summary(std::ostream& out) const = 0;
+  /// Rank 0: the same as a root attribute text, one line per rank ("" for one process).
+  virtual std::string hosts() const = 0;
+};
+
+/// This process alone: the tasks in parallel on the current oneTBB arena.
+class LocalTasks final : public TaskRanks {
+ public:
+  int size() const override { return 1; }
+  int rank() const override { return 0; }
+  void lead(const std::string& phase, const std::vector<TaskBytes>& inputs, const TaskWork& work,
+            const std::atomic<bool>* stop, const TaskDone& done) override;
+  int follow(const TaskWork&, const std::atomic<bool>*) override { return 0; }
+  void print_summary(std::ostream&) const override {}
+  std::string hosts() const override { return {}; }
+};
+
+}  // namespace theo::cli
