@@ -108,8 +108,10 @@ endforeach()
 
 # MPI tests: 2 and 3 ranks on this machine, bit for bit against one process (tests/mpi/).
 if(THEO_WITH_MPI)
-  add_test(NAME script.test_sweep_mpi COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/mpi/test_sweep_mpi.py
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(script.test_sweep_mpi PROPERTIES ENVIRONMENT
-    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR};THEO_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  foreach(name test_sweep_mpi test_optimize_mpi)
+    add_test(NAME script.${name} COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/mpi/${name}.py
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(script.${name} PROPERTIES ENVIRONMENT
+      "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR};THEO_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  endforeach()
 endif()

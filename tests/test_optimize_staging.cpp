@@ -3,6 +3,7 @@
 /// solution of thesis §6.2.1 (engine/analysis/optimal_staging, what `theo stage` prints), so each
 /// method must land on it. Every method of the interface runs the same cases.
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <cmath>
 
 #include "engine/analysis/optimal_staging.hpp"
@@ -96,4 +97,43 @@ TEST_CASE("an undefined seed is reported as such, not as a design", "[optimize]"
   const theo::NlpSummary s = theo::make_nlp_solver({})->solve(p, {1e6, 5e5});
   CHECK(s.termination == theo::NlpTermination::SeedUndefined);
   CHECK_FALSE(s.feasible);
+}
+
+TEST_CASE("every NLP method stops at its next evaluation when interrupted, keeping what it flew", "[optimize]") {
+  for (const std::string& algorithm : theo::nlp_algorithms()) {
+    SECTION(algorithm) {
+      std::atomic<bool> stop{true};
+      theo::NlpOptions options;
+      options.algorithm = algorithm;
+      options.stop = &stop;
+      theo::NlpProblem problem = staging_problem();
+      // Raised before the solve: nothing flown, the (clamped) seed is the answer.
+      const theo::NlpSummary none = theo::make_nlp_solver(options)->solve(problem, {6e6, 5e5});
+      CHECK(none.termination == theo::NlpTermination::Interrupted);
+      CHECK(none.evaluations == 0);
+      CHECK(none.x == std::vector<double>{5e6, 5e5});
+      CHECK_FALSE(none.values.defined);
+      CHECK_FALSE(none.feasible);
+
+      // Raised by the 10th evaluation: the evaluations already started (at most the rest of one
+      // finite-difference gradient, n = 2) are finished and recorded, then the solve ends; what it
+      // flew is the start of the uninterrupted solve, evaluation for evaluation.
+      const theo::NlpSummary full = theo::make_nlp_solver({.algorithm = algorithm})->solve(problem, {1e6, 5e5});
+      stop = false;
+      std::atomic<int> calls{0};
+      const auto evaluate = problem.evaluate;
+      problem.evaluate = [&](std::span<const double> x) {
+        if (++calls >= 10) stop = true;
+        return evaluate(x);
+      };
+      const theo::NlpSummary cut = theo::make_nlp_solver(options)->solve(problem, {1e6, 5e5});
+      CHECK(cut.termination == theo::NlpTermination::Interrupted);
+      CHECK(cut.evaluations == std::size_t(calls.load()));
+      CHECK(cut.evaluations >= 10);
+      CHECK(cut.evaluations <= 12);
+      REQUIRE(full.evaluations > cut.evaluations);
+      for (std::size_t i = 0; i < cut.evaluated.size(); ++i) CHECK(cut.evaluated[i].x == full.evaluated[i].x);
+      CHECK(cut.values.defined);  // the best point of the flown iterates
+    }
+  }
 }

@@ -22,9 +22,8 @@ import time
 
 import h5py
 
-THEO = os.environ["THEO_BINARY"]
-SRC = os.environ["THEO_SOURCE_DIR"]
-MPIEXEC = os.environ["THEO_MPIEXEC"]
+from mpi_cli import SRC, THEO, mpirun, rank_pids, run, same_file
+
 BUNDLED = os.path.join(SRC, "studies", "sweeps", "bundled_payload_pitch.toml")
 TABLE_2_4 = os.path.join(SRC, "studies", "sweeps", "table_2_4_validation.toml")
 # Table 2.4 restricted with --set to 2 x 4 x 27 x 7 x 13 = 19,656 cases: 5 HDF5 chunks of 4096.
@@ -48,36 +47,6 @@ def sweep_args(study, out, sets=(), *more):
     return a + list(more)
 
 
-def mpirun(n):
-    extra = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    return [MPIEXEC, "-np", str(n), "--oversubscribe", *extra]
-
-
-def run(cmd, expect=0, timeout=300):
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    assert r.returncode == expect, f"{' '.join(cmd)}: exit {r.returncode}, expected {expect}\n{r.stdout}\n{r.stderr}"
-    return r
-
-
-def datasets(p):
-    """Every dataset of the file: path -> numpy array."""
-    out = {}
-    with h5py.File(p, "r") as f:
-        f.visititems(lambda name, obj: out.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
-    return out
-
-
-def same_file(got, want, what):
-    a, b = datasets(got), datasets(want)
-    assert sorted(a) == sorted(b), f"{what}: datasets differ: {sorted(set(a) ^ set(b))[:10]}"
-    for k in a:
-        assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape, \
-            f"{what}: {k}: {a[k].dtype}{a[k].shape} vs {b[k].dtype}{b[k].shape}"
-        if a[k].tobytes() != b[k].tobytes():  # bitwise: NaN payloads included
-            bad = [i for i in range(len(a[k])) if a[k][i:i + 1].tobytes() != b[k][i:i + 1].tobytes()]
-            raise AssertionError(f"{what}: {k} differs at rows {bad[:10]} ({len(bad)} rows)")
-
-
 def committed(p):
     """Rows whose case_index reads 0, 1, 2, ... (the commit marker, written last per chunk)."""
     with h5py.File(p, "r", swmr=True) as f:
@@ -86,21 +55,6 @@ def committed(p):
     while n < len(ci) and ci[n] == n:
         n += 1
     return n
-
-
-def rank_pids(proc):
-    """MPI rank -> pid of the processes mpirun started on this node."""
-    kids = open(f"/proc/{proc.pid}/task/{proc.pid}/children").read().split()
-    ranks = {}
-    for k in kids:
-        try:
-            env = open(f"/proc/{k}/environ", "rb").read().split(b"\0")
-        except OSError:
-            continue
-        for e in env:
-            if e.startswith(b"OMPI_COMM_WORLD_RANK="):
-                ranks[int(e.split(b"=")[1])] = int(k)
-    return ranks
 
 
 def wait_for_rows(proc, out, rows, timeout=120):

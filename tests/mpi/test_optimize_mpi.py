@@ -1,0 +1,180 @@
+"""`mpirun -np N theo optimize` against the one-process run, bit for bit (h5py), and its interrupts:
+
+  (a) configuration A from its seed sweep (240 cases in 4 blocks, 4 runs) with 2 and 3 ranks of 1
+      thread: every dataset (/evaluations, /runs and each run's history, /best) has the same dtype,
+      shape and bytes as `theo optimize --threads 2` without MPI; only rank 0 prints; provenance
+      records mpi_ranks and one line per rank whose task counts add up. The same with an integer
+      variable (2 combinations, each with its seed sweep) on 3 ranks.
+  (b) a rank interrupted on its own (SIGTERM to rank 1 only, during the runs): rank 1 ends with
+      exit 130, rank 0 redoes its run whole, and the file is still identical to one process.
+  (c) SIGTERM to one process and to mpirun during the runs: exit 130 (mpirun: 1), the file is written with
+      every unfinished run "interrupted" (termination 5) and every trajectory flown recorded, no
+      temporary or lock file left; SIGTERM during the seed sweep: exit 130, no file at all.
+
+Run by ctest under /usr/bin/python3 with THEO_BINARY, THEO_SOURCE_DIR and THEO_MPIEXEC set."""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+from mpi_cli import SRC, THEO, mpirun, rank_pids, run, same_file
+
+STUDY = os.path.join(SRC, "studies", "optimize", "config_a_optimize.toml")
+TMP = tempfile.mkdtemp(prefix="theo_optimize_mpi_")
+INTERRUPTED = 5  # /runs termination code
+# Long runs to interrupt: AUGLAG spends its whole budget on configuration A (bench/README.md), about
+# 0.5 ms per trajectory and thread here.
+LONG_RUNS = ["--set", "optimize.algorithm=auglag"]
+
+
+def path(name):
+    return os.path.join(TMP, name)
+
+
+def write_study(name, text):
+    p = path(name)
+    with open(p, "w") as f:
+        f.write(text)
+    return p
+
+
+def optimize(study, out, *more):
+    return ["optimize", study, "-o", out, *more]
+
+
+def check_provenance(p, ranks):
+    with h5py.File(p, "r") as f:
+        assert f.attrs["mpi_ranks"] == ranks, f"{p}: mpi_ranks {f.attrs['mpi_ranks']} != {ranks}"
+        hosts = f.attrs["mpi_hosts"].splitlines()
+        assert len(hosts) == ranks and all(h.startswith(f"rank {r} ") for r, h in enumerate(hosts)), hosts
+        runs = sum(int(h.split("runs=")[1].split()[0]) for h in hosts)
+        assert runs == f["runs/run"].shape[0], f"{p}: ranks did {runs} runs of {f['runs/run'].shape[0]}"
+        return hosts
+
+
+def test_identical(ref):
+    t0 = time.time()
+    for n in (2, 3):
+        out = path(f"a_np{n}.h5")
+        r = run(mpirun(n) + [THEO] + optimize(STUDY, out, "--threads", "1"))
+        assert f"ranks {n} (MPI)" in r.stdout and f"rank {n - 1} on " in r.stdout, r.stdout
+        assert r.stdout.count("optimize study") == 1 and r.stdout.count("optimum (run") == 1, \
+            f"only rank 0 prints:\n{r.stdout}"
+        same_file(out, ref, f"configuration A, {n} ranks")
+        hosts = check_provenance(out, n)
+        blocks = sum(int(h.split("seed_sweep_blocks=")[1].split()[0]) for h in hosts)
+        assert blocks == 4, f"240 seed-sweep cases are 4 blocks of 64, the ranks flew {blocks}: {hosts}"
+    integer = write_study("integer.toml", f'[study]\nname = "int"\nbase = "{STUDY}"\n[optimize]\nseeds = 2\n'
+                          '[optimize.variables]\n"vehicle.stage2.engine_count" = { values = [2, 3] }\n')
+    run([THEO] + optimize(integer, path("int_ref.h5"), "--threads", "2"))
+    run(mpirun(3) + [THEO] + optimize(integer, path("int_np3.h5"), "--threads", "1"))
+    same_file(path("int_np3.h5"), path("int_ref.h5"), "2 integer combinations, 3 ranks")
+    check_provenance(path("int_np3.h5"), 3)
+    print(f"(a) 2 and 3 ranks, and 2 combinations on 3 ranks, identical to one process: {time.time() - t0:.1f} s")
+
+
+def start(cmd):
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def wait_for_line(proc, text, timeout=60):
+    """Reads the command's stdout until a line contains `text` (rank 0 flushes it)."""
+    t0 = time.time()
+    for line in proc.stdout:
+        if text in line:
+            return
+        assert time.time() - t0 < timeout, f"no '{text}' after {timeout} s"
+    raise AssertionError(f"ended before printing '{text}': {proc.communicate()}")
+
+
+def leftovers():
+    return [f for f in os.listdir(TMP) if ".theo-writing" in f or f.endswith(".lock")]
+
+
+def test_rank_interrupted_alone():
+    t0 = time.time()
+    ref, out = path("long_ref.h5"), path("long_np2_rank1_term.h5")
+    run([THEO] + optimize(STUDY, ref, "--threads", "2", *LONG_RUNS))
+    proc = start(mpirun(2) + [THEO] + optimize(STUDY, out, "--threads", "1", *LONG_RUNS))
+    wait_for_line(proc, "optimizing 4 seed(s)")
+    time.sleep(0.3)  # inside rank 1's first run (each takes ~1.5 s on one thread)
+    pids = rank_pids(proc)
+    assert sorted(pids) == [0, 1], f"ranks found: {pids}"
+    os.kill(pids[1], signal.SIGTERM)
+    o, e = proc.communicate(timeout=120)
+    assert proc.returncode != 0, f"mpirun exit 0 although rank 1 was interrupted\n{o}\n{e}"
+    same_file(out, ref, "rank 1 interrupted alone, its run redone by rank 0")
+    assert "Exit code:    130" in e, f"mpirun does not report rank 1's exit 130\n{e}"
+    hosts = check_provenance(out, 2)
+    print(f"(b) SIGTERM to rank 1 alone: rank 0 redid its run, file identical ({hosts[1]}): {time.time() - t0:.1f} s")
+
+
+def check_exit(proc, prefix, label, o, e):
+    # The ranks exit 130; mpirun, signalled itself, reports 1 whatever they return (Open MPI 4.1).
+    want = (1, 130) if prefix else (130,)
+    assert proc.returncode in want, f"{label}: exit {proc.returncode}, expected {want}\n{o}\n{e}"
+
+
+def check_interrupted_file(out, stdout):
+    assert "interrupted: runs that had not finished" in stdout, stdout
+    with h5py.File(out, "r") as f:
+        term, traj = f["runs/termination"][:], f["runs/trajectories"][:]
+        assert np.any(term == INTERRUPTED), term
+        for r in range(len(term)):
+            g = f[f"runs/run_{r}"]
+            if term[r] == INTERRUPTED:
+                assert g.attrs["termination"] == "interrupted" and "interrupted" in g.attrs["message"]
+            else:
+                assert g.attrs["termination"] == "evaluation_limit", g.attrs["termination"]
+        ev = f["evaluations/run"][:]
+        assert len(ev) == f.attrs["trajectories"] == 240 + int(traj.sum())
+        for r in range(len(term)):
+            assert np.sum(ev == r) == traj[r]
+    assert not leftovers(), leftovers()
+
+
+def test_interrupts():
+    t0 = time.time()
+    long_budget = LONG_RUNS + ["--set", "optimize.max_evaluations=30000"]
+    # Open MPI's mpirun, signalled, passes SIGTERM on to the ranks 1 s later and SIGKILLs them 1 s
+    # after that (odls_base_sigkill_timeout, README): signalled as soon as the runs start, the ranks
+    # have flown ~1 s of trajectories, which rank 0 writes well within that second.
+    for label, prefix, delay in (("one process", [], 0.5), ("mpirun -np 2", mpirun(2), 0.0)):
+        out = path(f"interrupted_{len(prefix)}.h5")
+        proc = start(prefix + [THEO] + optimize(STUDY, out, "--threads", "1", *long_budget))
+        wait_for_line(proc, "optimizing 4 seed(s)")
+        time.sleep(delay)
+        proc.send_signal(signal.SIGTERM)
+        o, e = proc.communicate(timeout=60)
+        check_exit(proc, prefix, label, o, e)
+        check_interrupted_file(out, o)
+    big = write_study("big_seed_sweep.toml", f'[study]\nname = "big"\nbase = "{STUDY}"\n[optimize.seed_sweep]\n'
+                      '"vehicle.stage1.propellant_mass_kg" = { min = 1.0e6, max = 1.6e6, step = 1.0e3 }\n')
+    for label, prefix in (("one process", []), ("mpirun -np 2", mpirun(2))):
+        out = path(f"seed_sweep_interrupted_{len(prefix)}.h5")
+        proc = start(prefix + [THEO] + optimize(big, out, "--threads", "1"))
+        wait_for_line(proc, "cases: 36060")
+        time.sleep(0.5)
+        proc.send_signal(signal.SIGTERM)
+        o, e = proc.communicate(timeout=60)
+        check_exit(proc, prefix, f"seed sweep, {label}", o, e)
+        assert "interrupted during the seed sweep" in o and "nothing written" in o, o
+        assert not os.path.exists(out) and not leftovers(), (out, leftovers())
+    print(f"(c) SIGTERM during the runs (file with interrupted runs) and the seed sweep (no file), "
+          f"with and without MPI: {time.time() - t0:.1f} s")
+
+
+if __name__ == "__main__":
+    t0 = time.time()
+    ref = path("a_ref.h5")
+    run([THEO] + optimize(STUDY, ref, "--threads", "2"))
+    test_identical(ref)
+    test_rank_interrupted_alone()
+    test_interrupts()
+    print(f"MPI optimize tests passed in {time.time() - t0:.1f} s")
+    sys.exit(0)
