@@ -4,10 +4,11 @@
       thread: every dataset (/evaluations, /runs and each run's history, /best) has the same dtype,
       shape and bytes as `theo optimize --threads 2` without MPI; only rank 0 prints; provenance
       records mpi_ranks and one line per rank whose task counts add up. The same with an integer
-      variable (2 combinations, each with its seed sweep) on 3 ranks.
+      variable (2 combinations, each with its seed sweep) on 3 ranks, and with a rank that cannot read
+      its study (reported once, the others do its tasks); bad input on rank 0 ends every rank (exit 2).
   (b) a rank interrupted on its own (SIGTERM to rank 1 only, during the runs): rank 1 ends with
       exit 130, rank 0 redoes its run whole, and the file is still identical to one process.
-  (c) SIGTERM to one process and to mpirun during the runs: exit 130 (mpirun: 1), the file is written with
+  (c) SIGTERM to one process and to every rank during the runs: exit 130, the file is written with
       every unfinished run "interrupted" (termination 5) and every trajectory flown recorded, no
       temporary or lock file left; SIGTERM during the seed sweep: exit 130, no file at all.
 
@@ -75,7 +76,18 @@ def test_identical(ref):
     run(mpirun(3) + [THEO] + optimize(integer, path("int_np3.h5"), "--threads", "1"))
     same_file(path("int_np3.h5"), path("int_ref.h5"), "2 integer combinations, 3 ranks")
     check_provenance(path("int_np3.h5"), 3)
-    print(f"(a) 2 and 3 ranks, and 2 combinations on 3 ranks, identical to one process: {time.time() - t0:.1f} s")
+    # A rank that cannot read its study (MPMD: rank 2 gets another command line): rank 0 reports it
+    # once, the other ranks do its tasks, the file is complete; the job's exit code says 2.
+    out, missing = path("a_rank_failed.h5"), path("no_such_study.toml")
+    r = run(mpirun(2) + [THEO] + optimize(STUDY, out, "--threads", "1") + [":", "-np", "1", THEO] +
+            optimize(missing, out, "--threads", "1"), expect=2, timeout=120)
+    assert r.stderr.count(f"theo: rank 2: error: {missing}") == 1 and "the other ranks do its tasks" in r.stderr, r.stderr
+    same_file(out, ref, "configuration A with rank 2 failed")
+    # Bad input seen by rank 0 (the output exists): one message, every rank ends with exit 2.
+    r = run(mpirun(3) + [THEO] + optimize(STUDY, out), expect=2, timeout=60)
+    assert r.stderr.count("theo: error:") == 1 and "exists: use --overwrite" in r.stderr, r.stderr
+    print(f"(a) 2 and 3 ranks, 2 combinations on 3 ranks, a failed rank: identical to one process; bad input on "
+          f"rank 0 ends every rank: {time.time() - t0:.1f} s")
 
 
 def start(cmd):
@@ -114,10 +126,22 @@ def test_rank_interrupted_alone():
     print(f"(b) SIGTERM to rank 1 alone: rank 0 redid its run, file identical ({hosts[1]}): {time.time() - t0:.1f} s")
 
 
+def terminate(proc, prefix):
+    """SIGTERM as a batch scheduler sends it: to every rank (srun starts the ranks itself, so each
+    gets it directly). mpirun signalled itself passes SIGTERM on 1 s later and SIGKILLs the ranks 1 s
+    after that (Open MPI's odls_base_sigkill_timeout): too short a notice on a loaded machine to
+    write thousands of trajectories, so that case is documented in README rather than tested."""
+    if not prefix:
+        proc.send_signal(signal.SIGTERM)
+        return
+    pids = rank_pids(proc)
+    assert sorted(pids) == [0, 1], f"ranks found: {pids}"
+    for pid in pids.values():
+        os.kill(pid, signal.SIGTERM)
+
+
 def check_exit(proc, prefix, label, o, e):
-    # The ranks exit 130; mpirun, signalled itself, reports 1 whatever they return (Open MPI 4.1).
-    want = (1, 130) if prefix else (130,)
-    assert proc.returncode in want, f"{label}: exit {proc.returncode}, expected {want}\n{o}\n{e}"
+    assert proc.returncode == 130, f"{label}: exit {proc.returncode}, expected 130\n{o}\n{e}"
 
 
 def check_interrupted_file(out, stdout):
@@ -141,15 +165,12 @@ def check_interrupted_file(out, stdout):
 def test_interrupts():
     t0 = time.time()
     long_budget = LONG_RUNS + ["--set", "optimize.max_evaluations=30000"]
-    # Open MPI's mpirun, signalled, passes SIGTERM on to the ranks 1 s later and SIGKILLs them 1 s
-    # after that (odls_base_sigkill_timeout, README): signalled as soon as the runs start, the ranks
-    # have flown ~1 s of trajectories, which rank 0 writes well within that second.
-    for label, prefix, delay in (("one process", [], 0.5), ("mpirun -np 2", mpirun(2), 0.0)):
+    for label, prefix in (("one process", []), ("mpirun -np 2", mpirun(2))):
         out = path(f"interrupted_{len(prefix)}.h5")
         proc = start(prefix + [THEO] + optimize(STUDY, out, "--threads", "1", *long_budget))
         wait_for_line(proc, "optimizing 4 seed(s)")
-        time.sleep(delay)
-        proc.send_signal(signal.SIGTERM)
+        time.sleep(0.5)
+        terminate(proc, prefix)
         o, e = proc.communicate(timeout=60)
         check_exit(proc, prefix, label, o, e)
         check_interrupted_file(out, o)
@@ -160,7 +181,7 @@ def test_interrupts():
         proc = start(prefix + [THEO] + optimize(big, out, "--threads", "1"))
         wait_for_line(proc, "cases: 36060")
         time.sleep(0.5)
-        proc.send_signal(signal.SIGTERM)
+        terminate(proc, prefix)
         o, e = proc.communicate(timeout=60)
         check_exit(proc, prefix, f"seed sweep, {label}", o, e)
         assert "interrupted during the seed sweep" in o and "nothing written" in o, o
