@@ -189,24 +189,11 @@ bool MpiSweepRanks::settle_failure(const std::string& message) {
   const State was = state_;
   state_ = State::settled;
   if (rank() == 0) {
-    if (was == State::before) {
-      // Failed before handing anything out: each other rank sends one message first; cancel it.
-      for (int waiting = size() - 1; waiting > 0;) {
-        Message m;
-        if (!try_receive(m)) {
-          std::this_thread::sleep_for(kIdleSleep);
-          continue;
-        }
-        send_assign(m.source, kCancel);
-        --waiting;
-      }
-    }
+    // Failed before handing anything out: each other rank sends one message first; cancel it.
+    if (was == State::before) cancel_waiting_ranks(size() - 1);
     return true;
   }
-  if (was == State::before || was == State::following) {
-    send_text(0, kFailed, message);
-    receive_assign();  // kStop (rank 0 goes on) or kCancel (it failed too): either way this rank ends
-  }
+  if (was == State::before || was == State::following) report_failure(message);
   return false;
 }
 

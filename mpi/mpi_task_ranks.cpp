@@ -266,25 +266,13 @@ bool MpiTaskRanks::settle_failure(const std::string& message) {
   const State was = state_;
   state_ = State::settled;
   if (rank() == 0) {
+    // No phase running: each rank still alive sends one message (its request) first; cancel it.
     if (was == State::before) {
-      // No phase running: each rank still alive sends one message (its request) first; cancel it.
-      auto waiting = std::count_if(ranks_.begin() + 1, ranks_.end(), [](const RankRecord& r) { return !r.gone; });
-      while (waiting > 0) {
-        Message m;
-        if (!try_receive(m)) {
-          std::this_thread::sleep_for(kIdleSleep);
-          continue;
-        }
-        send_assign(m.source, kCancel);
-        --waiting;
-      }
+      cancel_waiting_ranks(std::count_if(ranks_.begin() + 1, ranks_.end(), [](const RankRecord& r) { return !r.gone; }));
     }
     return true;
   }
-  if (was == State::before || was == State::following) {
-    send_text(0, kFailed, message);
-    receive_assign();  // kStop (rank 0 goes on) or kCancel (it failed too): either way this rank ends
-  }
+  if (was == State::before || was == State::following) report_failure(message);
   return false;
 }
 

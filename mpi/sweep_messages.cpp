@@ -99,4 +99,21 @@ std::int64_t receive_assign() {
   return value;
 }
 
+void cancel_waiting_ranks(std::ptrdiff_t waiting) {
+  while (waiting > 0) {
+    Message m;
+    if (!try_receive(m)) {
+      std::this_thread::sleep_for(kPollSleep);
+      continue;
+    }
+    send_assign(m.source, kCancel);
+    --waiting;
+  }
+}
+
+void report_failure(const std::string& message) {
+  send_text(0, kFailed, message);
+  receive_assign();
+}
+
 }  // namespace theo::mpi

@@ -55,4 +55,11 @@ void send_assign(int dest, std::int64_t value);
 /// Waits (sleeping) for rank 0's next kAssign.
 std::int64_t receive_assign();
 
+/// Rank 0 failed while `waiting` other ranks each owe it one message (their first of a phase):
+/// answers each of them with kCancel, so none waits for rank 0 forever.
+void cancel_waiting_ranks(std::ptrdiff_t waiting);
+/// Another rank failed with `message`: tells rank 0 (kFailed), which reports it, and waits for its
+/// answer (kStop: rank 0 goes on without this rank; kCancel: it failed too). Either way this rank ends.
+void report_failure(const std::string& message);
+
 }  // namespace theo::mpi

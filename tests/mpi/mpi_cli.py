@@ -55,3 +55,17 @@ def rank_pids(proc):
             if e.startswith(b"OMPI_COMM_WORLD_RANK="):
                 ranks[int(e.split(b"=")[1])] = int(k)
     return ranks
+
+
+def rank_lines(p, ranks):
+    """The file's mpi_hosts lines, checked: mpi_ranks == ranks and one line "rank r ..." per rank."""
+    with h5py.File(p, "r") as f:
+        assert f.attrs["mpi_ranks"] == ranks, f"{p}: mpi_ranks {f.attrs['mpi_ranks']} != {ranks}"
+        hosts = f.attrs["mpi_hosts"].splitlines()
+    assert len(hosts) == ranks and all(h.startswith(f"rank {r} ") for r, h in enumerate(hosts)), hosts
+    return hosts
+
+
+def rank_total(hosts, key):
+    """The sum over ranks of `key=N` in their mpi_hosts lines."""
+    return sum(int(h.split(f"{key}=")[1].split()[0]) for h in hosts)

@@ -23,7 +23,7 @@ import time
 import h5py
 import numpy as np
 
-from mpi_cli import SRC, THEO, mpirun, rank_pids, run, same_file
+from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, same_file
 
 STUDY = os.path.join(SRC, "studies", "optimize", "config_a_optimize.toml")
 TMP = tempfile.mkdtemp(prefix="theo_optimize_mpi_")
@@ -49,13 +49,10 @@ def optimize(study, out, *more):
 
 
 def check_provenance(p, ranks):
+    hosts = rank_lines(p, ranks)
     with h5py.File(p, "r") as f:
-        assert f.attrs["mpi_ranks"] == ranks, f"{p}: mpi_ranks {f.attrs['mpi_ranks']} != {ranks}"
-        hosts = f.attrs["mpi_hosts"].splitlines()
-        assert len(hosts) == ranks and all(h.startswith(f"rank {r} ") for r, h in enumerate(hosts)), hosts
-        runs = sum(int(h.split("runs=")[1].split()[0]) for h in hosts)
-        assert runs == f["runs/run"].shape[0], f"{p}: ranks did {runs} runs of {f['runs/run'].shape[0]}"
-        return hosts
+        assert rank_total(hosts, "runs") == f["runs/run"].shape[0], f"{p}: {hosts}"
+    return hosts
 
 
 def test_identical(ref):
@@ -68,7 +65,7 @@ def test_identical(ref):
             f"only rank 0 prints:\n{r.stdout}"
         same_file(out, ref, f"configuration A, {n} ranks")
         hosts = check_provenance(out, n)
-        blocks = sum(int(h.split("seed_sweep_blocks=")[1].split()[0]) for h in hosts)
+        blocks = rank_total(hosts, "seed_sweep_blocks")
         assert blocks == 4, f"240 seed-sweep cases are 4 blocks of 64, the ranks flew {blocks}: {hosts}"
     integer = write_study("integer.toml", f'[study]\nname = "int"\nbase = "{STUDY}"\n[optimize]\nseeds = 2\n'
                           '[optimize.variables]\n"vehicle.stage2.engine_count" = { values = [2, 3] }\n')

@@ -22,7 +22,7 @@ import time
 
 import h5py
 
-from mpi_cli import SRC, THEO, mpirun, rank_pids, run, same_file
+from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, same_file
 
 BUNDLED = os.path.join(SRC, "studies", "sweeps", "bundled_payload_pitch.toml")
 TABLE_2_4 = os.path.join(SRC, "studies", "sweeps", "table_2_4_validation.toml")
@@ -72,11 +72,8 @@ def wait_for_rows(proc, out, rows, timeout=120):
 
 
 def check_provenance(p, ranks):
+    cases = rank_total(rank_lines(p, ranks), "cases")
     with h5py.File(p, "r") as f:
-        assert f.attrs["mpi_ranks"] == ranks, f"{p}: mpi_ranks {f.attrs['mpi_ranks']} != {ranks}"
-        hosts = f.attrs["mpi_hosts"].splitlines()
-        assert len(hosts) == ranks and all(h.startswith(f"rank {r} ") for r, h in enumerate(hosts)), hosts
-        cases = sum(int(h.split("cases=")[1].split()[0]) for h in hosts)
         assert cases >= f.attrs["case_count"], f"{p}: ranks flew {cases} of {f.attrs['case_count']} cases"
 
 
