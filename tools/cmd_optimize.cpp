@@ -331,6 +331,26 @@ std::vector<Combination> combinations(const Study& st, const OptimizeSpec& spec)
   return combos;
 }
 
+/// The record's description of the problem and the command (filled with runs later).
+OptimizationRecord new_record(const OptimizeArgs& a, const OptimizeSpec& spec, int threads) {
+  OptimizationRecord rec;
+  for (const DesignVariable& v : spec.design.variables) rec.variables.push_back({v.parameter.key, v.parameter.units, false});
+  for (const auto& v : spec.integers) rec.variables.push_back({v.parameter.key, v.parameter.units, true});
+  rec.objective = to_string(spec.design.objective);
+  rec.algorithm = spec.solver.algorithm;
+  rec.target_fraction = spec.design.target_fraction;
+  rec.threads = threads;
+  std::ostringstream given;
+  given << "study=" << a.study << " output=" << a.output;
+  if (!a.seeds_file.empty()) given << " --seeds " << a.seeds_file;
+  if (a.top > 0) given << " --top " << a.top;
+  if (a.study_seed) given << " --study-seed";
+  if (a.threads > 0) given << " --threads " << a.threads;
+  for (const auto& s : a.sets) given << " --set " << s;
+  rec.options_given = given.str();
+  return rec;
+}
+
 int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
   const auto t0 = std::chrono::steady_clock::now();
   const Study st = load_study(a.study, a.sets);
@@ -347,7 +367,7 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
     return optimize_from_seed(spec, combos, in, halt);
   };
   if (distributed && ranks->rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
-    std::optional<InterruptHandlers> handlers(std::in_place);
+    const InterruptHandlers handlers;
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
     combos = combinations(st, spec);
     const int rc = seed_sweep ? ranks->follow(fly_block, stop) : 0;
@@ -361,22 +381,7 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
   TaskRanks& tasks = distributed ? *ranks : here;
   combos = combinations(st, spec);
 
-  OptimizationRecord rec;
-  for (const DesignVariable& v : spec.design.variables) rec.variables.push_back({v.parameter.key, v.parameter.units, false});
-  for (const auto& v : spec.integers) rec.variables.push_back({v.parameter.key, v.parameter.units, true});
-  rec.objective = to_string(spec.design.objective);
-  rec.algorithm = spec.solver.algorithm;
-  rec.target_fraction = spec.design.target_fraction;
-  rec.threads = threads;
-  std::ostringstream given;
-  given << "study=" << a.study << " output=" << a.output;
-  if (!a.seeds_file.empty()) given << " --seeds " << a.seeds_file;
-  if (a.top > 0) given << " --top " << a.top;
-  if (a.study_seed) given << " --study-seed";
-  if (a.threads > 0) given << " --threads " << a.threads;
-  for (const auto& s : a.sets) given << " --set " << s;
-  rec.options_given = given.str();
-
+  OptimizationRecord rec = new_record(a, spec, threads);
   std::cout << "optimize study " << st.name << " (" << st.file.string() << "): " << rec.objective << ", "
             << spec.design.variables.size() << " continuous variable(s), " << combos.size()
             << " integer combination(s), algorithm " << spec.solver.algorithm << ", "
@@ -419,12 +424,14 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
     std::cerr << "  run " << r << " done (" << ++finished << "/" << seeds.size() << "): "
               << to_string(run.summary.termination) << ", " << run.summary.evaluations << " trajectories\n";
   });
-  const bool interrupted = stop->load();
   handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
+  bool interrupted = false;  // some run was cut short (a signal after the last run finished cuts none)
   for (std::size_t r = 0; r < seeds.size(); ++r) {
-    if (ran[r]) continue;
-    rec.runs[r].summary = not_started(rec.runs[r].x0);
-    rec.runs[r].objective = NAN;
+    if (!ran[r]) {
+      rec.runs[r].summary = not_started(rec.runs[r].x0);
+      rec.runs[r].objective = NAN;
+    }
+    interrupted = interrupted || rec.runs[r].summary.termination == NlpTermination::Interrupted;
   }
 
   rec.best_run = best_run(rec.runs, spec.design.objective.sense);
