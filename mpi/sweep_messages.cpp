@@ -66,10 +66,10 @@ EncodedChunk unpack_chunk(const std::vector<std::uint8_t>& bytes, std::size_t ex
   return c;
 }
 
-bool try_receive(Message& out) {
+bool try_receive(Message& out, int source) {
   int flag = 0;
   MPI_Status status;
-  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
   if (!flag) return false;
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
@@ -97,6 +97,23 @@ std::int64_t receive_assign() {
   MPI_Irecv(&value, sizeof value, MPI_BYTE, 0, kAssign, MPI_COMM_WORLD, &request);
   wait_sleeping(request);
   return value;
+}
+
+void cancel_waiting_ranks(std::ptrdiff_t waiting) {
+  while (waiting > 0) {
+    Message m;
+    if (!try_receive(m)) {
+      std::this_thread::sleep_for(kPollSleep);
+      continue;
+    }
+    send_assign(m.source, kCancel);
+    --waiting;
+  }
+}
+
+void report_failure(const std::string& message) {
+  send_text(0, kFailed, message);
+  receive_assign();
 }
 
 }  // namespace theo::mpi
