@@ -20,6 +20,7 @@ asserts the guarantee of README's "Live and crash-safe" section:
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set; THEO_TEST_SEED
 replays the random kill instants (the seed is printed)."""
 import hashlib
+import fcntl
 import os
 import random
 import select
@@ -194,6 +195,12 @@ def test_kill_at_end_of_sweep(ref, rng):
         expect(0, ["fly", "--from", out, "--case", "3", "--json"])
         os.remove(path(f"end{trial}.csv"))
         os.remove(out)
+        # A kill after the completed file was renamed into place but before the lock file was
+        # removed leaves NAME.lock (README: harmless, not held, replaced by the next writer).
+        if os.path.exists(out + ".lock"):
+            with open(out + ".lock") as lock:
+                fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)  # raises if someone still holds it
+            os.remove(out + ".lock")
     assert leftovers(TMP) == [], leftovers(TMP)
     print(f"(b) kill -9 at the end of a sweep: {states}; all completed by --resume, {time.time() - t0:.1f} s")
 
