@@ -15,8 +15,16 @@ bool launched_by_mpi() {
   return false;
 }
 
+/// Open MPI busy-polls while a rank waits for a message. A THEO rank is never idle for long, but
+/// rank 0 runs its in-order writer beside its flying threads, so a spinning wait takes a core
+/// from them: measured on 2 cores, 2 ranks x 1 thread lost 7-9 % against 1 rank x 2 threads with
+/// polling, 2-4 % with yielding (bench/README.md). Yield unless the user chose otherwise (the
+/// environment, an mpirun --mca option or a parameter file set the variable first).
+constexpr const char* kYieldWhenIdleVariable = "OMPI_MCA_mpi_yield_when_idle";
+
 Session::Session(int& argc, char**& argv) {
   if (launched_by_mpi()) {
+    setenv(kYieldWhenIdleVariable, "1", /*overwrite=*/0);
     int provided = 0;
     if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
       throw std::runtime_error("MPI_Init_thread failed");
