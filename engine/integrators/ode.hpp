@@ -96,14 +96,10 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         classical_rk4_step(f, t, y, k1, hs, &ec, a, d);
         st.rhs_evaluations += a.evaluations;
         ++st.low_order_attempts;
-        const bool ok = a.error_norm <= 1.0;  // false for NaN
         st.low_order_h = std::isfinite(a.error_norm) ? hs * step_factor(a.error_norm, a.error_exponent)
                                                      : kMinStepFactor * hs;
-        if (ok) {
-          accepted = true;  // h (Dormand–Prince's proposal) is left as it was
-        } else {
-          ++st.rejected_steps;
-        }
+        accepted = a.error_norm <= 1.0;  // false for NaN; h (Dormand–Prince's proposal) stays as it was
+        if (!accepted) ++st.rejected_steps;
       }
       if (!accepted) {
         dormand_prince45_step(f, t, y, k1, hs, ec, a, d);
@@ -136,8 +132,8 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
       st.rhs_evaluations += a.evaluations;
     }
     const Vec<N>& ynew = a.y1;
-    const Vec<N>& k7 = a.f1;
-    if (!ynew.allFinite() || !k7.allFinite()) {
+    const Vec<N>& f_new = a.f1;
+    if (!ynew.allFinite() || !f_new.allFinite()) {
       result.end = SegmentEnd::NonFinite;
       return result;
     }
@@ -147,7 +143,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     d.y0 = y;
     d.y1 = ynew;
     d.f0 = k1;
-    d.f1 = k7;
+    d.f1 = f_new;
     d.t_begin = t;
     d.t_end = t_new;
 
@@ -195,7 +191,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     on_step(d);
     t = t_new;
     y = ynew;
-    k1 = k7;
+    k1 = f_new;
     g0 = g1;
     if (!adaptive) h = opt.fixed_step_s;
   }
