@@ -399,3 +399,25 @@ TEST_CASE("integrators: steps forced short by time events take RK4(3) at 4 evalu
   CHECK(e_with <= 200 * kTol);
   CHECK(e_without <= 200 * kTol);
 }
+
+TEST_CASE("integrators: the step controller's inverse root matches pow to a few ulp", "[integrators]") {
+  // The controller's factor err^(-1/(q+1)) for q = 3 (RK4(3)) and 4 (Dormand-Prince), over
+  // error norms 1e-30 .. 1e30, against std::pow; the promise is 10 ulp (n roundings in x y^n).
+  double worst_ulps = 0.0;
+  for (const int n : {4, 5}) {
+    for (double x = 1e-30; x < 1e30; x *= 1.0137) {
+      const double expected = std::pow(x, -1.0 / n);
+      const double ulp = std::nextafter(expected, INFINITY) - expected;
+      const double got = n == 4 ? theo::ode::inverse_root<4>(x) : theo::ode::inverse_root<5>(x);
+      worst_ulps = std::max(worst_ulps, std::abs(got - expected) / ulp);
+    }
+  }
+  INFO("worst deviation from pow: " << worst_ulps << " ulp");
+  CHECK(worst_ulps <= 10.0);
+  // The clamp: a tiny error grows the step by at most kMaxStepFactor, a huge one shrinks it by
+  // kMinStepFactor; err = 1 gives the safety factor.
+  CHECK(theo::ode::step_factor(1e-30, 4) == theo::ode::kMaxStepFactor);
+  CHECK(theo::ode::step_factor(4.9e-320, 3) == theo::ode::kMaxStepFactor);  // subnormal
+  CHECK(theo::ode::step_factor(1e30, 3) == theo::ode::kMinStepFactor);
+  CHECK(theo::ode::step_factor(1.0, 4) == Approx(theo::ode::kSafetyFactor).epsilon(1e-15));
+}

@@ -27,20 +27,9 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y, const std::string
   for (std::size_t i = 0; i + 1 < x_.size(); ++i) slope_.push_back((y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]));
 }
 
-std::size_t Table1D::locate(double x, std::size_t& hint) const {
-  // Returns i with x_[i] <= x < x_[i+1], for 0 <= i <= n-2 (caller handles the clamped ends).
-  const std::size_t last = x_.size() - 2;
-  std::size_t i = std::min(hint, last);
-  if (x >= x_[i]) {
-    while (i < last && x >= x_[i + 1]) ++i;  // walk forward: the common case in time-marching
-  } else if (i > 0 && x >= x_[i - 1]) {
-    --i;
-  } else {
-    i = static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
-    i = (i == 0) ? 0 : std::min(i - 1, last);
-  }
-  hint = i;
-  return i;
+std::size_t Table1D::search(double x) const {
+  const auto i = static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
+  return (i == 0) ? 0 : std::min(i - 1, x_.size() - 2);
 }
 
 double Table1D::at(double x) const {
@@ -50,13 +39,6 @@ double Table1D::at(double x) const {
     hint = (it == x_.begin()) ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
   }
   return at(x, hint);
-}
-
-double Table1D::at(double x, std::size_t& hint) const {
-  if (x_.size() == 1 || x <= x_.front()) return y_.front();
-  if (x >= x_.back()) return y_.back();
-  const std::size_t i = locate(x, hint);
-  return y_[i] + (x - x_[i]) * slope_[i];
 }
 
 double Table1D::slope(double x, std::size_t& hint) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -42,8 +43,12 @@ class FlightRun {
   FlightResult run();
 
  private:
+  /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
+  /// side, witnesses, extremes). The state is compared bit for bit (one memcmp instead of twelve
+  /// branches, 2.6 % of all instructions); values equal but differently signed zeros only miss.
   const FlightPoint& point(double t, const FlightStateVector& y) {
-    if (!(cache_valid_ && t == cache_t_ && y == cache_y_)) {
+    if (!(cache_valid_ && t == cache_t_ &&
+          std::memcmp(y.data(), cache_y_.data(), sizeof(double) * kStateSize) == 0)) {
       dyn_.evaluate(t, y, mode_, cursors_, cache_);
       cache_t_ = t;
       cache_y_ = y;

@@ -3,12 +3,13 @@
 #include <cmath>
 
 #include "engine/core/angle_from_sine_cosine.hpp"
+#include "engine/core/sine_cosine.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
 
 FlightDynamics::FlightDynamics(const FlightConfig& config)
-    : c_(config), omega_(config.planet.angular_velocity()) {
+    : c_(config), omega_rad_s_(config.planet.rotation_rate_rad_s()) {
   const Vehicle& veh = c_.vehicle;
   if (veh.boosters) booster_curve_.emplace(*veh.boosters);
   if (veh.stage1) stage1_flow_kg_s_ = veh.stage1->engines.mass_flow_kg_s();
@@ -38,7 +39,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   const double inv_r = 1.0 / r_norm;
   p.up = p.r * inv_r;
   p.altitude_m = r_norm - c_.planet.surface_radius_m(p.r.z() * inv_r);
-  p.v_rel = relative_velocity(p.r, p.v, c_.planet.rotation_rate_rad_s());
+  p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
   p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
   p.mach = p.air.speed_of_sound_m_s > 0 ? p.speed_rel_m_s / p.air.speed_of_sound_m_s : 0.0;
@@ -67,7 +68,8 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
       } else {
         h = v_h * (1.0 / v_hn);
       }
-      p.body_axis = std::cos(delta) * h + std::sin(delta) * up;
+      const SineCosine sc = sine_cosine(delta);
+      p.body_axis = sc.cos * h + sc.sin * up;
       break;
     }
   }
@@ -134,7 +136,7 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     p.acceleration = p.gravity + (thrust * p.body_axis + aero) * (1.0 / p.mass_kg);
   } else {
     // On the pad: carried round by the Earth (v = omega x r), the pad reacting the rest.
-    p.acceleration = omega_.cross(omega_.cross(p.r));
+    p.acceleration = centripetal_acceleration(p.r, omega_rad_s_);
   }
 }
 
@@ -153,11 +155,11 @@ void FlightDynamics::derivative(const FlightPoint& p, const FlightMode& mode,
   dydt[idx::dv_steer] = t_over_m * (1.0 - p.body_axis.dot(p.v_rel_hat));
   dydt[idx::dv_drag] = p.drag_n * inv_m;
   dydt[idx::dv_gravity] = -p.gravity.dot(p.v_rel_hat);
-  dydt[idx::dv_centrifugal] = -(omega_.cross(omega_.cross(p.r))).dot(p.v_rel_hat);
+  dydt[idx::dv_centrifugal] = -centripetal_acceleration(p.r, omega_rad_s_).dot(p.v_rel_hat);
 }
 
 double FlightDynamics::pad_weight_minus_thrust_n(const FlightPoint& p) const {
-  const Eigen::Vector3d pad_accel = omega_.cross(omega_.cross(p.r));
+  const Eigen::Vector3d pad_accel = centripetal_acceleration(p.r, omega_rad_s_);
   const double apparent_weight = p.mass_kg * (pad_accel - p.gravity).dot(p.up);
   return apparent_weight - p.thrust_n;
 }

@@ -108,7 +108,7 @@ class FlightDynamics {
   double stage1_flow_kg_s_ = 0.0, stage2_flow_kg_s_ = 0.0;  ///< constant-throttle mass flows [kg/s]
   double core_area_m2_ = 0.0, booster_area_m2_ = 0.0;       ///< reference areas [m^2]
   double cos_azimuth_ = 1.0, sin_azimuth_ = 0.0;            ///< launch azimuth [-]
-  Eigen::Vector3d omega_;                                   ///< Earth angular velocity, ECI [rad/s]
+  double omega_rad_s_ = 0.0;                                ///< Earth spin rate about ECI z [rad/s]
 };
 
 }  // namespace theo

@@ -21,8 +21,8 @@ namespace theo::ode {
 
 namespace classical_rk4 {
 inline constexpr int kEvaluations = 4;
-/// The embedded estimate is of order 3: the controller's exponent is 1/4.
-inline constexpr double kErrorExponent = 1.0 / 4;
+/// The embedded estimate's order (the controller's exponent is 1/4).
+inline constexpr int kErrorOrder = 3;
 }  // namespace classical_rk4
 
 /// Takes the step (t, y) -> t + h given k1 = f(t, y); fills `out` (with the RK4(3) error norm
@@ -37,7 +37,7 @@ void classical_rk4_step(Rhs& f, double t, const Vec<N>& y, const Vec<N>& k1, dou
   out.y1 = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   f(t + h, out.y1, out.f1);
   out.evaluations = classical_rk4::kEvaluations;
-  out.error_exponent = classical_rk4::kErrorExponent;
+  out.error_order = classical_rk4::kErrorOrder;
   out.error_norm = ec ? error_norm(Vec<N>((h / 6.0) * (k4 - out.f1)), y, out.y1, *ec)
                       : std::numeric_limits<double>::quiet_NaN();
   d.form = DenseForm::Hermite;

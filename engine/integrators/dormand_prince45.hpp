@@ -25,8 +25,8 @@ inline constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
 inline constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                         d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                         d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
-/// The error estimate is of order 4: the controller's exponent is 1/5.
-inline constexpr double kErrorExponent = 1.0 / 5;
+/// The error estimate's order (the controller's exponent is 1/5).
+inline constexpr int kErrorOrder = 4;
 inline constexpr int kEvaluations = 6;
 }  // namespace dormand_prince45
 
@@ -47,7 +47,7 @@ void dormand_prince45_step(Rhs& f, double t, const Vec<N>& y, const Vec<N>& k1, 
   out.evaluations = kEvaluations;
   const Vec<N> err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * out.f1);
   out.error_norm = error_norm(err, y, out.y1, ec);
-  out.error_exponent = kErrorExponent;
+  out.error_order = kErrorOrder;
   d.form = DenseForm::DormandPrince;
   d.r3 = h * k1 - (out.y1 - y);
   d.r4 = (out.y1 - y) - h * out.f1 - d.r3;

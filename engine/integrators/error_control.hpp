@@ -1,7 +1,9 @@
 #pragma once
 /// Local-error measurement and step-size control shared by the error-controlled methods.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/integrators/dense_step.hpp"
 
@@ -36,11 +38,39 @@ double error_norm(const Vec<N>& err, const Vec<N>& y, const Vec<N>& y_new, const
   return std::sqrt(norm2 / N);
 }
 
-/// Factor by which the step that produced `enorm` (error estimate of order q, exponent
-/// 1 / (q + 1)) may be scaled for the next one.
-inline double step_factor(double enorm, double exponent) {
-  if (enorm == 0.0) return kMaxStepFactor;
-  return std::clamp(kSafetyFactor * std::pow(enorm, -exponent), kMinStepFactor, kMaxStepFactor);
+/// x^(-1/N) [-] for finite normal x > 0, within 10 ulp (the last Newton step's x y^N carries
+/// N roundings). std::pow cost ~200 instructions per step (2.6 % of a Table 2.4 sweep's); this
+/// costs a quarter of that. The start value reads log2 x off the bit pattern (exponent plus
+/// mantissa: a piecewise-linear log2, within 0.09 of it), so bits(y0) = bits(1) + (bits(1) -
+/// bits(x)) / N is within 6 % of the root for N >= 4; Newton's step on y^-N = x,
+/// y <- y ((N + 1) - x y^N) / N, then squares the relative error (times (N + 1) / 2) each time:
+/// 6 % -> 1e-2 -> 4e-4 -> 4e-7 -> 5e-13 -> rounding.
+template <int N>
+double inverse_root(double x) {
+  static_assert(N >= 1);
+  constexpr int kNewtonSteps = 5;
+  const auto one = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(1.0));
+  const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(x));
+  double y = std::bit_cast<double>(static_cast<std::uint64_t>(one + (one - bits) / N));
+  for (int i = 0; i < kNewtonSteps; ++i) {
+    double yn = y;
+    for (int k = 1; k < N; ++k) yn *= y;  // unrolled: N is a constant
+    y *= ((N + 1) - x * yn) * (1.0 / N);
+  }
+  return y;
+}
+
+/// Factor by which the step that produced `enorm` (an error estimate of order `error_order` = q)
+/// may be scaled for the next one: kSafetyFactor enorm^(-1/(q+1)), clamped.
+inline double step_factor(double enorm, int error_order) {
+  // Below (kSafetyFactor / kMaxStepFactor)^(q+1) >= 1.9e-4 (q <= 4) every factor is clamped to
+  // the maximum; this also keeps zero and subnormal norms out of inverse_root's domain.
+  constexpr double kSaturatedErrorNorm = 1e-4;
+  if (enorm < kSaturatedErrorNorm) return kMaxStepFactor;
+  const double root = error_order == 3   ? inverse_root<4>(enorm)   // RK4(3)
+                      : error_order == 4 ? inverse_root<5>(enorm)   // Dormand-Prince 5(4)
+                                         : std::pow(enorm, -1.0 / (error_order + 1));
+  return std::clamp(kSafetyFactor * root, kMinStepFactor, kMaxStepFactor);
 }
 
 }  // namespace theo::ode

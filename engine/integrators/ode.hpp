@@ -33,7 +33,7 @@ struct StepperState {
   /// dy/dt at the end of the last segment. A caller whose event left the right-hand side
   /// continuous there (a thrust-curve breakpoint) keeps it valid, saving one evaluation (FSAL);
   /// any discontinuity (staging, pitch edge, jettison) must clear `derivative_valid`.
-  Vec<N> derivative;
+  Vec<N> derivative = Vec<N>::Zero();
   bool derivative_valid = false;
   long rhs_evaluations = 0;
   long accepted_steps = 0;
@@ -96,7 +96,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         classical_rk4_step(f, t, y, k1, hs, &ec, a, d);
         st.rhs_evaluations += a.evaluations;
         ++st.low_order_attempts;
-        st.low_order_h = std::isfinite(a.error_norm) ? hs * step_factor(a.error_norm, a.error_exponent)
+        st.low_order_h = std::isfinite(a.error_norm) ? hs * step_factor(a.error_norm, a.error_order)
                                                      : kMinStepFactor * hs;
         accepted = a.error_norm <= 1.0;  // false for NaN; h (Dormand–Prince's proposal) stays as it was
         if (!accepted) ++st.rejected_steps;
@@ -114,7 +114,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
           ++st.rejected_steps;
           continue;
         }
-        const double factor = step_factor(enorm, a.error_exponent);
+        const double factor = step_factor(enorm, a.error_order);
         if (enorm > 1.0) {
           h = hs * std::min(factor, 1.0);
           ++st.rejected_steps;

@@ -13,7 +13,7 @@ struct StepAttempt {
   /// Local error estimate in units of the allowed error (<= 1: acceptable); NaN for a method
   /// without error estimate (fixed-step RK4).
   double error_norm = std::numeric_limits<double>::quiet_NaN();
-  double error_exponent = 0.0;  ///< 1 / (order of the error estimate + 1), for the controller
+  int error_order = 0;  ///< order q of the error estimate (the controller scales by err^(-1/(q+1)))
   int evaluations = 0;          ///< right-hand-side evaluations the attempt cost
 };
 

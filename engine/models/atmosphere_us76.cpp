@@ -168,10 +168,10 @@ struct Model {
     double molar_mass_step_kg_kmol;   ///< M_i+1 - M_i [kg/kmol]
   };
   /// One tabulated piece [base, base + width]: f = c0 + t (c1 + t (c2 + t c3)), t = (Z - base)/width,
-  /// for f = T [K], sound-speed temperature [K], P [Pa], rho [kg/m^3] (rows of `c`).
+  /// for f = T [K], sound-speed temperature [K], P [Pa], rho [kg/m^3] (the columns of `c`).
   struct Piece {
     double inv_width_1_m;
-    std::array<std::array<double, 4>, 4> c;
+    std::array<std::array<double, 4>, 4> c;  ///< c[k][q]: coefficient of t^k of quantity q
   };
   std::array<Layer, kLayerDefs.size()> layers{};
   std::vector<double> piece_base_m;  ///< piece lower ends, increasing; the last entry is the top (1000 km)
@@ -275,7 +275,10 @@ struct Model {
         Piece p{1.0 / w, {}};
         for (std::size_t q = 0; q < 4; ++q) {
           const double m0 = s0[q] * w, m1 = s1[q] * w;
-          p.c[q] = {f0[q], m0, 3.0 * (f1[q] - f0[q]) - 2.0 * m0 - m1, 2.0 * (f0[q] - f1[q]) + m0 + m1};
+          p.c[0][q] = f0[q];
+          p.c[1][q] = m0;
+          p.c[2][q] = 3.0 * (f1[q] - f0[q]) - 2.0 * m0 - m1;
+          p.c[3][q] = 2.0 * (f0[q] - f1[q]) + m0 + m1;
         }
         piece_base_m.push_back(z0);
         pieces.push_back(p);
@@ -343,7 +346,7 @@ struct Model {
     top_molar_mass_kg_kmol = molar_mass.back();
     tabulate();
     const Piece& first = pieces.front();  // clamp to the tabulated -5 km state: no step there
-    bottom = {first.c[0][0], first.c[2][0], first.c[3][0], us76::speed_of_sound_m_s(first.c[1][0])};
+    bottom = {first.c[0][0], first.c[0][2], first.c[0][3], us76::speed_of_sound_m_s(first.c[0][1])};
   }
 };
 
@@ -371,7 +374,12 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
   const Model::Piece& p = m.pieces[i];
   const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
   std::array<double, 4> f;
-  for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[q][0] + t * (p.c[q][1] + t * (p.c[q][2] + t * p.c[q][3]));
+  // Horner in lockstep over the four quantities (contiguous per power: the compiler pairs them
+  // into SIMD lanes).
+  for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[3][q];
+  for (int k = 2; k >= 0; --k) {
+    for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[k][q] + t * f[q];
+  }
   return {f[0], f[2], f[3], us76::speed_of_sound_m_s(f[1])};
 }
 

@@ -19,6 +19,12 @@ inline Eigen::Vector3d relative_velocity(const Eigen::Vector3d& r, const Eigen::
   return {v.x() + omega_rad_s * r.y(), v.y() - omega_rad_s * r.x(), v.z()};
 }
 
+/// Centripetal acceleration omega x (omega x r) = -omega^2 (x, y, 0) of a point carried round by
+/// the Earth [m/s^2], ECI axes (omega along z; the double cross product without its zero terms).
+inline Eigen::Vector3d centripetal_acceleration(const Eigen::Vector3d& r, double omega_rad_s) {
+  return {-omega_rad_s * (omega_rad_s * r.x()), -omega_rad_s * (omega_rad_s * r.y()), 0.0};
+}
+
 /// Angles of a velocity vector in a local frame.
 struct VelocityAngles {
   double flight_path_angle_rad;  ///< elevation above the local horizontal [rad]

@@ -44,6 +44,7 @@ Planet::Planet(PlanetConstants constants, GravityModelKind gravity)
   thesis_g0_m_s2_ = somigliana_gravity_m_s2(std::numbers::pi / 4.0);
   inv_a2_ = 1.0 / (c_.equatorial_radius_m * c_.equatorial_radius_m);
   inv_b2_ = 1.0 / (c_.polar_radius_m * c_.polar_radius_m);
+  j2_factor_m2_ = 1.5 * c_.j2 * c_.equatorial_radius_m * c_.equatorial_radius_m;
 }
 
 double Planet::somigliana_gravity_m_s2(double geodetic_latitude_rad) {
@@ -55,32 +56,9 @@ double Planet::somigliana_gravity_m_s2(double geodetic_latitude_rad) {
   return ge * (1.0 + k * s2) / std::sqrt(1.0 - e2 * s2);
 }
 
-double Planet::surface_radius_m(double sin_lat) const {
-  // Eq. 2.3: r0 = a b / sqrt(b^2 cos^2 + a^2 sin^2)  ==  1 / sqrt(cos^2/a^2 + sin^2/b^2).
-  const double s2 = sin_lat * sin_lat;
-  return 1.0 / std::sqrt((1.0 - s2) * inv_a2_ + s2 * inv_b2_);
-}
-
 double Planet::altitude_m(const Eigen::Vector3d& r) const {
   const double rn = r.norm();
   return rn - surface_radius_m(r.z() / rn);
-}
-
-Eigen::Vector3d Planet::gravity(const Eigen::Vector3d& r) const {
-  const double r2 = r.squaredNorm();
-  const double rn = std::sqrt(r2);
-  if (gravity_ == GravityModelKind::ThesisInverseSquare) {
-    const double r0 = surface_radius_m(r.z() / rn);
-    const double g = thesis_g0_m_s2_ * (r0 * r0) / r2;  // Eq. 2.4 with r0 + h = |r|
-    return (-g / rn) * r;
-  }
-  // Point mass + J2 (Vallado, Fundamentals of Astrodynamics, Eq. 8-33 in ECI).
-  const double mu_r3 = c_.gm_m3_s2 / (r2 * rn);
-  const double k = 1.5 * c_.j2 * c_.equatorial_radius_m * c_.equatorial_radius_m / r2;
-  const double z2 = r.z() * r.z() / r2;
-  const double fxy = 1.0 + k * (1.0 - 5.0 * z2);
-  const double fz = 1.0 + k * (3.0 - 5.0 * z2);
-  return {-mu_r3 * fxy * r.x(), -mu_r3 * fxy * r.y(), -mu_r3 * fz * r.z()};
 }
 
 }  // namespace theo

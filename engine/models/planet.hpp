@@ -3,6 +3,7 @@
 /// spin axis and x through the Greenwich meridian at mission time t = 0 (ignition), so that the
 /// Earth-fixed frame is the ECI frame rotated by omega*t about z. Immutable and thread-safe.
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 #include "engine/models/geodetic.hpp"
@@ -54,11 +55,30 @@ class Planet {
   Eigen::Vector3d angular_velocity() const { return {0.0, 0.0, c_.rotation_rate_rad_s}; }
 
   /// Gravitational acceleration at ECI position r [m], in ECI [m/s^2] (no centrifugal term:
-  /// we integrate in the inertial frame).
-  Eigen::Vector3d gravity(const Eigen::Vector3d& r) const;
+  /// we integrate in the inertial frame). Inline, as surface_radius_m: once per evaluation.
+  Eigen::Vector3d gravity(const Eigen::Vector3d& r) const {
+    const double r2 = r.squaredNorm();
+    const double rn = std::sqrt(r2);
+    if (gravity_ == GravityModelKind::ThesisInverseSquare) {
+      const double r0 = surface_radius_m(r.z() / rn);
+      const double g = thesis_g0_m_s2_ * (r0 * r0) / r2;  // Eq. 2.4 with r0 + h = |r|
+      return (-g / rn) * r;
+    }
+    // Point mass + J2 (Vallado, Fundamentals of Astrodynamics, Eq. 8-33 in ECI).
+    const double mu_r3 = c_.gm_m3_s2 / (r2 * rn);
+    const double k = j2_factor_m2_ / r2;
+    const double z2 = r.z() * r.z() / r2;
+    const double fxy = 1.0 + k * (1.0 - 5.0 * z2);
+    const double fz = 1.0 + k * (3.0 - 5.0 * z2);
+    return {-mu_r3 * fxy * r.x(), -mu_r3 * fxy * r.y(), -mu_r3 * fz * r.z()};
+  }
 
   /// Ellipsoid surface radius at geocentric latitude phi [rad] (thesis Eq. 2.3) [m].
-  double surface_radius_m(double sin_geocentric_latitude) const;
+  double surface_radius_m(double sin_geocentric_latitude) const {
+    // Eq. 2.3: r0 = a b / sqrt(b^2 cos^2 + a^2 sin^2)  ==  1 / sqrt(cos^2/a^2 + sin^2/b^2).
+    const double s2 = sin_geocentric_latitude * sin_geocentric_latitude;
+    return 1.0 / std::sqrt((1.0 - s2) * inv_a2_ + s2 * inv_b2_);
+  }
   /// Altitude above the ellipsoid along the radius (thesis Eq. 2.3 convention) [m].
   double altitude_m(const Eigen::Vector3d& r) const;
 
@@ -76,6 +96,7 @@ class Planet {
   GravityModelKind gravity_;
   double thesis_g0_m_s2_;   ///< Somigliana at 45° [m/s^2] (ThesisInverseSquare)
   double inv_a2_, inv_b2_;  ///< 1/a^2, 1/b^2 [1/m^2]
+  double j2_factor_m2_;     ///< 1.5 J2 a^2 [m^2] (CentralJ2)
 };
 
 }  // namespace theo
