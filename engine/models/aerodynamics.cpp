@@ -75,14 +75,4 @@ Aerodynamics::Aerodynamics(Table1D cd_vs_mach, Table1D cl_alpha_per_deg_vs_mach)
 Aerodynamics::Aerodynamics(Table1D cd_vs_mach, LiftTable2D cl_table)
     : cd_(std::move(cd_vs_mach)), lift_(LiftModelKind::Table), cl_table_(std::move(cl_table)) {}
 
-double Aerodynamics::lift_coefficient(double mach, double alpha_rad, AeroCursor& c) const {
-  switch (lift_) {
-    case LiftModelKind::None: return 0.0;
-    case LiftModelKind::ClAlpha:
-      return cl_alpha_per_deg_.at(mach, c.lift) * alpha_rad * units::kDegPerRad;
-    case LiftModelKind::Table: return cl_table_.at(mach, alpha_rad * units::kDegPerRad);
-  }
-  return 0.0;
-}
-
 }  // namespace theo

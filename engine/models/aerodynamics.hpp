@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/table1d.hpp"
+#include "engine/core/units.hpp"
 
 namespace theo {
 
@@ -46,8 +47,15 @@ class Aerodynamics {
   /// Drag coefficient at Mach number [-].
   double drag_coefficient(double mach, AeroCursor& c) const { return cd_.at(mach, c.drag); }
   /// Lift coefficient at Mach and angle of attack alpha [rad] (signed; lift acts toward the body
-  /// axis side of the velocity for positive CL).
-  double lift_coefficient(double mach, double alpha_rad, AeroCursor& c) const;
+  /// axis side of the velocity for positive CL). Inline: once per evaluation.
+  double lift_coefficient(double mach, double alpha_rad, AeroCursor& c) const {
+    switch (lift_) {
+      case LiftModelKind::None: return 0.0;
+      case LiftModelKind::ClAlpha: return cl_alpha_per_deg_.at(mach, c.lift) * alpha_rad * units::kDegPerRad;
+      case LiftModelKind::Table: return cl_table_.at(mach, alpha_rad * units::kDegPerRad);
+    }
+    return 0.0;
+  }
   LiftModelKind lift_model() const { return lift_; }
 
  private:
