@@ -23,6 +23,11 @@
 
 namespace theo::ode {
 
+/// A located event's bracket is at most this wide, relative to max(1 s, |t|) [-].
+inline constexpr double kEventTimeTolerance = 1e-10;
+/// Cap on the witness evaluations of one event location (it converges in well under 10).
+inline constexpr int kMaxEventIterations = 60;
+
 /// Mutable stepper state carried across segments of one trajectory.
 template <int N>
 struct StepperState {
@@ -152,12 +157,20 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     double t_event = t_new;
     for (int k = 0; k < K; ++k) {
       if (!(g0[k] > 0.0 && g1[k] <= 0.0)) continue;
-      // Illinois regula falsi on g_k(dense(t)) over [t, t_new].
+      // Illinois regula falsi on g_k(dense(t)) over [t, t_new], until the bracket is narrower
+      // than kEventTimeTolerance. Regula falsi closes in on the root from one side: once its
+      // estimate stops moving (by less than the tolerance), the next point is put just across
+      // it, which closes the bracket at once instead of after further Illinois cycles.
       double ta = t, tb = t_new, ga = g0[k], gb = g1[k];
       int side = 0;
+      double t_previous = std::numeric_limits<double>::quiet_NaN();
+      double t_across = std::numeric_limits<double>::quiet_NaN();
       std::array<double, K> gm{};
-      for (int it = 0; it < 60 && (tb - ta) > 1e-10 * std::max(1.0, std::abs(tb)); ++it) {
-        double tm = (ta * gb - tb * ga) / (gb - ga);
+      for (int it = 0; it < kMaxEventIterations; ++it) {
+        const double tol = kEventTimeTolerance * std::max(1.0, std::abs(tb));
+        if (!(tb - ta > tol)) break;
+        double tm = std::isnan(t_across) ? (ta * gb - tb * ga) / (gb - ga) : t_across;
+        t_across = std::numeric_limits<double>::quiet_NaN();
         if (!(tm > ta && tm < tb)) tm = 0.5 * (ta + tb);
         witness(tm, d.at(tm), gm);
         if (gm[k] > 0.0) {
@@ -171,6 +184,8 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
           if (side == 1) ga *= 0.5;
           side = 1;
         }
+        if (std::abs(tm - t_previous) < tol) t_across = gm[k] > 0.0 ? tm + 0.5 * tol : tm - 0.5 * tol;
+        t_previous = tm;
       }
       if (tb < t_event) {  // earliest event wins
         t_event = tb;
