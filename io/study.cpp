@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
@@ -25,9 +26,24 @@ namespace {
 
 constexpr double kDeg = units::kRadPerDeg;
 
-bool is_latitude_deg(double v) { return v >= -90.0 && v <= 90.0; }
-bool is_longitude_deg(double v) { return v >= -180.0 && v <= 360.0; }
-bool is_any_number(double) { return true; }  // TomlSection::number already rejects NaN and inf
+/// A study key that names a configuration field differently (its edge units: "flight_path_angle_deg"
+/// for the field "flight_path_angle_rad").
+struct KeyForField {
+  std::string_view field;
+  const char* key;
+};
+
+/// Fails at the study key of the field `v` names (the field's own name unless `renamed`), with the
+/// type's constraint: the configuration type states its ranges once, in its `violation()`.
+void fail_on_violation(const TomlSection& s, const std::optional<FieldViolation>& v,
+                       std::initializer_list<KeyForField> renamed = {}) {
+  if (!v) return;
+  std::string key = v->field;
+  for (const KeyForField& r : renamed) {
+    if (r.field == v->field) key = r.key;
+  }
+  s.fail(key, std::string("must be ") + v->constraint);
+}
 
 /// `key` of `s` (a design key: sweepable and optimizable), checked against the design-parameter
 /// registry's rule for its key path, the one statement of its bounds; `fallback` (the struct's
@@ -44,11 +60,13 @@ double design_number(const TomlSection& s, const std::string& key, std::optional
 }
 
 /// `key` of `s` in edge units (psf, deg, BTU/ft^2/s) times `si_per_unit`, or `default_si` (the
-/// struct's default, kept bit for bit) when the study leaves it out.
+/// struct's default, kept bit for bit) when the study leaves it out; `ok(value)` must hold in edge
+/// units where given (fields whose type has a `violation()` are checked by it instead).
 double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si,
-                   bool (*ok)(double), const char* what) {
+                   bool (*ok)(double) = nullptr, const char* what = nullptr) {
   s.ignore(key);
-  return s.has(key) ? s.number_where(key, ok, what) * si_per_unit : default_si;
+  if (!s.has(key)) return default_si;
+  return (ok ? s.number_where(key, ok, what) : s.number(key)) * si_per_unit;
 }
 
 Planet read_planet(const TomlSection& s) {
@@ -67,13 +85,14 @@ Planet read_planet(const TomlSection& s) {
 
 InitialState read_initial_state(const TomlSection& s) {
   InitialState st;
-  st.geodetic_latitude_rad = s.number_where("geodetic_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
-  st.longitude_rad = s.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
-  st.geodetic_altitude_m =
-      s.number_where("geodetic_altitude_m", is_non_negative, ">= 0 (at or above the ellipsoid)");
+  st.geodetic_latitude_rad = s.number("geodetic_latitude_deg") * kDeg;
+  st.longitude_rad = s.number("longitude_deg") * kDeg;
+  st.geodetic_altitude_m = s.number("geodetic_altitude_m");
   st.velocity_north_m_s = s.number("velocity_north_m_s");
   st.velocity_east_m_s = s.number("velocity_east_m_s");
   st.velocity_down_m_s = s.number("velocity_down_m_s");
+  fail_on_violation(s, st.violation(),
+                    {{"geodetic_latitude_rad", "geodetic_latitude_deg"}, {"longitude_rad", "longitude_deg"}});
   s.finish();
   return st;
 }
@@ -273,10 +292,7 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   o.max_step_s = s->number("max_step_s", o.max_step_s);
   o.low_order_forced_steps = s->boolean("low_order_forced_steps", o.low_order_forced_steps);
   max_time_s = s->number_where("max_flight_time_s", max_time_s, is_positive, "> 0");
-  if (const auto v = o.violation()) {
-    const std::string field = v->field;
-    s->fail(field == "fixed_step_s" ? "step_s" : field, std::string("must be ") + v->constraint);
-  }
+  fail_on_violation(*s, o.violation(), {{"fixed_step_s", "step_s"}});
   s->finish();
   return o;
 }
@@ -413,10 +429,12 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     }
   } else {
     const TomlSection site = root.section("launch_site");
-    fc.site.geocentric_latitude_rad =
-        site.number_where("geocentric_latitude_deg", is_latitude_deg, "in [-90, 90]") * kDeg;
-    fc.site.longitude_rad = site.number_where("longitude_deg", is_longitude_deg, "in [-180, 360]") * kDeg;
+    fc.site.geocentric_latitude_rad = site.number("geocentric_latitude_deg") * kDeg;
+    fc.site.longitude_rad = site.number("longitude_deg") * kDeg;
     fc.site.azimuth_rad = design_number(site, "azimuth_deg") * kDeg;
+    fail_on_violation(site, fc.site.violation(),
+                      {{"geocentric_latitude_rad", "geocentric_latitude_deg"}, {"longitude_rad", "longitude_deg"},
+                       {"azimuth_rad", "azimuth_deg"}});
     site.finish();
     if (unpowered) vehicle_s.fail("unpowered", "an unpowered body cannot lift off: give an [initial_state]");
     fc.pitch = read_pitch(root.section("pitch"));
@@ -429,27 +447,29 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
 
   if (auto tol = root.optional_section("tolerances")) {
     SuccessTolerances& t = fc.tolerances;
-    t.altitude_fraction = tol->number_where("altitude_fraction", t.altitude_fraction, is_fraction_open, "in (0, 1)");
-    t.velocity_fraction = tol->number_where("velocity_fraction", t.velocity_fraction, is_fraction_open, "in (0, 1)");
-    t.flight_path_angle_rad =
-        edge_number(*tol, "flight_path_angle_deg", kDeg, t.flight_path_angle_rad, is_angle_up_to_90_deg, "in (0, 90]");
-    t.partial_fpa_min_rad = edge_number(*tol, "partial_fpa_min_deg", kDeg, t.partial_fpa_min_rad, is_any_number, "finite");
-    t.partial_fpa_max_rad = edge_number(*tol, "partial_fpa_max_deg", kDeg, t.partial_fpa_max_rad, is_any_number, "finite");
-    if (!(t.partial_fpa_min_rad < t.partial_fpa_max_rad)) {
-      tol->fail("partial_fpa_max_deg", "must be greater than partial_fpa_min_deg");
-    }
+    t.altitude_fraction = tol->number("altitude_fraction", t.altitude_fraction);
+    t.velocity_fraction = tol->number("velocity_fraction", t.velocity_fraction);
+    t.flight_path_angle_rad = edge_number(*tol, "flight_path_angle_deg", kDeg, t.flight_path_angle_rad);
+    t.partial_fpa_min_rad = edge_number(*tol, "partial_fpa_min_deg", kDeg, t.partial_fpa_min_rad);
+    t.partial_fpa_max_rad = edge_number(*tol, "partial_fpa_max_deg", kDeg, t.partial_fpa_max_rad);
+    fail_on_violation(*tol, t.violation(),
+                      {{"flight_path_angle_rad", "flight_path_angle_deg"},
+                       {"partial_fpa_min_rad", "partial_fpa_min_deg"},
+                       {"partial_fpa_max_rad", "partial_fpa_max_deg"}});
     tol->finish();
   }
   if (auto lim = root.optional_section("limits")) {
     StructuralLimits& l = fc.limits;
-    l.max_dynamic_pressure_pa = edge_number(*lim, "max_dynamic_pressure_psf", units::kPascalPerPsf,
-                                            l.max_dynamic_pressure_pa, is_positive, "> 0");
-    l.max_angle_of_attack_rad =
-        edge_number(*lim, "max_angle_of_attack_deg", kDeg, l.max_angle_of_attack_rad, is_angle_up_to_90_deg, "in (0, 90]");
-    l.angle_of_attack_ceiling_m =
-        lim->number_where("angle_of_attack_ceiling_m", l.angle_of_attack_ceiling_m, is_positive, "> 0");
-    l.max_q_alpha_pa_rad = edge_number(*lim, "max_q_alpha_deg_psf", units::kPascalPerPsf * kDeg,
-                                       l.max_q_alpha_pa_rad, is_positive, "> 0");
+    l.max_dynamic_pressure_pa =
+        edge_number(*lim, "max_dynamic_pressure_psf", units::kPascalPerPsf, l.max_dynamic_pressure_pa);
+    l.max_angle_of_attack_rad = edge_number(*lim, "max_angle_of_attack_deg", kDeg, l.max_angle_of_attack_rad);
+    l.angle_of_attack_ceiling_m = lim->number("angle_of_attack_ceiling_m", l.angle_of_attack_ceiling_m);
+    l.max_q_alpha_pa_rad =
+        edge_number(*lim, "max_q_alpha_deg_psf", units::kPascalPerPsf * kDeg, l.max_q_alpha_pa_rad);
+    fail_on_violation(*lim, l.violation(),
+                      {{"max_dynamic_pressure_pa", "max_dynamic_pressure_psf"},
+                       {"max_angle_of_attack_rad", "max_angle_of_attack_deg"},
+                       {"max_q_alpha_pa_rad", "max_q_alpha_deg_psf"}});
     lim->finish();
   }
   fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));

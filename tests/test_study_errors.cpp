@@ -128,6 +128,13 @@ TEST_CASE("study errors: bad values, keys and types are reported precisely", "[s
                {file("out_of_range"), "launch_site.azimuth_deg = 360.0: must be in [0, 360)"});
   expect_error(s, "bad_choice", with(t, "gravity = \"j2\"", "gravity = \"j3\""),
                {file("bad_choice"), "planet.gravity = \"j3\": expected one of"});
+  // Ranges the configuration types state in their validate() (engine/models/mission.hpp).
+  expect_error(s, "bad_latitude", with(t, "geocentric_latitude_deg = 28.4459", "geocentric_latitude_deg = 128.4459"),
+               {file("bad_latitude"), "launch_site.geocentric_latitude_deg = 128.4459: must be in [-90, 90] deg"});
+  expect_error(s, "bad_limit", with(t, "[integrator]", "[limits]\nmax_q_alpha_deg_psf = -4800.0\n\n[integrator]"),
+               {file("bad_limit"), "limits.max_q_alpha_deg_psf = -4800.0: must be > 0"});
+  expect_error(s, "bad_tolerance", with(t, "[integrator]", "[tolerances]\nflight_path_angle_deg = 0.0\n\n[integrator]"),
+               {file("bad_tolerance"), "tolerances.flight_path_angle_deg = 0.0: must be in (0, 90] deg"});
 }
 
 TEST_CASE("study errors: overlapping pitch events and malformed TOML", "[study]") {

@@ -1,33 +1,24 @@
 #include "engine/integrators/integrator_options.hpp"
 
-#include <string>
-
-#include "engine/core/config_error.hpp"
-#include "engine/core/number_text.hpp"
-
 namespace theo {
 
-std::optional<OptionViolation> IntegratorOptions::violation() const {
+std::optional<FieldViolation> IntegratorOptions::violation() const {
   const auto positive = [](double v) { return v > 0 && v < 1e300; };  // also rejects NaN and inf
   if (!(relative_tolerance >= 1e-14 && relative_tolerance <= 1e-2)) {
-    return OptionViolation{"relative_tolerance", relative_tolerance, "in [1e-14, 1e-2]"};
+    return FieldViolation{"relative_tolerance", relative_tolerance, "in [1e-14, 1e-2]"};
   }
-  if (!positive(position_tolerance_m)) return OptionViolation{"position_tolerance_m", position_tolerance_m, "> 0"};
+  if (!positive(position_tolerance_m)) return FieldViolation{"position_tolerance_m", position_tolerance_m, "> 0"};
   if (!positive(velocity_tolerance_m_s)) {
-    return OptionViolation{"velocity_tolerance_m_s", velocity_tolerance_m_s, "> 0"};
+    return FieldViolation{"velocity_tolerance_m_s", velocity_tolerance_m_s, "> 0"};
   }
-  if (!positive(mass_tolerance_kg)) return OptionViolation{"mass_tolerance_kg", mass_tolerance_kg, "> 0"};
-  if (!(fixed_step_s > 0 && fixed_step_s <= 10)) return OptionViolation{"fixed_step_s", fixed_step_s, "in (0, 10]"};
-  if (!positive(max_step_s)) return OptionViolation{"max_step_s", max_step_s, "> 0"};
-  if (!positive(initial_step_s)) return OptionViolation{"initial_step_s", initial_step_s, "> 0"};
-  if (!(max_steps >= 1)) return OptionViolation{"max_steps", double(max_steps), ">= 1"};
+  if (!positive(mass_tolerance_kg)) return FieldViolation{"mass_tolerance_kg", mass_tolerance_kg, "> 0"};
+  if (!(fixed_step_s > 0 && fixed_step_s <= 10)) return FieldViolation{"fixed_step_s", fixed_step_s, "in (0, 10]"};
+  if (!positive(max_step_s)) return FieldViolation{"max_step_s", max_step_s, "> 0"};
+  if (!positive(initial_step_s)) return FieldViolation{"initial_step_s", initial_step_s, "> 0"};
+  if (!(max_steps >= 1)) return FieldViolation{"max_steps", double(max_steps), ">= 1"};
   return std::nullopt;
 }
 
-void IntegratorOptions::validate() const {
-  if (const auto v = violation()) {
-    throw ConfigError(std::string(v->field) + " = " + number_text(v->value) + ": must be " + v->constraint);
-  }
-}
+void IntegratorOptions::validate() const { throw_if_violated(violation()); }
 
 }  // namespace theo

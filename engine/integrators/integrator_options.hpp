@@ -2,6 +2,8 @@
 /// Integrator settings (study `[integrator]`).
 #include <optional>
 
+#include "engine/core/field_violation.hpp"
+
 namespace theo {
 
 enum class IntegratorMethod {
@@ -9,13 +11,6 @@ enum class IntegratorMethod {
   DormandPrince45,
   /// Classical fixed-step RK4 (thesis §5.2 recommends dt = 0.1 s), kept for comparison.
   FixedRk4,
-};
-
-/// A field of IntegratorOptions outside its allowed range.
-struct OptionViolation {
-  const char* field;       ///< member name
-  double value;
-  const char* constraint;  ///< "in [1e-14, 1e-2]", "> 0", ...
 };
 
 /// The local error allowed per adaptive step is, per component, atol + rtol |y|: the absolute
@@ -39,7 +34,7 @@ struct IntegratorOptions {
   bool low_order_forced_steps = true;
 
   /// The first field outside its range (NaN is outside every range), or none.
-  std::optional<OptionViolation> violation() const;
+  std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;
 };

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/core/units.hpp"
+
 namespace theo {
 
 Eigen::Vector3d earth_fixed_from_geodetic(const Geodetic& g, double a, double b) {
@@ -40,6 +42,18 @@ Geodetic geodetic_from_earth_fixed(const Eigen::Vector3d& r, double a, double b)
   g.latitude_rad = std::atan2(z + ep2 * z0, p);
   g.longitude_rad = std::atan2(r.y(), r.x());
   return g;
+}
+
+std::optional<FieldViolation> position_violation(const char* latitude_field, double latitude_rad,
+                                                 const char* longitude_field, double longitude_rad) {
+  constexpr double kDeg = units::kRadPerDeg;
+  if (!(latitude_rad >= -90.0 * kDeg && latitude_rad <= 90.0 * kDeg)) {
+    return FieldViolation{latitude_field, latitude_rad, "in [-90, 90] deg"};
+  }
+  if (!(longitude_rad >= -180.0 * kDeg && longitude_rad <= 360.0 * kDeg)) {
+    return FieldViolation{longitude_field, longitude_rad, "in [-180, 360] deg"};
+  }
+  return std::nullopt;
 }
 
 NedFrame ned_frame(double lat, double lon) {

@@ -6,6 +6,9 @@
 /// initial states and reporting, never the right-hand side.
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
+
+#include "engine/core/field_violation.hpp"
 
 namespace theo {
 
@@ -22,6 +25,12 @@ Eigen::Vector3d earth_fixed_from_geodetic(const Geodetic& g, double a_m, double 
 /// IEEE TAES 30(3), 1994), valid at any latitude and altitude outside the ellipsoid's core
 /// (|r| > 50 km), with no iteration.
 Geodetic geodetic_from_earth_fixed(const Eigen::Vector3d& r_m, double a_m, double b_m);
+
+/// The range a configured position must lie in: latitude [rad] in [-90, 90] deg, longitude [rad]
+/// in [-180, 360] deg (east positive; either way of counting a full turn). The violation names
+/// `latitude_field` or `longitude_field`; none when both are in range (NaN is out of range).
+std::optional<FieldViolation> position_violation(const char* latitude_field, double latitude_rad,
+                                                 const char* longitude_field, double longitude_rad);
 
 /// Unit north, east and down vectors at geodetic latitude and longitude, in Earth-fixed axes.
 struct NedFrame {

@@ -1,8 +1,29 @@
 #include "engine/models/initial_state.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <utility>
+
+#include "engine/models/geodetic.hpp"
 
 namespace theo {
+
+std::optional<FieldViolation> InitialState::violation() const {
+  if (auto v = position_violation("geodetic_latitude_rad", geodetic_latitude_rad, "longitude_rad", longitude_rad)) {
+    return v;
+  }
+  if (!(geodetic_altitude_m >= 0 && std::isfinite(geodetic_altitude_m))) {
+    return FieldViolation{"geodetic_altitude_m", geodetic_altitude_m, ">= 0 (at or above the ellipsoid)"};
+  }
+  for (const auto& [field, value] : {std::pair{"velocity_north_m_s", velocity_north_m_s},
+                                     std::pair{"velocity_east_m_s", velocity_east_m_s},
+                                     std::pair{"velocity_down_m_s", velocity_down_m_s}}) {
+    if (!std::isfinite(value)) return FieldViolation{field, value, "finite"};
+  }
+  return std::nullopt;
+}
+
+void InitialState::validate() const { throw_if_violated(violation()); }
 
 EciState eci_state(const InitialState& s, const Planet& planet) {
   const PlanetConstants& c = planet.constants();

@@ -3,6 +3,9 @@
 /// instead of on the pad: a geodetic position and an Earth-relative velocity in the local
 /// geodetic north-east-down frame at mission time t = 0. Immutable configuration.
 #include <Eigen/Core>
+#include <optional>
+
+#include "engine/core/field_violation.hpp"
 
 #include "engine/models/planet.hpp"
 
@@ -15,6 +18,12 @@ struct InitialState {
   double velocity_north_m_s = 0.0;     ///< Earth-relative velocity, local geodetic NED [m/s]
   double velocity_east_m_s = 0.0;
   double velocity_down_m_s = 0.0;
+
+  /// The first field outside its range: latitude in [-90, 90] deg, longitude in [-180, 360] deg,
+  /// altitude >= 0 (at or above the ellipsoid), finite velocities. None when all are in range.
+  std::optional<FieldViolation> violation() const;
+  /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
+  void validate() const;
 };
 
 /// ECI position [m] and inertial velocity [m/s] at t = 0, when ECI and Earth-fixed axes coincide:

@@ -1,6 +1,9 @@
 #pragma once
 /// Where the vehicle launches from, where it must go, how close counts as success, and the
 /// structural limits it must respect. SI units; thesis defaults noted per field.
+#include <optional>
+
+#include "engine/core/field_violation.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
@@ -9,6 +12,13 @@ struct LaunchSite {
   double geocentric_latitude_rad = 0.0;  ///< pad geocentric latitude [rad] (thesis EOM convention)
   double longitude_rad = 0.0;            ///< pad longitude, east positive [rad]
   double azimuth_rad = 0.5 * units::kPi; ///< launch azimuth, compass heading (0 north, pi/2 east) [rad]
+
+  /// The first field outside its range: latitude in [-90, 90] deg, longitude in [-180, 360] deg,
+  /// a finite azimuth (any heading flies; the design-parameter registry bounds the study's
+  /// `azimuth_deg` to [0, 360)). None when all are in range.
+  std::optional<FieldViolation> violation() const;
+  /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
+  void validate() const;
 };
 
 struct TargetOrbit {
@@ -22,6 +32,12 @@ struct SuccessTolerances {
   double flight_path_angle_rad = 0.5 * units::kRadPerDeg;  ///< |gamma_i| <= this
   double partial_fpa_min_rad = -2.0 * units::kRadPerDeg;   ///< partial: gamma_i in [min, max]
   double partial_fpa_max_rad = 5.0 * units::kRadPerDeg;
+
+  /// The first field outside its range: fractions in (0, 1), the success flight-path angle in
+  /// (0, 90] deg, a finite partial band with min < max. None when all are in range.
+  std::optional<FieldViolation> violation() const;
+  /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
+  void validate() const;
 };
 
 /// Structural limits (thesis §3.2.3): 800 psf, 6 deg (below 100 km), 4800 deg*psf.
@@ -30,6 +46,12 @@ struct StructuralLimits {
   double max_angle_of_attack_rad = 6.0 * units::kRadPerDeg;
   double angle_of_attack_ceiling_m = 100000.0;  ///< alpha limit applies below this altitude [m]
   double max_q_alpha_pa_rad = 4800.0 * units::kPascalPerPsf * units::kRadPerDeg;
+
+  /// The first field outside its range: every limit finite and > 0, the angle of attack limit in
+  /// (0, 90] deg. None when all are in range.
+  std::optional<FieldViolation> violation() const;
+  /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
+  void validate() const;
 };
 
 }  // namespace theo
