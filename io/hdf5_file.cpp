@@ -1,5 +1,9 @@
 #include "io/hdf5_file.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
 #include "io/hdf5_error.hpp"
 
 namespace theo::io {
@@ -31,6 +35,38 @@ const char* describe(FileMode mode) {
     case FileMode::recover_write: return "open file for writing after an interrupted run";
   }
   return "open file";
+}
+
+/// "/flight (group), /flight/time_s (dataset), /cases: attribute 'note'": the groups, datasets,
+/// named datatypes and attributes still open through `file` (not the file itself), or "".
+std::string open_objects(hid_t file) {
+  constexpr unsigned kTypes = H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_DATATYPE | H5F_OBJ_ATTR | H5F_OBJ_LOCAL;
+  const ssize_t count = H5Fget_obj_count(file, kTypes);
+  if (count <= 0) return "";
+  std::vector<hid_t> ids(static_cast<std::size_t>(count));
+  const ssize_t listed = H5Fget_obj_ids(file, kTypes, ids.size(), ids.data());
+  std::string out;
+  for (ssize_t i = 0; i < listed; ++i) {
+    const hid_t id = ids[static_cast<std::size_t>(i)];
+    const auto path = [](hid_t object) {
+      std::string text(static_cast<std::size_t>(std::max<ssize_t>(H5Iget_name(object, nullptr, 0), 0)), '\0');
+      H5Iget_name(object, text.data(), text.size() + 1);
+      return text;
+    };
+    const auto attribute_name = [](hid_t attr) {
+      std::string text(static_cast<std::size_t>(std::max<ssize_t>(H5Aget_name(attr, 0, nullptr), 0)), '\0');
+      H5Aget_name(attr, text.size() + 1, text.data());
+      return text;
+    };
+    const H5I_type_t type = H5Iget_type(id);
+    if (!out.empty()) out += ", ";
+    if (type == H5I_ATTR) {
+      out += path(id) + ": attribute '" + attribute_name(id) + "'";
+    } else {
+      out += path(id) + (type == H5I_GROUP ? " (group)" : type == H5I_DATASET ? " (dataset)" : " (datatype)");
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -83,6 +119,12 @@ void File::flush() const {
 void File::close() {
   if (!handle()) return;
   flush();
+  // HDF5 keeps a file open until its last object closes, so a Group or Dataset that outlives
+  // close() would delay the real close (and any error it reports) to an unchecked destructor.
+  if (const std::string open = open_objects(id()); !open.empty()) {
+    throw std::logic_error(file_path() + ": File::close() with objects of the file still open: " + open +
+                           " (a programming error: destroy them before closing the file)");
+  }
   if (handle().close() < 0) fail("close");
 }
 

@@ -42,7 +42,9 @@ class File : public Location {
   /// Writes all buffered data and metadata to disk (the point a SWMR reader can see them).
   void flush() const;
   /// Flushes and closes, reporting failures (e.g. disk full) as H5Error; the destructor closes
-  /// silently. The file stays open until Groups and Datasets opened from it are destroyed too.
+  /// silently. Every Group, Dataset and attribute opened through this file must be destroyed
+  /// first: one still open throws std::logic_error naming it (a programming error; the file stays
+  /// open, flushed, until this File is destroyed).
   void close();
 
  private:

@@ -62,12 +62,14 @@ void write_sweep(const fs::path& path) {
       {"pitch.primary.rate_deg_s", {"deg/s", kRate}}};
   std::ostringstream grid;
   grid.precision(17);
-  const Group g = Group::create(f, "grid");
-  for (const auto& [name, a] : axes) {
-    grid << name << " [" << a.first << "]:";
-    for (double v : a.second) grid << ' ' << v;
-    grid << '\n';
-    Dataset::create<double>(g, name, std::span<const double>(a.second), {a.first, "axis"});
+  {  // groups close before the file does (File::close checks)
+    const Group g = Group::create(f, "grid");
+    for (const auto& [name, a] : axes) {
+      grid << name << " [" << a.first << "]:";
+      for (double v : a.second) grid << ' ' << v;
+      grid << '\n';
+      Dataset::create<double>(g, name, std::span<const double>(a.second), {a.first, "axis"});
+    }
   }
   f.set_attribute("grid", std::string_view(grid.str()));
   std::map<std::string, std::vector<double>> real;
@@ -92,10 +94,12 @@ void write_sweep(const fs::path& path) {
     status.push_back(impact ? 2 : 0);
     index.push_back(k++);
   }
-  const Group cases = Group::create(f, "cases");
-  for (const auto& [name, v] : real) Dataset::create<double>(cases, name, std::span<const double>(v), {"", name});
-  Dataset::create<std::int8_t>(cases, "status", std::span<const std::int8_t>(status), {"1", "status"});
-  Dataset::create<std::int64_t>(cases, "case_index", std::span<const std::int64_t>(index), {"1", "case index"});
+  {
+    const Group cases = Group::create(f, "cases");
+    for (const auto& [name, v] : real) Dataset::create<double>(cases, name, std::span<const double>(v), {"", name});
+    Dataset::create<std::int8_t>(cases, "status", std::span<const std::int8_t>(status), {"1", "status"});
+    Dataset::create<std::int64_t>(cases, "case_index", std::span<const std::int64_t>(index), {"1", "case index"});
+  }
   f.close();
 }
 

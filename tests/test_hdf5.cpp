@@ -67,17 +67,19 @@ TEST_CASE("hdf5: attributes round-trip on files, groups and datasets", "[hdf5]")
   const std::string utf8 = "Δv budget — 9.4 km/s";
   {
     File f = File::create(path);
-    Group g = Group::create(f, "a/b/c");
-    CHECK(g.name() == "/a/b/c");
-    Dataset d = Dataset::create<double>(g, "x", std::vector<double>{1.0, 2.0}, {"m", "height"});
-    for (const Object* o : {static_cast<const Object*>(&f), static_cast<const Object*>(&g),
-                            static_cast<const Object*>(&d)}) {
-      o->set_attribute("text", utf8);
-      o->set_attribute("empty", "");
-      o->set_attribute("g0", 9.80665);
-      o->set_attribute("seed", std::int64_t{9007199254740993});  // 2^53 + 1: not a double
-      o->set_attribute("gains", std::vector<double>{0.5, -1.0, 1e300});
-      o->set_attribute("none", std::vector<double>{});
+    {  // closed before the file (File::close checks)
+      Group g = Group::create(f, "a/b/c");
+      CHECK(g.name() == "/a/b/c");
+      Dataset d = Dataset::create<double>(g, "x", std::vector<double>{1.0, 2.0}, {"m", "height"});
+      for (const Object* o : {static_cast<const Object*>(&f), static_cast<const Object*>(&g),
+                              static_cast<const Object*>(&d)}) {
+        o->set_attribute("text", utf8);
+        o->set_attribute("empty", "");
+        o->set_attribute("g0", 9.80665);
+        o->set_attribute("seed", std::int64_t{9007199254740993});  // 2^53 + 1: not a double
+        o->set_attribute("gains", std::vector<double>{0.5, -1.0, 1e300});
+        o->set_attribute("none", std::vector<double>{});
+      }
     }
     f.set_attribute("text", "replaced");
     f.close();
@@ -120,13 +122,15 @@ TEST_CASE("hdf5: whole datasets round-trip every element type", "[hdf5]") {
   const std::vector<std::string> labels{"liftoff", "", "MECO — stage 1", "fairing sep"};
   {
     File f = File::create(path);
-    Group h = Group::create(f, "history");
-    Dataset::create<double>(h, "t_s", t, {"s", "time since liftoff"});
-    Dataset::create<std::int64_t>(h, "ids", ids, {"1", "case ids"});
-    Dataset::create<std::int32_t>(h, "stage", stage, {"1", "active stage"});
-    Dataset::create<std::int8_t>(h, "flags", flags, {"1", "0/1 flags"});
-    Dataset::create(h, "events", labels, {"", "event labels"});
-    Dataset::create<double>(h, "empty", std::vector<double>{}, {"m", "nothing"});
+    {
+      Group h = Group::create(f, "history");
+      Dataset::create<double>(h, "t_s", t, {"s", "time since liftoff"});
+      Dataset::create<std::int64_t>(h, "ids", ids, {"1", "case ids"});
+      Dataset::create<std::int32_t>(h, "stage", stage, {"1", "active stage"});
+      Dataset::create<std::int8_t>(h, "flags", flags, {"1", "0/1 flags"});
+      Dataset::create(h, "events", labels, {"", "event labels"});
+      Dataset::create<double>(h, "empty", std::vector<double>{}, {"m", "nothing"});
+    }
     f.close();
   }
   const File f = File::open(path, FileMode::read_only);
@@ -231,41 +235,45 @@ TEST_CASE("hdf5: column tables append blocks, reopen for resume and truncate", "
   const fs::path path = dir / "table.h5";
   {
     File f = File::create(path);
-    ColumnTable t = ColumnTable::create(f, "cases", kColumns, {16, 4, true});
-    for (std::int64_t block = 0; block < 5; ++block) {
-      std::vector<std::int64_t> id;
-      std::vector<double> alt;
-      std::vector<std::int8_t> ok;
-      for (std::int64_t i = 0; i < 10; ++i) {
-        id.push_back(block * 10 + i);
-        alt.push_back(1000.0 * static_cast<double>(block * 10 + i));
-        ok.push_back(static_cast<std::int8_t>(i % 2));
+    {
+      ColumnTable t = ColumnTable::create(f, "cases", kColumns, {16, 4, true});
+      for (std::int64_t block = 0; block < 5; ++block) {
+        std::vector<std::int64_t> id;
+        std::vector<double> alt;
+        std::vector<std::int8_t> ok;
+        for (std::int64_t i = 0; i < 10; ++i) {
+          id.push_back(block * 10 + i);
+          alt.push_back(1000.0 * static_cast<double>(block * 10 + i));
+          ok.push_back(static_cast<std::int8_t>(i % 2));
+        }
+        t.append(std::vector<ColumnData>{id, alt, ok});
       }
-      t.append(std::vector<ColumnData>{id, alt, ok});
+      CHECK(t.rows() == 50);
+      CHECK(t.column("altitude_m").read<double>(49, 1) == std::vector<double>{49000.0});
+      CHECK_THROWS_AS(t.column("nope"), std::out_of_range);
+
+      const std::vector<std::int64_t> id{1};
+      const std::vector<double> alt{1.0, 2.0};
+      const std::vector<std::int8_t> ok{1};
+      CHECK_THROWS_AS(t.append(std::vector<ColumnData>{id, alt, ok}), std::invalid_argument);
+      CHECK_THROWS_AS(t.append(std::vector<ColumnData>{id, ok}), std::invalid_argument);
+      CHECK_THROWS_AS(t.append(std::vector<ColumnData>{alt, id, ok}), std::invalid_argument);
+      CHECK(t.rows() == 50);  // rejected blocks wrote nothing
+
+      // A crash between columns: one column got 3 more rows than the others.
+      Dataset::open(t.group(), "case_id").append<std::int64_t>(std::vector<std::int64_t>{50, 51, 52});
     }
-    CHECK(t.rows() == 50);
-    CHECK(t.column("altitude_m").read<double>(49, 1) == std::vector<double>{49000.0});
-    CHECK_THROWS_AS(t.column("nope"), std::out_of_range);
-
-    const std::vector<std::int64_t> id{1};
-    const std::vector<double> alt{1.0, 2.0};
-    const std::vector<std::int8_t> ok{1};
-    CHECK_THROWS_AS(t.append(std::vector<ColumnData>{id, alt, ok}), std::invalid_argument);
-    CHECK_THROWS_AS(t.append(std::vector<ColumnData>{id, ok}), std::invalid_argument);
-    CHECK_THROWS_AS(t.append(std::vector<ColumnData>{alt, id, ok}), std::invalid_argument);
-    CHECK(t.rows() == 50);  // rejected blocks wrote nothing
-
-    // A crash between columns: one column got 3 more rows than the others.
-    Dataset::open(t.group(), "case_id").append<std::int64_t>(std::vector<std::int64_t>{50, 51, 52});
     f.close();
   }
   {
     File f = File::open(path, FileMode::read_write);
-    ColumnTable t = ColumnTable::open(f, "cases", kColumns);
-    CHECK(t.rows() == 50);
-    t.truncate(t.rows());
-    CHECK(t.column("case_id").size() == 50);
-    CHECK(t.column("case_id").read<std::int64_t>(40, 10).back() == 49);
+    {
+      ColumnTable t = ColumnTable::open(f, "cases", kColumns);
+      CHECK(t.rows() == 50);
+      t.truncate(t.rows());
+      CHECK(t.column("case_id").size() == 50);
+      CHECK(t.column("case_id").read<std::int64_t>(40, 10).back() == 49);
+    }
     f.close();
   }
   const File f = File::open(path, FileMode::read_only);
@@ -294,30 +302,36 @@ TEST_CASE("hdf5: a SWMR writer keeps appending after start_swmr_write", "[hdf5]"
   {
     File f = File::create(path);
     f.set_attribute("engine", "test");
-    ColumnTable t = ColumnTable::create(f, "cases", kColumns, {8, 4, true});
-    f.start_swmr_write();
-    CHECK_THAT(h5_error_text([&] { f.set_attribute("late", 1.0); }),
-               Catch::Contains(": /: write attribute 'late' failed: file is in SWMR write mode"));
-    CHECK_THAT(h5_error_text([&] { Group::create(f, "late"); }),
-               Catch::Contains("create group 'late' failed: file is in SWMR write mode"));
-    CHECK_THAT(h5_error_text([&] {
-                 Dataset::create<double>(f, "late", std::vector<double>{1.0}, {});
-               }),
-               Catch::Contains("create dataset 'late' failed: file is in SWMR write mode"));
-    for (std::int64_t i = 0; i < 20; ++i) {
-      t.append(std::vector<ColumnData>{std::vector<std::int64_t>{i}, std::vector<double>{1.5 * i},
-                                       std::vector<std::int8_t>{1}});
-      t.flush();
+    {
+      ColumnTable t = ColumnTable::create(f, "cases", kColumns, {8, 4, true});
+      f.start_swmr_write();
+      CHECK_THAT(h5_error_text([&] { f.set_attribute("late", 1.0); }),
+                 Catch::Contains(": /: write attribute 'late' failed: file is in SWMR write mode"));
+      CHECK_THAT(h5_error_text([&] { Group::create(f, "late"); }),
+                 Catch::Contains("create group 'late' failed: file is in SWMR write mode"));
+      CHECK_THAT(h5_error_text([&] {
+                   Dataset::create<double>(f, "late", std::vector<double>{1.0}, {});
+                 }),
+                 Catch::Contains("create dataset 'late' failed: file is in SWMR write mode"));
+      for (std::int64_t i = 0; i < 20; ++i) {
+        t.append(std::vector<ColumnData>{std::vector<std::int64_t>{i}, std::vector<double>{1.5 * i},
+                                         std::vector<std::int8_t>{1}});
+        t.flush();
+      }
     }
     f.close();
   }
-  File f = File::open(path, FileMode::read_write);  // resume: truncate, then SWMR again
-  ColumnTable t = ColumnTable::open(f, "cases", kColumns);
-  t.truncate(15);
-  f.start_swmr_write();
-  t.append(std::vector<ColumnData>{std::vector<std::int64_t>{15}, std::vector<double>{-1.0},
-                                   std::vector<std::int8_t>{0}});
-  f.close();
+  {
+    File f = File::open(path, FileMode::read_write);  // resume: truncate, then SWMR again
+    {
+      ColumnTable t = ColumnTable::open(f, "cases", kColumns);
+      t.truncate(15);
+      f.start_swmr_write();
+      t.append(std::vector<ColumnData>{std::vector<std::int64_t>{15}, std::vector<double>{-1.0},
+                                       std::vector<std::int8_t>{0}});
+    }
+    f.close();
+  }
   const File r = File::open(path, FileMode::swmr_read);
   ColumnTable back = ColumnTable::open(r, "cases", kColumns);
   back.refresh();
@@ -358,4 +372,28 @@ TEST_CASE("hdf5: a full disk gives H5Error, not a crash", "[hdf5]") {
   CHECK_THAT(text, Catch::StartsWith("/dev/full: "));
   INFO(text);
   CHECK_THAT(text, Catch::Contains("No space left on device"));
+}
+
+TEST_CASE("hdf5: File::close refuses while a group, dataset or attribute of the file is open", "[hdf5]") {
+  TempDir dir;
+  const fs::path path = dir / "open.h5";
+  File f = File::create(path);
+  {
+    const Group g = Group::create(f, "flight");
+    CHECK_THROWS_AS(f.close(), std::logic_error);
+    CHECK_THROWS_WITH(f.close(), path.string() + ": File::close() with objects of the file still open: "
+                                                 "/flight (group) (a programming error: destroy them "
+                                                 "before closing the file)");
+    const Dataset d = Dataset::create<double>(g, "time_s", std::vector<double>{0.0, 1.0}, {"s", "time"});
+    CHECK_THROWS_WITH(f.close(), Catch::Contains("/flight (group)") && Catch::Contains("/flight/time_s (dataset)"));
+    // An attribute held open through the raw C API is named with its object.
+    const Handle attr(H5Aopen(d.id(), "units", H5P_DEFAULT));
+    REQUIRE(attr);
+    CHECK_THROWS_WITH(f.close(), Catch::Contains("/flight/time_s: attribute 'units'"));
+  }
+  // The refused closes left the file open and flushed; with every object closed it closes.
+  CHECK(H5Iis_valid(f.id()) > 0);
+  CHECK_NOTHROW(f.close());
+  const File r = File::open(path, FileMode::read_only);
+  CHECK(Dataset::open(r, "flight/time_s").read<double>(0, 2) == std::vector<double>{0.0, 1.0});
 }
