@@ -28,7 +28,13 @@ void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepA
     if (axes[k].name.rfind("pitch.", 0) == 0) pitch_axes.push_back(k);
   }
   std::uint64_t combos = 1;
-  for (std::size_t k : pitch_axes) combos *= axes[k].values.size();
+  for (std::size_t k : pitch_axes) {
+    // Checked before multiplying: the product of the axis sizes may exceed 64 bits (the grid
+    // itself then refuses it), and a wrapped product would check an arbitrary subset.
+    const std::uint64_t n = axes[k].values.size();
+    if (combos > kMaxPitchCombinationsChecked / n) return;
+    combos *= n;
+  }
   if (combos > kMaxPitchCombinationsChecked) return;
   FlightConfig cfg = base;
   for (std::uint64_t c = 0; c < combos; ++c) {
@@ -113,7 +119,11 @@ SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, con
   }
   if (axes.empty()) axes_s.fail("", "no axes: give at least one swept parameter");
   check_pitch_combinations(study.flight, axes, params, study.file);
-  spec.grid = SweepGrid(std::move(axes));
+  try {
+    spec.grid = SweepGrid(std::move(axes));
+  } catch (const ConfigError& e) {
+    throw ConfigError(study.file.string() + ": sweep.axes: " + e.what());
+  }
   spec.configure = [params](FlightConfig& cfg, const std::vector<double>& values) {
     for (std::size_t k = 0; k < values.size(); ++k) params[k].apply(cfg, values[k]);
   };

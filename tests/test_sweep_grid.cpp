@@ -405,6 +405,28 @@ TEST_CASE("read_sweep_spec: unknown keys and constraint violations", "[sweep][gr
   }
 }
 
+TEST_CASE("read_sweep_spec: pitch axes whose case count exceeds 64 bits are refused, not wrapped",
+          "[sweep][grid][spec]") {
+  TempDir t;
+  // 4295 x 2577 x 4566 x 3272 x 668 x 167 = 2^64 + 6464: a 64-bit product wraps to 6464, whose
+  // first combinations (the last axis varies fastest) include a primary event of 100 s from 8.7 s
+  // overlapping secondary[0] at 108 s. The pitch check must see the true size (beyond its 5e6
+  // cap) and the grid refuse the count, naming the file and every axis size.
+  const fs::path p = write_study(t, "huge", R"([sweep]
+[sweep.axes]
+"pitch.secondary[0].rate_deg_s" = { min = 0.0, max = 0.4294, step = 0.0001 }
+"pitch.secondary[1].rate_deg_s" = { min = 0.0, max = 0.2576, step = 0.0001 }
+"pitch.secondary[2].rate_deg_s" = { min = 0.0, max = 0.4565, step = 0.0001 }
+"pitch.secondary[3].rate_deg_s" = { min = 0.0, max = 0.3271, step = 0.0001 }
+"pitch.primary.rate_deg_s" = { min = -0.667, max = 0.0, step = 0.001 }
+"pitch.primary.duration_s" = { min = 1.0, max = 167.0, step = 1.0 }
+)");
+  const std::string e = error_of([&] { spec_of(p); });
+  CHECK_THAT(e, Catch::StartsWith((t.dir / "huge.toml").string() + ": sweep.axes: sweep grid: "
+                                  "4295 x 2577 x 4566 x 3272 x 668 x 167 cases is more than 2^64 - 1"));
+  CHECK_THAT(e, !Catch::Contains("overlap"));
+}
+
 TEST_CASE("read_sweep_spec: overlapping pitch events and empty axes", "[sweep][grid][spec]") {
   TempDir t;
   // Validation pitch program: primary starts 8.7 s; secondary[0] starts 108 s; secondary[1]

@@ -56,8 +56,10 @@ SweepGrid::SweepGrid(std::vector<SweepAxis> axes) : axes_(std::move(axes)) {
   count_ = 1;
   for (const SweepAxis& a : axes_) {
     if (a.values.empty()) throw ConfigError("sweep axis " + a.name + ": no values");
-    if (count_ > std::numeric_limits<std::uint64_t>::max() / a.values.size()) {
-      throw ConfigError("sweep grid: case count overflows 64 bits");
+    if (count_ > std::numeric_limits<std::uint64_t>::max() / a.values.size()) {  // checked: never wraps
+      std::string sizes;
+      for (const SweepAxis& b : axes_) sizes += (sizes.empty() ? "" : " x ") + std::to_string(b.values.size());
+      throw ConfigError("sweep grid: " + sizes + " cases is more than 2^64 - 1");
     }
     count_ *= a.values.size();
   }
