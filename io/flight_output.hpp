@@ -26,8 +26,10 @@ void write_flight_hdf5(const std::filesystem::path& path, const Study& study,
 void write_history_csv(const std::filesystem::path& path, const FlightHistory& history);
 
 /// Attaches the provenance every THEO file carries: study name, full text, resolved study
-/// (bases merged, overrides applied: what was flown), overrides,
-/// engine version, creation time (UTC, ISO 8601).
+/// (bases merged, overrides applied: what was flown), overrides, the structural limits flown
+/// (`limit_max_dynamic_pressure_pa`, `limit_max_angle_of_attack_rad`,
+/// `limit_angle_of_attack_ceiling_m`, `limit_max_q_alpha_pa_rad`; SI), engine version, creation
+/// time (UTC, ISO 8601).
 void write_provenance(const io::Object& root, const Study& study);
 
 }  // namespace theo

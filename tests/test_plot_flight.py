@@ -1,6 +1,6 @@
 """`theo plot` end to end on the validation study: the --csv numbers are the HDF5 datasets in the
-plotted units (SI and thesis), the limits drawn are the study's (thesis defaults, and --set
-overrides), the alpha-limit region is "below the ceiling", events are /flight/result's, the PNG is
+plotted units (SI and thesis), the limits drawn are the ones the flight was checked against (the
+file's limit_* attributes: thesis defaults, --set overrides, limits inherited from base studies), the alpha-limit region is "below the ceiling", events are /flight/result's, the PNG is
 a real image of the expected size, and bad input exits 2 with a precise message. Run by ctest
 under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import csv
@@ -17,6 +17,7 @@ THEO = os.environ["THEO_BINARY"]
 SOURCE = os.environ["THEO_SOURCE_DIR"]
 STUDY = os.path.join(SOURCE, "studies", "validation", "validation.toml")
 PSF = 47.88025898  # Pa per psf (1 lbf / ft^2)
+PSF_EXACT = 0.45359237 * 9.80665 / (0.3048 * 0.3048)  # 1 lbf / ft^2 exactly (engine/core/units.hpp)
 DEG = 180.0 / math.pi
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -52,6 +53,12 @@ def png_size(path):
     assert data[12:16] == b"IHDR"
     assert len(data) > 20000, f"{path} is only {len(data)} bytes"
     return struct.unpack(">II", data[16:24])
+
+
+def near(value, expected, rel=1e-14):
+    """Equal within a few ulps: limits stored in SI and drawn in psf or deg go through one
+    conversion each way."""
+    return abs(value - expected) <= rel * abs(expected)
 
 
 def close(a, b, rel=1e-12):
@@ -108,7 +115,7 @@ def main():
             limit = meta["limit"]
             assert abs(limit["max_dynamic_pressure_kpa"] - 800 * PSF / 1e3) < 1e-6, limit
             assert abs(limit["max_q_alpha_kpa_deg"] - 4800 * PSF / 1e3) < 1e-6, limit
-            assert limit["max_angle_of_attack_deg"] == 6.0 and limit["alpha_ceiling_km"] == 100.0
+            assert near(limit["max_angle_of_attack_deg"], 6.0) and limit["alpha_ceiling_km"] == 100.0
             r = h5["flight"]["result"]
             assert abs(meta["peak"]["dynamic_pressure_kpa"]
                        - r["max_dynamic_pressure_pa"][0] / 1e3) < 1e-9
@@ -119,8 +126,8 @@ def main():
             png_size(png)
             columns, meta = read_plot_csv(data)
             check_columns(columns, h5, "thesis")
-            assert meta["limit"]["max_dynamic_pressure_psf"] == 800.0, meta["limit"]
-            assert meta["limit"]["max_q_alpha_deg_psf"] == 4800.0, meta["limit"]
+            assert near(meta["limit"]["max_dynamic_pressure_psf"], 800.0), meta["limit"]
+            assert near(meta["limit"]["max_q_alpha_deg_psf"], 4800.0), meta["limit"]
             assert abs(meta["peak"]["dynamic_pressure_psf"]
                        - r["max_dynamic_pressure_pa"][0] / PSF) < 1e-6
 
@@ -132,13 +139,44 @@ def main():
         data = os.path.join(tmp, "overridden.csv")
         run(["plot", overridden, "--csv", data, "--units", "thesis"])
         columns, meta = read_plot_csv(data)
-        assert meta["limit"]["max_dynamic_pressure_psf"] == 700.0, meta["limit"]
-        assert meta["limit"]["max_angle_of_attack_deg"] == 20.0, meta["limit"]
+        assert near(meta["limit"]["max_dynamic_pressure_psf"], 700.0), meta["limit"]
+        assert near(meta["limit"]["max_angle_of_attack_deg"], 20.0), meta["limit"]
         assert meta["limit"]["alpha_ceiling_km"] == 50.0, meta["limit"]
-        assert meta["limit"]["max_q_alpha_deg_psf"] == 4800.0, meta["limit"]
+        assert near(meta["limit"]["max_q_alpha_deg_psf"], 4800.0), meta["limit"]
         with h5py.File(overridden, "r") as h5:
             close(columns["alpha_limit_applies"],
                   (h5["flight"]["altitude_m"][()] < 50000.0).astype(float))
+
+        # Limits a base study sets reach the plot although the flown study's own text has no
+        # [limits] entry for them: base chain validation -> limited (q, alpha, ceiling) -> child
+        # (q*alpha only).
+        with open(os.path.join(tmp, "limited.toml"), "w") as f:
+            f.write(f'[study]\nbase = "{STUDY}"\nname = "limited"\n\n[limits]\n'
+                    'max_dynamic_pressure_psf = 650.0\nmax_angle_of_attack_deg = 4.0\n'
+                    'angle_of_attack_ceiling_m = 80000.0\n')
+        child_study = os.path.join(tmp, "child.toml")
+        with open(child_study, "w") as f:
+            f.write('[study]\nbase = "limited.toml"\nname = "child"\n\n[limits]\n'
+                    'max_q_alpha_deg_psf = 3000.0\n')
+        child = os.path.join(tmp, "child.h5")
+        run(["fly", child_study, "-o", child])
+        data = os.path.join(tmp, "child.csv")
+        run(["plot", child, "--csv", data, "--units", "thesis"])
+        columns, meta = read_plot_csv(data)
+        assert near(meta["limit"]["max_dynamic_pressure_psf"], 650.0), meta["limit"]
+        assert near(meta["limit"]["max_angle_of_attack_deg"], 4.0), meta["limit"]
+        assert meta["limit"]["alpha_ceiling_km"] == 80.0, meta["limit"]
+        assert near(meta["limit"]["max_q_alpha_deg_psf"], 3000.0), meta["limit"]
+        with h5py.File(child, "r") as h5:
+            assert near(h5.attrs["limit_max_dynamic_pressure_pa"], 650.0 * PSF_EXACT)
+            assert h5.attrs["limit_angle_of_attack_ceiling_m"] == 80000.0
+            close(columns["alpha_limit_applies"],
+                  (h5["flight"]["altitude_m"][()] < 80000.0).astype(float))
+        # A file without the limit attributes (written before THEO recorded them) is refused.
+        with h5py.File(child, "a") as h5:
+            del h5.attrs["limit_max_q_alpha_pa_rad"]
+        e = run(["plot", child, "--csv", data], expect=2).stderr
+        assert "child.h5: no limit_max_q_alpha_pa_rad attribute" in e, e
 
         # The max-|alpha| marker sits on the plotted (signed) alpha curve: with the ceiling at 3 km only
         # the primary pitch-over counts, where alpha is negative (body ahead of the velocity, down to

@@ -5,7 +5,7 @@
 /// structural limits the flight was checked against (thesis Figs. 7.10, 7.21), thrust and mass;
 /// event times from /flight/result as vertical markers. The file is checked here (so a wrong
 /// input is exit code 2); tools/plot/plot_flight.py reads it with h5py, takes the limits from the
-/// recorded study text and --set overrides, draws the figure and writes --csv.
+/// file's limit_* attributes (what the flight was checked against), draws the figure and writes --csv.
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -92,9 +92,12 @@ void check_flight_file(const std::string& path, const std::vector<const Panel*>&
   for (const std::string& n : needed) {
     if (!f.contains(n)) throw ConfigError(path + ": not a complete THEO flight file (no /" + n + ")");
   }
-  if (!f.has_attribute("study_text")) {
-    throw ConfigError(path + ": no study_text attribute (the limits the flight was checked "
-                      "against are unknown)");
+  for (const char* limit : {"limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad",
+                            "limit_angle_of_attack_ceiling_m", "limit_max_q_alpha_pa_rad"}) {
+    if (!f.has_attribute(limit)) {
+      throw ConfigError(path + ": no " + limit + " attribute (the limits the flight was checked against are "
+                        "unknown; files written before THEO recorded them: fly the study again)");
+    }
   }
 }
 

@@ -7,17 +7,16 @@ Usage: /usr/bin/python3 plot_flight.py FLIGHT.h5 [--png OUT.png] [--csv DATA.csv
                                        [--panels altitude,velocity,...] [--units si|thesis]
 Normally run by `theo plot`, which validates the file first.
 
-Limits come from the file's study_text attribute ([limits], with the thesis defaults when absent)
-and its overrides attribute (`--set limits.KEY=VALUE` lines), as io/study.cpp reads them. The
-alpha limit applies only below angle_of_attack_ceiling_m: it is drawn, and the panel shaded, only
-while the vehicle is below the ceiling. --csv writes exactly the plotted numbers in the plotted
+Limits come from the file's limit_* attributes (SI): the limits the flight was checked against,
+base studies, --set overrides and defaults included (io/flight_output.hpp). The alpha limit
+applies only below angle_of_attack_ceiling_m: it is drawn, and the panel shaded, only while the
+vehicle is below the ceiling. --csv writes exactly the plotted numbers in the plotted
 units; limits and events are '#' lines of the form "# limit NAME = VALUE" / "# event NAME = VALUE".
 """
 import argparse
 import csv
 import math
 import sys
-import tomllib
 
 import h5py
 import matplotlib
@@ -30,13 +29,9 @@ import numpy as np  # noqa: E402
 PA_PER_PSF = 4.4482216152605 / (0.3048 * 0.3048)
 DEG_PER_RAD = 180.0 / math.pi
 
-# io/study.cpp [limits] keys and the thesis defaults (§3.2.3).
-LIMIT_DEFAULTS = {
-    "max_dynamic_pressure_psf": 800.0,
-    "max_angle_of_attack_deg": 6.0,
-    "angle_of_attack_ceiling_m": 100000.0,
-    "max_q_alpha_deg_psf": 4800.0,
-}
+# Root attributes holding the structural limits flown (io/flight_output.hpp), SI.
+LIMIT_ATTRIBUTES = ["limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad",
+                    "limit_angle_of_attack_ceiling_m", "limit_max_q_alpha_pa_rad"]
 
 PANELS = ["altitude", "velocity", "fpa", "q", "alpha", "qalpha", "thrust", "mass"]
 
@@ -61,28 +56,6 @@ def text_attribute(obj, name):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def recorded_limits(study_text, overrides_text):
-    """The [limits] of the study after its --set overrides, thesis defaults for absent keys."""
-    limits = dict(LIMIT_DEFAULTS)
-    section = tomllib.loads(study_text).get("limits", {})
-    for key in LIMIT_DEFAULTS:
-        if key in section:
-            limits[key] = float(section[key])
-    for line in overrides_text.splitlines():
-        path, sep, value_text = line.partition("=")
-        if not sep:
-            continue
-        path = path.strip()
-        if path == "limits":  # a whole inline table
-            table = tomllib.loads("v = " + value_text)["v"]
-            for key in LIMIT_DEFAULTS:
-                if key in table:
-                    limits[key] = float(table[key])
-        elif path.startswith("limits.") and path[len("limits."):] in LIMIT_DEFAULTS:
-            limits[path[len("limits."):]] = float(tomllib.loads("v = " + value_text)["v"])
-    return limits
-
-
 def read_flight(path):
     try:
         f = h5py.File(path, "r")
@@ -97,9 +70,12 @@ def read_flight(path):
         result = {name: float(g["result"][name][0]) for name in g["result"]}
         status = text_attribute(g["result"], "status_name")
         target = text_attribute(g["result"], "target_class_name")
-        meta = {name: text_attribute(f, name)
-                for name in ("study_name", "study_text", "overrides", "engine_version")}
-    return columns, result, status, target, meta
+        meta = {name: text_attribute(f, name) for name in ("study_name", "engine_version")}
+        missing = [name for name in LIMIT_ATTRIBUTES if name not in f.attrs]
+        if missing:
+            fail(f"{path}: no {missing[0]} attribute (the limits the flight was checked against)")
+        limits = {name[len("limit_"):]: float(f.attrs[name]) for name in LIMIT_ATTRIBUTES}
+    return columns, result, status, target, meta, limits
 
 
 def below_ceiling_spans(time, altitude, ceiling):
@@ -133,9 +109,9 @@ def build_panels(names, c, units, limits):
     qa_unit = "deg psf" if thesis else "kPa deg"
     q_col = "dynamic_pressure_psf" if thesis else "dynamic_pressure_kpa"
     qa_col = "q_alpha_deg_psf" if thesis else "q_alpha_kpa_deg"
-    q_limit = limits["max_dynamic_pressure_psf"] * PA_PER_PSF * q_scale
-    qa_limit = limits["max_q_alpha_deg_psf"] * PA_PER_PSF * q_scale
-    a_limit = limits["max_angle_of_attack_deg"]
+    q_limit = limits["max_dynamic_pressure_pa"] * q_scale
+    qa_limit = limits["max_q_alpha_pa_rad"] * DEG_PER_RAD * q_scale
+    a_limit = limits["max_angle_of_attack_rad"] * DEG_PER_RAD
     ceiling_km = limits["angle_of_attack_ceiling_m"] / 1000.0
     spec = {
         "altitude": ("Altitude", "altitude [km]",
@@ -305,10 +281,7 @@ def main(argv):
     if not args.png and not args.csv:
         fail("nothing to do: give --png and/or --csv")
 
-    c, result, status, target, meta = read_flight(args.flight)
-    if not meta["study_text"]:
-        fail(f"{args.flight}: no study_text attribute")
-    limits = recorded_limits(meta["study_text"], meta["overrides"])
+    c, result, status, target, meta, limits = read_flight(args.flight)
     time = c["time_s"]
     panels = build_panels(names, c, args.units, limits)
     alpha_applies = None
