@@ -18,17 +18,17 @@ import json
 import math
 import os
 import shutil
-import tempfile
 
 import h5py
 import numpy as np
 
-from theo_cli import run
+from theo_cli import ScratchDir, run
 
 SRC = os.environ["THEO_SOURCE_DIR"]
 STUDY = os.path.join(SRC, "studies", "optimize", "config_a_optimize.toml")
 CONFIG_A = os.path.join(SRC, "studies", "configurations", "config_a_upgraded.toml")
-TMP = tempfile.mkdtemp(prefix="theo_optimize_cli_")
+SCRATCH = ScratchDir("theo_optimize_cli_")
+TMP, path, write_study = SCRATCH.dir, SCRATCH.path, SCRATCH.write
 DEG = math.pi / 180.0
 # §2.5.1 bands of the study (thesis defaults) and the study's target_fraction.
 ALT_FRACTION, VEL_FRACTION, FPA_TOL = 0.005, 0.005, 0.5 * DEG
@@ -38,17 +38,6 @@ PSF = 47.880258980335840
 Q_MAX, ALPHA_MAX, QALPHA_MAX = 800 * PSF, 6 * DEG, 4800 * PSF * DEG
 # Inequality tolerance of the solver (NlpOptions::inequality_tolerance), relative to each limit.
 INEQ_TOL = 1e-6
-
-
-def path(name):
-    return os.path.join(TMP, name)
-
-
-def write_study(name, text):
-    p = path(name)
-    with open(p, "w") as f:
-        f.write(text)
-    return p
 
 
 def check_on_target(result, fraction=TARGET_FRACTION):

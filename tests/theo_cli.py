@@ -2,6 +2,7 @@
 import csv
 import os
 import subprocess
+import tempfile
 
 THEO = os.environ["THEO_BINARY"]
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -26,3 +27,20 @@ def check_png(path):
         data = f.read()
     assert data.startswith(PNG_SIGNATURE), f"{path} is not a PNG"
     assert len(data) > 20000, f"{path} is only {len(data)} bytes"
+
+
+class ScratchDir:
+    """A fresh temporary directory for one test script's files (the script removes it)."""
+
+    def __init__(self, prefix):
+        self.dir = tempfile.mkdtemp(prefix=prefix)
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def write(self, name, text):
+        """Writes `text` to `name` in the directory (a study file, say); returns its path."""
+        p = self.path(name)
+        with open(p, "w") as f:
+            f.write(text)
+        return p

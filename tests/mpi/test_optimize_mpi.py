@@ -17,7 +17,6 @@ import os
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
 import h5py
@@ -25,23 +24,16 @@ import numpy as np
 
 from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, same_file
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from theo_cli import ScratchDir  # noqa: E402  (tests/theo_cli.py, shared with the other Python tests)
+
 STUDY = os.path.join(SRC, "studies", "optimize", "config_a_optimize.toml")
-TMP = tempfile.mkdtemp(prefix="theo_optimize_mpi_")
+SCRATCH = ScratchDir("theo_optimize_mpi_")
+TMP, path, write_study = SCRATCH.dir, SCRATCH.path, SCRATCH.write
 INTERRUPTED = 5  # /runs termination code
 # Long runs to interrupt: AUGLAG spends its whole budget on configuration A (bench/README.md), about
 # 0.5 ms per trajectory and thread here.
 LONG_RUNS = ["--set", "optimize.algorithm=auglag"]
-
-
-def path(name):
-    return os.path.join(TMP, name)
-
-
-def write_study(name, text):
-    p = path(name)
-    with open(p, "w") as f:
-        f.write(text)
-    return p
 
 
 def optimize(study, out, *more):
