@@ -9,30 +9,25 @@
 # at 1 and 2 threads; then checks the new engine's /cases bit for bit between 1 and 2 threads.
 # STAGE1_VALUES restricts the stage-1 propellant axis (a TOML array) to a stated fraction of the grid.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 old=${1:?usage: bench_engine_compare.sh OLD_THEO NEW_THEO [STAGE1_VALUES]}
 new=${2:?usage: bench_engine_compare.sh OLD_THEO NEW_THEO [STAGE1_VALUES]}
-stage1=${3:-}
-study=studies/sweeps/table_2_4_validation.toml
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-sets=()
-[ -n "$stage1" ] && sets=(--set "sweep.axes.stage1_propellant_kg={values=$stage1}")
+stage1_slice "${3:-}"
+study=$table_2_4
 
 run() {  # label binary threads extra-args...
   local label=$1 theo=$2 threads=$3; shift 3
   "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads "$threads" "${sets[@]}" "$@" \
     >"$out/$label.log" 2>/dev/null
-  local line; line=$(grep '^flew' "$out/$label.log")
   local cases rate
-  cases=$(echo "$line" | sed -E 's/flew ([0-9]+) cases.*/\1/')
-  rate=$(echo "$line" | sed -E 's/.*\(([0-9]+) traj\/s.*/\1/')
+  cases=$(flew_cases "$out/$label.log")
+  rate=$(flew_rate "$out/$label.log")
   printf "%-16s %d thread(s) %7d cases %7d traj/s\n" "$label" "$threads" "$cases" "$rate"
   echo "$rate" >"$out/$label.rate"
 }
 ratio() { awk -v a="$(cat "$out/$1.rate")" -v b="$(cat "$out/$2.rate")" 'BEGIN { printf "%.2f", b / a }'; }
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
+machine_line
 echo "old: $("$old" --version)"
 echo "new: $("$new" --version)"
 for threads in 1 2; do

@@ -5,24 +5,19 @@
 # the same run, then a small and a 10x larger grid for peak memory. STAGE1_VALUES restricts the
 # stage-1 propellant axis (a TOML array) to run a stated fraction of the grid; default: all 15.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 theo=${1:-build/theo}
-stage1=${2:-}
-study=studies/sweeps/table_2_4_validation.toml
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-sets=()
-[ -n "$stage1" ] && sets=(--set "sweep.axes.stage1_propellant_kg={values=$stage1}")
+stage1_slice "${2:-}"
+study=$table_2_4
 
 run() {  # label threads extra-args...
   local label=$1 threads=$2; shift 2
   "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes \
     --threads "$threads" "$@" >"$out/$label.log" 2>/dev/null
-  local line; line=$(grep '^flew' "$out/$label.log")
   local cases rate write
-  cases=$(echo "$line" | sed -E 's/flew ([0-9]+) cases.*/\1/')
-  rate=$(echo "$line" | sed -E 's/.*\(([0-9]+) traj\/s.*/\1/')
-  write=$(echo "$line" | sed -E 's/.*writing ([0-9.]+)%.*/\1/')
+  cases=$(flew_cases "$out/$label.log")
+  rate=$(flew_rate "$out/$label.log")
+  write=$(flew_writing "$out/$label.log")
   local rss; rss=$(grep '^peak resident memory' "$out/$label.log" | sed -E 's/[^0-9.]*([0-9.]+) MB.*/\1/')
   local bytes; bytes=$(stat -c %s "$out/$label.h5")
   awk -v l="$label" -v t="$threads" -v c="$cases" -v r="$rate" -v w="$write" -v b="$bytes" -v m="$rss" \
@@ -30,7 +25,7 @@ run() {  # label threads extra-args...
   echo "$rate" >"$out/$label.rate"
 }
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -r)"
+machine_line
 echo "engine: $("$theo" --version)"
 run table_2_4_t1 1 "${sets[@]}"
 run table_2_4_t2 2 "${sets[@]}"

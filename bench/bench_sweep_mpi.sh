@@ -5,23 +5,19 @@
 #   bench/bench_sweep_mpi.sh [THEO] [STAGE1_VALUES]
 # STAGE1_VALUES restricts the stage-1 propellant axis (a TOML array); default: 4 of its 15 values.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 theo=${1:-build/theo}
-stage1=${2:-[700000.0,800000.0,900000.0,1000000.0]}
-study=studies/sweeps/table_2_4_validation.toml
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-root=(); [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
+stage1_slice "${2:-[700000.0,800000.0,900000.0,1000000.0]}"
+study=$table_2_4
 
 run() {  # label ranks threads
   local label=$1 ranks=$2 threads=$3 launcher=()
   # --bind-to none: on a shared machine a rank pinned to a busy core cannot move (1 rank does not pin).
-  [ "$ranks" -gt 1 ] && launcher=(mpirun -np "$ranks" --oversubscribe --bind-to none "${root[@]}")
+  [ "$ranks" -gt 1 ] && launcher=(mpirun -np "$ranks" --oversubscribe --bind-to none "${mpirun_root[@]}")
   "${launcher[@]}" "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads "$threads" \
-    --set "sweep.axes.stage1_propellant_kg={values=$stage1}" >"$out/$label.log" 2>/dev/null
-  local flew; flew=$(grep '^flew' "$out/$label.log")
-  local rate; rate=$(echo "$flew" | sed -E 's/.*\(([0-9]+) traj\/s.*/\1/')
-  local cases; cases=$(echo "$flew" | sed -E 's/flew ([0-9]+) cases.*/\1/')
+    "${sets[@]}" >"$out/$label.log" 2>/dev/null
+  local rate; rate=$(flew_rate "$out/$label.log")
+  local cases; cases=$(flew_cases "$out/$label.log")
   local wall; wall=$(awk -v c="$cases" -v r="$rate" 'BEGIN { printf "%.1f", c / r }')
   local writer; writer=$(grep 'writer (rank 0)' "$out/$label.log" | sed -E 's/^ *//' || true)
   printf "%-12s %d rank(s) x %d thread(s): %7d cases in %6.1f s, %6d traj/s  %s\n" \
@@ -31,7 +27,7 @@ run() {  # label ranks threads
 
 mean() { awk '{ s += $1; n++ } END { printf "%.0f", s / n }' "$out/$1.rates"; }
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -r); load $(cut -d' ' -f1-3 /proc/loadavg)"
+machine_line
 echo "engine: $("$theo" --version); mpirun: $(mpirun --version | head -1)"
 run 1rank_2thr 1 2
 run 2ranks_1thr 2 1

@@ -7,12 +7,10 @@
 # only inside theo::fly (the sweep's writing and set-up are excluded); old at 1e-8, new at 1e-8 and
 # at the study's rule (1e-7). Prints instructions per trajectory and the ratios.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 old=${1:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
 new=${2:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
-study=studies/sweeps/table_2_4_validation.toml
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+study=$table_2_4
 slice=(--set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' --set 'sweep.axes.stage2_propellant_kg={values=[500000.0]}')
 count() {  # label binary extra-args...
   local label=$1 theo=$2; shift 2
@@ -20,7 +18,7 @@ count() {  # label binary extra-args...
     "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads 1 "${slice[@]}" "$@" \
     >"$out/$label.log" 2>"$out/$label.err"
   local cases instr
-  cases=$(grep '^flew' "$out/$label.log" | sed -E 's/flew ([0-9]+) cases.*/\1/')
+  cases=$(flew_cases "$out/$label.log")
   instr=$(grep -E 'Collected' "$out/$label.err" | sed -E 's/.*Collected : ([0-9]+).*/\1/')
   awk -v l="$label" -v c="$cases" -v i="$instr" 'BEGIN { printf "%-10s %6d cases  %10.0f instructions / trajectory\n", l, c, i / c }'
   awk -v c="$cases" -v i="$instr" 'BEGIN { printf "%.0f", i / c }' >"$out/$label.ipt"

@@ -7,16 +7,13 @@
 # re-encodes its partial chunk at every 1 s flush; MPI ranks write whole chunks only).
 #   bench/callgrind_sweep_mpi.sh [THEO]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 theo=${1:-build/theo}
 study=studies/sweeps/bundled_payload_pitch.toml
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-root=(); [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 total() { cat "$@" | awk '/^(summary|totals):/ { s += $2 } END { printf "%.0f\n", s }'; }
 valgrind --tool=callgrind --callgrind-out-file="$out/one.%p" "$theo" sweep "$study" -o "$out/one.h5" \
   --threads 1 >/dev/null 2>&1
-mpirun -np 2 --oversubscribe "${root[@]}" valgrind --tool=callgrind --callgrind-out-file="$out/two.%p" \
+mpirun -np 2 --oversubscribe "${mpirun_root[@]}" valgrind --tool=callgrind --callgrind-out-file="$out/two.%p" \
   "$theo" sweep "$study" -o "$out/two.h5" --threads 1 >/dev/null 2>&1
 one=$(total "$out"/one.[0-9]*); two=$(total "$out"/two.[0-9]*)
 echo "instructions: 1 rank x 1 thread $one, 2 ranks x 1 thread $two (both ranks)"
