@@ -100,6 +100,21 @@ def check_events(meta, h5):
     assert len(expected) == 6, expected
 
 
+def check_drawn_limits(flight, q_psf, alpha_deg, ceiling_m, q_alpha_deg_psf):
+    """`theo plot` of `flight` in thesis units draws these limits, and the alpha limit applies
+    exactly below the ceiling."""
+    data = flight + ".csv"
+    run(["plot", flight, "--csv", data, "--units", "thesis"])
+    columns, meta = read_plot_csv(data)
+    limit = meta["limit"]
+    assert near(limit["max_dynamic_pressure_psf"], q_psf), limit
+    assert near(limit["max_angle_of_attack_deg"], alpha_deg), limit
+    assert limit["alpha_ceiling_km"] == ceiling_m / 1000.0, limit
+    assert near(limit["max_q_alpha_deg_psf"], q_alpha_deg_psf), limit
+    with h5py.File(flight, "r") as h5:
+        close(columns["alpha_limit_applies"], (h5["flight"]["altitude_m"][()] < ceiling_m).astype(float))
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         flight = os.path.join(tmp, "flight.h5")
@@ -136,16 +151,7 @@ def main():
         run(["fly", STUDY, "-o", overridden, "--set", "limits.max_dynamic_pressure_psf=700",
              "--set", "limits.angle_of_attack_ceiling_m=50000", "--set",
              "limits.max_angle_of_attack_deg=20"])
-        data = os.path.join(tmp, "overridden.csv")
-        run(["plot", overridden, "--csv", data, "--units", "thesis"])
-        columns, meta = read_plot_csv(data)
-        assert near(meta["limit"]["max_dynamic_pressure_psf"], 700.0), meta["limit"]
-        assert near(meta["limit"]["max_angle_of_attack_deg"], 20.0), meta["limit"]
-        assert meta["limit"]["alpha_ceiling_km"] == 50.0, meta["limit"]
-        assert near(meta["limit"]["max_q_alpha_deg_psf"], 4800.0), meta["limit"]
-        with h5py.File(overridden, "r") as h5:
-            close(columns["alpha_limit_applies"],
-                  (h5["flight"]["altitude_m"][()] < 50000.0).astype(float))
+        check_drawn_limits(overridden, 700.0, 20.0, 50000.0, 4800.0)
 
         # Limits a base study sets reach the plot although the flown study's own text has no
         # [limits] entry for them: base chain validation -> limited (q, alpha, ceiling) -> child
@@ -160,22 +166,14 @@ def main():
                     'max_q_alpha_deg_psf = 3000.0\n')
         child = os.path.join(tmp, "child.h5")
         run(["fly", child_study, "-o", child])
-        data = os.path.join(tmp, "child.csv")
-        run(["plot", child, "--csv", data, "--units", "thesis"])
-        columns, meta = read_plot_csv(data)
-        assert near(meta["limit"]["max_dynamic_pressure_psf"], 650.0), meta["limit"]
-        assert near(meta["limit"]["max_angle_of_attack_deg"], 4.0), meta["limit"]
-        assert meta["limit"]["alpha_ceiling_km"] == 80.0, meta["limit"]
-        assert near(meta["limit"]["max_q_alpha_deg_psf"], 3000.0), meta["limit"]
+        check_drawn_limits(child, 650.0, 4.0, 80000.0, 3000.0)
         with h5py.File(child, "r") as h5:
             assert near(h5.attrs["limit_max_dynamic_pressure_pa"], 650.0 * PSF_EXACT)
             assert h5.attrs["limit_angle_of_attack_ceiling_m"] == 80000.0
-            close(columns["alpha_limit_applies"],
-                  (h5["flight"]["altitude_m"][()] < 80000.0).astype(float))
         # A file without the limit attributes (written before THEO recorded them) is refused.
         with h5py.File(child, "a") as h5:
             del h5.attrs["limit_max_q_alpha_pa_rad"]
-        e = run(["plot", child, "--csv", data], expect=2).stderr
+        e = run(["plot", child, "--csv", os.path.join(tmp, "refused.csv")], expect=2).stderr
         assert "child.h5: no limit_max_q_alpha_pa_rad attribute" in e, e
 
         # The max-|alpha| marker sits on the plotted (signed) alpha curve: with the ceiling at 3 km only
