@@ -21,6 +21,9 @@ namespace {
 /// Sleep of a waiting loop with nothing to do: short against a task (a seed-sweep block or a run
 /// takes 10 ms to minutes), long enough that waiting takes no core from the working threads.
 constexpr std::chrono::microseconds kIdleSleep{200};
+/// Sleep of the same loops in a phase with pieces: a gradient's part takes ~0.1-1 ms (a flight
+/// 0.2-0.5 ms), so a 200 us poll would cost more than spreading it gains.
+constexpr std::chrono::microseconds kPieceSleep{20};
 
 /// A task's output as rank 0 collects it.
 struct TaskOutput {
@@ -43,18 +46,71 @@ TaskOutput unindexed(const std::vector<std::uint8_t>& m) {
   return t;
 }
 
+/// Pieces [begin, end) of `pieces` (or their outputs) as one message: first, count, sizes, bytes.
+cli::TaskBytes pack_pieces(std::uint64_t first, const std::vector<cli::TaskBytes>& pieces, std::size_t begin,
+                           std::size_t end) {
+  std::vector<std::uint64_t> head{first, end - begin};
+  for (std::size_t i = begin; i < end; ++i) head.push_back(pieces[i].size());
+  cli::TaskBytes m(head.size() * sizeof(std::uint64_t));
+  std::memcpy(m.data(), head.data(), m.size());
+  for (std::size_t i = begin; i < end; ++i) m.insert(m.end(), pieces[i].begin(), pieces[i].end());
+  return m;
+}
+
+struct Pieces {
+  std::uint64_t first = 0;
+  std::vector<cli::TaskBytes> items;
+};
+
+Pieces unpack_pieces(const std::vector<std::uint8_t>& m) {
+  const auto word = [&](std::size_t k) {
+    std::uint64_t v = 0;
+    if ((k + 1) * sizeof v > m.size()) throw std::runtime_error("piece message truncated");
+    std::memcpy(&v, m.data() + k * sizeof v, sizeof v);
+    return v;
+  };
+  Pieces p{word(0), {}};
+  const std::uint64_t count = word(1);
+  std::size_t at = (2 + count) * sizeof(std::uint64_t);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const std::uint64_t size = word(2 + i);
+    if (at + size > m.size()) throw std::runtime_error("piece message truncated");
+    p.items.emplace_back(m.begin() + long(at), m.begin() + long(at + size));
+    at += size;
+  }
+  return p;
+}
+
+std::uint64_t unpack_count(const std::vector<std::uint8_t>& m) {
+  std::uint64_t v = 0;
+  if (m.size() != sizeof v) throw std::runtime_error("split message malformed");
+  std::memcpy(&v, m.data(), sizeof v);
+  return v;
+}
+
 int this_rank_threads() {
   return static_cast<int>(
       oneapi::tbb::global_control::active_value(oneapi::tbb::global_control::max_allowed_parallelism));
 }
 
-enum class Follower { starting, working, idle, ended };
+/// idle: waiting for a task (none free now); helping: idle, doing a part of another rank's batch.
+enum class Follower { starting, working, idle, helping, ended };
+
+/// A helper's part of a batch: whose, where it starts, and its pieces (redone by rank 0 if the
+/// helper fails).
+struct Part {
+  int owner = 0;
+  std::uint64_t first = 0;
+  std::vector<cli::TaskBytes> pieces;
+};
 
 }  // namespace
 
 void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskBytes>& inputs,
-                        const cli::TaskWork& work, const std::atomic<bool>* stop, const cli::TaskDone& done) {
+                        const cli::TaskWork& work, const cli::PieceWork& pieces, const std::atomic<bool>* stop,
+                        const cli::TaskDone& done) {
   state_ = State::leading;
+  pieces_ = pieces;
   const std::size_t n = inputs.size();
   const std::size_t p = phases_.size();
   phases_.push_back(phase);
@@ -73,11 +129,13 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
 
   // Rank 0 works too, on its own thread (no MPI calls there), with this rank's oneTBB threads.
   std::exception_ptr worker_error;
-  std::atomic<bool> worker_done{false};
+  std::atomic<bool> worker_done{false}, worker_busy{false};
   std::thread worker([&] {
     try {
       while (const auto index = queue.take_waiting()) {
+        worker_busy = true;
         cli::TaskBytes out = work(*index, inputs[*index], queue.halted_flag());
+        worker_busy = false;
         ++ranks_[0].tasks[p];
         queue.complete({*index, std::move(out)});
       }
@@ -112,9 +170,69 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
       followers[i] = Follower::idle;
     }
   };
+  std::vector<Part> parts(ranks_.size());  // parts[r]: what helping rank r does
+  // The outputs of a part done elsewhere, to its owner (rank 0's worker through the box).
+  const auto deliver = [&](int owner, std::uint64_t first, std::vector<cli::TaskBytes> outputs) {
+    if (owner == 0) {
+      box_.deliver(first, std::move(outputs));
+    } else {
+      const cli::TaskBytes m = pack_pieces(first, outputs, 0, outputs.size());
+      send_bytes(owner, kPieceDone, m.data(), m.size());
+    }
+  };
+  // A part done on this (the MPI) thread for `owner`. Should a piece throw, the owner gets empty
+  // outputs (its task fails on them and is reported) rather than waiting forever.
+  const auto do_part_here = [&](int owner, std::uint64_t first, const std::vector<cli::TaskBytes>& part) {
+    std::vector<cli::TaskBytes> out(part.size());
+    try {
+      cli::do_pieces(pieces_, part, 0, part.size(), out);
+      ranks_[0].pieces += part.size();
+    } catch (...) {
+      if (!error) error = std::current_exception();
+      queue.halt();
+      out.assign(part.size(), {});
+    }
+    deliver(owner, first, std::move(out));
+  };
+  // Splits `owner`'s batch into contiguous parts: the first is the owner's, the others go to the
+  // followers waiting for a task and, last, to rank 0's main thread if rank 0's worker has no task.
+  const auto split = [&](int owner, std::vector<cli::TaskBytes> batch) {
+    std::vector<int> helpers;
+    if (!error && !halted) {
+      for (int r = 1; r < size(); ++r) {
+        if (followers[std::size_t(r)] == Follower::idle) helpers.push_back(r);
+      }
+      if (owner != 0 && !worker_busy) helpers.push_back(0);
+    }
+    const std::size_t m = batch.size(), count = std::max<std::size_t>(1, std::min(m, helpers.size() + 1));
+    const auto bound = [&](std::size_t j) { return m * j / count; };
+    ranks_[std::size_t(owner)].pieces += bound(1);
+    if (owner == 0) {
+      box_.split(bound(1));
+    } else {
+      const std::uint64_t own = bound(1);
+      send_bytes(owner, kSplit, &own, sizeof own);
+    }
+    for (std::size_t j = 1; j < count; ++j) {
+      const int h = helpers[j - 1];
+      Part part{owner, bound(j), {batch.begin() + long(bound(j)), batch.begin() + long(bound(j + 1))}};
+      if (h == 0) {  // the last part: the followers' parts are out first
+        do_part_here(owner, part.first, part.pieces);
+        continue;
+      }
+      const cli::TaskBytes msg = pack_pieces(part.first, part.pieces, 0, part.pieces.size());
+      send_bytes(h, kPiece, msg.data(), msg.size());
+      followers[std::size_t(h)] = Follower::helping;
+      parts[std::size_t(h)] = std::move(part);
+    }
+  };
   for (;;) {
     bool busy = false;
     try {
+      if (auto batch = box_.take_posted()) {  // rank 0's worker shares a batch
+        busy = true;
+        split(0, std::move(*batch));
+      }
       if (stop && stop->load() && !halted) {
         halted = true;
         queue.halt();
@@ -132,7 +250,15 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
         const auto r = static_cast<std::size_t>(m.source);
         RankRecord& rec = ranks_[r];
         const bool was_working = followers[r] == Follower::working;
-        if (m.tag == kRequest) {
+        if (m.tag == kShare && was_working) {
+          split(m.source, unpack_pieces(m.bytes).items);
+        } else if (m.tag == kPieceDone && followers[r] == Follower::helping) {
+          Pieces done_part = unpack_pieces(m.bytes);
+          rec.pieces += done_part.items.size();
+          deliver(parts[r].owner, done_part.first, std::move(done_part.items));
+          parts[r] = Part{};
+          followers[r] = Follower::idle;
+        } else if (m.tag == kRequest) {
           std::istringstream is(m.text());
           std::getline(is, rec.host);
           is >> rec.threads;
@@ -158,12 +284,16 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
           }
         } else if (m.tag == kAbandon || m.tag == kFailed) {
           if (was_working) queue.give_back(working[r]);
+          if (followers[r] == Follower::helping) do_part_here(parts[r].owner, parts[r].first, parts[r].pieces);
           if (m.tag == kFailed) {
             rec.failed = rec.gone = true;
             std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
                       << "; the other ranks do its tasks\n";
           }
           end_phase(m.source, m.tag == kAbandon || halted);
+        } else {
+          throw std::runtime_error("unexpected message (tag " + std::to_string(m.tag) + ") from rank " +
+                                   std::to_string(r));
         }
       }
       for (int r = 1; r < size(); ++r) {
@@ -182,7 +312,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
     }
     const bool all_ended = std::all_of(followers.begin(), followers.end(), [](Follower f) { return f == Follower::ended; });
     if (all_ended && worker_done) break;
-    if (!busy) std::this_thread::sleep_for(kIdleSleep);
+    if (!busy) box_.wait_for_post(pieces_ ? kPieceSleep : kIdleSleep);
   }
   worker.join();
   if (error) {
@@ -200,21 +330,39 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
   state_ = State::before;
 }
 
-int MpiTaskRanks::follow(const cli::TaskWork& work, const std::atomic<bool>* stop) {
+int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces, const std::atomic<bool>* stop) {
   state_ = State::following;
+  pieces_ = pieces;
+  const std::chrono::microseconds idle_sleep = pieces_ ? kPieceSleep : kIdleSleep;  // a helper answers fast
   try {
     send_text(0, kRequest, session_.host() + "\n" + std::to_string(this_rank_threads()));
     std::atomic<bool> halted{false};  // this task's stop: raised by this rank's signal or rank 0's kHalt
+    // Everything from rank 0 but a task or the phase's end: halt, a part of another rank's batch to
+    // do (waiting for a task), the split and the outputs of this rank's own batch (working).
     const auto watch = [&](const Message& m) {
-      if (m.tag != kHalt) throw std::runtime_error("unexpected message (tag " + std::to_string(m.tag) + ") from rank 0");
-      halted = true;
+      if (m.tag == kHalt) {
+        halted = true;
+      } else if (m.tag == kPiece) {
+        const Pieces part = unpack_pieces(m.bytes);
+        std::vector<cli::TaskBytes> out(part.items.size());
+        cli::do_pieces(pieces_, part.items, 0, part.items.size(), out);
+        const cli::TaskBytes reply = pack_pieces(part.first, out, 0, out.size());
+        send_bytes(0, kPieceDone, reply.data(), reply.size());
+      } else if (m.tag == kSplit) {
+        box_.split(unpack_count(m.bytes));
+      } else if (m.tag == kPieceDone) {
+        Pieces done = unpack_pieces(m.bytes);
+        box_.deliver(done.first, std::move(done.items));
+      } else {
+        throw std::runtime_error("unexpected message (tag " + std::to_string(m.tag) + ") from rank 0");
+      }
     };
     for (;;) {
       Message m;
       for (;;) {
         if (stop && stop->load()) halted = true;
         if (!try_receive(m)) {
-          std::this_thread::sleep_for(kIdleSleep);
+          std::this_thread::sleep_for(idle_sleep);
         } else if (m.tag == kTask || m.tag == kAssign) {
           break;
         } else {
@@ -243,12 +391,18 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const std::atomic<bool>* sto
         }
         finished = true;
       });
-      while (!finished) {  // the main thread keeps listening: rank 0 may say halt
+      while (!finished) {  // the main thread keeps listening: rank 0 may say halt; sends the task's batches
         if (stop && stop->load()) halted = true;
+        if (auto batch = box_.take_posted()) {
+          const cli::TaskBytes share = pack_pieces(0, *batch, 0, batch->size());
+          send_bytes(0, kShare, share.data(), share.size());
+        }
         if (try_receive(m)) {
           watch(m);
+        } else if (box_.open()) {
+          std::this_thread::sleep_for(kPieceSleep);
         } else {
-          std::this_thread::sleep_for(kIdleSleep);
+          box_.wait_for_post(kIdleSleep);
         }
       }
       worker.join();
@@ -260,6 +414,15 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const std::atomic<bool>* sto
     if (state_ == State::following) settle_failure(e.what());
     throw;
   }
+}
+
+std::vector<cli::TaskBytes> MpiTaskRanks::share(const std::vector<cli::TaskBytes>& pieces) {
+  std::vector<cli::TaskBytes> out(pieces.size());
+  if (pieces.empty()) return out;
+  const std::size_t own = box_.post(pieces);
+  cli::do_pieces(pieces_, pieces, 0, own, out);
+  box_.collect(out);
+  return out;
 }
 
 bool MpiTaskRanks::settle_failure(const std::string& message) {
@@ -281,7 +444,7 @@ void MpiTaskRanks::print_summary(std::ostream& out) const {
     const RankRecord& k = ranks_[r];
     out << "  rank " << r << " on " << (k.host.empty() ? "?" : k.host) << ": " << k.threads << " threads";
     for (std::size_t p = 0; p < phases_.size(); ++p) out << ", " << phases_[p] << " " << k.tasks[p];
-    out << (r == 0 ? " (and the writer)" : "") << (k.failed ? ", failed" : "") << "\n";
+    out << ", gradient flights " << k.pieces << (r == 0 ? " (and the writer)" : "") << (k.failed ? ", failed" : "") << "\n";
   }
 }
 
@@ -295,7 +458,7 @@ std::string MpiTaskRanks::hosts() const {
       std::replace(key.begin(), key.end(), ' ', '_');
       s << " " << key << "=" << k.tasks[p];
     }
-    s << (k.failed ? " failed" : "") << "\n";
+    s << " gradient_flights=" << k.pieces << (k.failed ? " failed" : "") << "\n";
   }
   return s.str();
 }

@@ -2,8 +2,18 @@
 /// Independent tasks over MPI ranks (tools/cli_task_ranks.hpp): `theo optimize`'s seed-sweep
 /// blocks and local optimizations. Rank 0 hands the tasks out one at a time to whichever rank is
 /// free and collects their outputs; a thread of rank 0 does tasks too. Each rank does its task
-/// with its own oneTBB threads (a run's finite-difference neighbours in parallel). Messages on
-/// MPI_COMM_WORLD (tags of mpi/sweep_messages.hpp):
+/// with its own oneTBB threads.
+///
+/// Pieces (a run's finite-difference flights, TaskRanks::share): rank 0 coordinates them too. The
+/// owner of a task sends its batch to rank 0, which splits it into contiguous parts: the first
+/// stays with the owner, each other part goes to a rank without a task (a follower waiting for
+/// one; rank 0's own main thread when rank 0's worker has none), which does it with its threads
+/// and sends the outputs to rank 0, which passes them on to the owner. The owner puts the outputs
+/// in piece order, so where a piece was done does not matter. With no rank free the owner does its
+/// batch alone (a round trip to rank 0, ~0.1 ms, per batch: bench/README.md). Pieces always run
+/// whole; a helper that fails has its part redone by rank 0.
+///
+/// Messages on MPI_COMM_WORLD (tags of mpi/sweep_messages.hpp):
 ///
 ///   follower -> rank 0   kRequest  "host\nthreads"      first message of each phase (lead/follow)
 ///                        kResult   index, output        task done; also asks for the next one
@@ -11,9 +21,16 @@
 ///                                                       interrupted: this rank ends
 ///                        kAbandon  index (uint64)       interrupted before starting: this rank ends
 ///                        kFailed   error text           this rank cannot go on (it ends)
+///                        kShare    pieces               owner: split this batch of my task
+///                        kPieceDone first, outputs      helper: the part I was given, done
 ///   rank 0 -> follower   kTask     index, input         do this task
 ///                        kAssign   kStop / kInterrupted / kCancel: the phase is over
 ///                        kHalt     (empty)              rank 0 was interrupted: end the task early
+///                        kSplit    own (uint64)         owner: do the first `own` pieces yourself
+///                        kPiece    first, pieces        helper (waiting for a task): do these
+///                        kPieceDone first, outputs      owner: a part done by another rank
+///
+/// (pieces/outputs: first index, count, each size (uint64), then the bytes.)
 ///
 /// Interrupts: when rank 0 sees SIGINT/SIGTERM, no task starts, running tasks are told to end
 /// early (kHalt) and their partial outputs are kept, every rank exits 130. A rank interrupted on
@@ -24,6 +41,7 @@
 #include <vector>
 
 #include "mpi/mpi_session.hpp"
+#include "mpi/piece_box.hpp"
 #include "tools/cli_task_ranks.hpp"
 
 namespace theo::mpi {
@@ -34,8 +52,9 @@ class MpiTaskRanks final : public cli::TaskRanks {
   int size() const override { return session_.size(); }
   int rank() const override { return session_.rank(); }
   void lead(const std::string& phase, const std::vector<cli::TaskBytes>& inputs, const cli::TaskWork& work,
-            const std::atomic<bool>* stop, const cli::TaskDone& done) override;
-  int follow(const cli::TaskWork& work, const std::atomic<bool>* stop) override;
+            const cli::PieceWork& pieces, const std::atomic<bool>* stop, const cli::TaskDone& done) override;
+  int follow(const cli::TaskWork& work, const cli::PieceWork& pieces, const std::atomic<bool>* stop) override;
+  std::vector<cli::TaskBytes> share(const std::vector<cli::TaskBytes>& pieces) override;
   void print_summary(std::ostream& out) const override;
   std::string hosts() const override;
 
@@ -53,6 +72,7 @@ class MpiTaskRanks final : public cli::TaskRanks {
     std::string host;
     int threads = 0;
     std::vector<std::size_t> tasks;  ///< tasks done in each phase
+    std::size_t pieces = 0;          ///< pieces done (gradient flights), its own tasks' and others'
     bool failed = false;             ///< reported an error
     bool gone = false;               ///< ended its process (failed or interrupted): no later phase
   };
@@ -60,6 +80,8 @@ class MpiTaskRanks final : public cli::TaskRanks {
   State state_ = State::before;
   std::vector<std::string> phases_;
   std::vector<RankRecord> ranks_;
+  cli::PieceWork pieces_;  ///< the current phase's
+  PieceBox box_;           ///< this rank's batch out (its working thread's share)
 };
 
 }  // namespace theo::mpi

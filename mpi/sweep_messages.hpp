@@ -21,11 +21,12 @@
 
 namespace theo::mpi {
 
-/// kResult, kPartial, kTask and kHalt belong to the task farm of `theo optimize`
-/// (mpi/mpi_task_ranks.hpp), which uses the other tags and kAssign values the same way.
+/// kResult, kPartial, kTask, kHalt and the piece tags (kShare ... kPieceDone) belong to the task
+/// farm of `theo optimize` (mpi/mpi_task_ranks.hpp), which uses the other tags and kAssign values
+/// the same way.
 enum Tag : int {
   kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kResult = 5, kPartial = 6,
-  kAssign = 10, kTask = 11, kHalt = 12,
+  kAssign = 10, kTask = 11, kHalt = 12, kShare = 13, kSplit = 14, kPiece = 15, kPieceDone = 16,
 };
 /// kAssign values that are not chunk indices.
 inline constexpr std::int64_t kStop = -1;         ///< no more work: end normally

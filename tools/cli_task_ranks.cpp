@@ -7,7 +7,8 @@
 namespace theo::cli {
 
 void LocalTasks::lead(const std::string&, const std::vector<TaskBytes>& inputs, const TaskWork& work,
-                      const std::atomic<bool>* stop, const TaskDone& done) {
+                      const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done) {
+  pieces_ = pieces;
   std::mutex done_mutex;
   oneapi::tbb::parallel_for(std::size_t{0}, inputs.size(), [&](std::size_t i) {
     if (stop && stop->load()) return;  // never started
@@ -15,6 +16,17 @@ void LocalTasks::lead(const std::string&, const std::vector<TaskBytes>& inputs, 
     const std::lock_guard lock(done_mutex);
     done(i, std::move(output));
   });
+}
+
+std::vector<TaskBytes> LocalTasks::share(const std::vector<TaskBytes>& pieces) {
+  std::vector<TaskBytes> out(pieces.size());
+  do_pieces(pieces_, pieces, 0, pieces.size(), out);
+  return out;
+}
+
+void do_pieces(const PieceWork& work, const std::vector<TaskBytes>& pieces, std::size_t begin, std::size_t end,
+               std::vector<TaskBytes>& out) {
+  oneapi::tbb::parallel_for(begin, end, [&](std::size_t i) { out[i] = work(pieces[i]); });
 }
 
 }  // namespace theo::cli

@@ -3,7 +3,8 @@
 /// Seeds (first that applies): --study-seed (the study's own values), --seeds FILE (its best K
 /// cases), the study's [optimize.seed_sweep] (run first, its best K cases), the study's values.
 /// The seed sweep's blocks of cases and the runs (one per seed) are independent tasks, spread over
-/// the MPI ranks under mpirun (tools/cli_task_ranks.hpp) or run in parallel here. SIGINT/SIGTERM:
+/// the MPI ranks under mpirun (tools/cli_task_ranks.hpp) or run in parallel here; each gradient's
+/// finite-difference flights are pieces of their run, flown by ranks without a run of their own. SIGINT/SIGTERM:
 /// no task starts, running optimizations stop at their next trajectory, the file is written with
 /// those runs "interrupted" (not when the seed sweep was cut short: then nothing), exit 130.
 #include <oneapi/tbb/global_control.h>
@@ -113,7 +114,7 @@ std::optional<std::vector<Seed>> seeds_from_sweep(const OptimizeSpec& spec, cons
     }
   }
   std::vector<std::vector<FlightResult>> flown(blocks.size());
-  tasks.lead("seed sweep blocks", inputs, fly_block, interrupt_flag(),
+  tasks.lead("seed sweep blocks", inputs, fly_block, {}, interrupt_flag(),
              [&](std::size_t i, TaskBytes out) { flown[i] = decode_flights(out); });
   std::uint64_t cases = 0;
   for (const auto& f : flown) cases += f.size();
@@ -211,16 +212,33 @@ std::vector<Seed> seeds_from_file(const std::string& path, const OptimizeSpec& s
   return seeds;
 }
 
-/// One run (a task on any rank): the solve from its seed, its flights and objective. Ends
-/// `interrupted` at its next trajectory once `stop` is raised.
-TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combination>& combos, const TaskBytes& input,
-                             const std::atomic<bool>* stop) {
+/// One finite-difference flight (a piece of a run, on any rank): the input is a RunTask's bytes
+/// (combination, design point), the output the flight's (encode_flights of one).
+TaskBytes fly_design_point(const std::vector<Combination>& combos, const TaskBytes& input) {
+  const RunTask point = decode_run_task(input);
+  return encode_flights({fly(combos.at(point.combination).problem->config_at(point.x0))});
+}
+
+/// One run (a task on any rank): the solve from its seed, its flights and objective; each
+/// gradient's neighbours are shared out through `tasks` (fly_design_point). Ends `interrupted` at
+/// its next trajectory once `stop` is raised.
+TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combination>& combos, TaskRanks& tasks,
+                             const TaskBytes& input, const std::atomic<bool>* stop) {
   const RunTask task = decode_run_task(input);
   const FlightDesignProblem& problem = *combos.at(task.combination).problem;
   NlpOptions options = spec.solver;
   options.stop = stop;
+  NlpProblem nlp = problem.nlp();
+  nlp.evaluate_batch = [&](const std::vector<std::vector<double>>& xs) {
+    std::vector<TaskBytes> points;
+    for (const auto& x : xs) points.push_back(encode_run_task({task.combination, x}));
+    const std::vector<TaskBytes> flown = tasks.share(points);
+    std::vector<NlpValues> values;
+    for (std::size_t i = 0; i < xs.size(); ++i) values.push_back(problem.record(xs[i], decode_flights(flown[i]).at(0)));
+    return values;
+  };
   OptimizationRun run;
-  run.summary = make_nlp_solver(options)->solve(problem.nlp(), task.x0);
+  run.summary = make_nlp_solver(options)->solve(nlp, task.x0);
   for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
   run.objective = run.summary.evaluated.empty() ? NAN
                                                 : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
@@ -360,25 +378,26 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
   const bool seed_sweep = !a.study_seed && a.seeds_file.empty() && spec.seed_sweep;
   const std::atomic<bool>* stop = interrupt_flag();
   std::vector<Combination> combos;
+  LocalTasks here;
+  TaskRanks& tasks = distributed ? *ranks : here;
   const TaskWork fly_block = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
     return fly_seed_sweep_block(spec, combos, in, halt);
   };
   const TaskWork optimize_run = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
-    return optimize_from_seed(spec, combos, in, halt);
+    return optimize_from_seed(spec, combos, tasks, in, halt);
   };
+  const PieceWork fly_point = [&](const TaskBytes& in) { return fly_design_point(combos, in); };
   if (distributed && ranks->rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
     const InterruptHandlers handlers;
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
     combos = combinations(st, spec);
-    const int rc = seed_sweep ? ranks->follow(fly_block, stop) : 0;
-    return rc != 0 ? rc : ranks->follow(optimize_run, stop);
+    const int rc = seed_sweep ? ranks->follow(fly_block, {}, stop) : 0;
+    return rc != 0 ? rc : ranks->follow(optimize_run, fly_point, stop);
   }
   // Checked and locked before flying (io/atomic_output.hpp); the file is written only at the end.
   io::AtomicOutput output(a.output, {a.overwrite, {a.study, a.seeds_file}, "-o"});
   oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
   const std::size_t top = a.top > 0 ? a.top : spec.seeds;
-  LocalTasks here;
-  TaskRanks& tasks = distributed ? *ranks : here;
   combos = combinations(st, spec);
 
   OptimizationRecord rec = new_record(a, spec, threads);
@@ -417,7 +436,7 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
     inputs.push_back(encode_run_task({seeds[r].combination, run.x0}));
   }
   std::size_t finished = 0;
-  tasks.lead("runs", inputs, optimize_run, stop, [&](std::size_t r, TaskBytes out) {
+  tasks.lead("runs", inputs, optimize_run, fly_point, stop, [&](std::size_t r, TaskBytes out) {
     OptimizationRun& run = rec.runs[r];
     decode_run_outcome(out, run);
     ran[r] = true;

@@ -61,14 +61,15 @@ FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spe
                                                     : objective_column_(fly(base_));
     objective_scale_ = std::isfinite(at_base) && std::abs(at_base) > 0 ? std::abs(at_base) : 1.0;
   }
-  nlp_.evaluate = [this](std::span<const double> x) {
-    const FlightResult r = fly(config_at(x));
-    {
-      const std::lock_guard lock(mutex_);
-      flown_.emplace(std::vector<double>(x.begin(), x.end()), r);
-    }
-    return values_of(x, r);
-  };
+  nlp_.evaluate = [this](std::span<const double> x) { return record(x, fly(config_at(x))); };
+}
+
+NlpValues FlightDesignProblem::record(std::span<const double> x, const FlightResult& r) const {
+  {
+    const std::lock_guard lock(mutex_);
+    flown_.emplace(std::vector<double>(x.begin(), x.end()), r);
+  }
+  return values_of(x, r);
 }
 
 FlightConfig FlightDesignProblem::config_at(std::span<const double> x) const {

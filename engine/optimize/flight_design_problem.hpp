@@ -69,6 +69,9 @@ class FlightDesignProblem {
   FlightConfig config_at(std::span<const double> x) const;
   /// The flight at x: kept from the evaluation that flew it, else flown now.
   FlightResult result_at(std::span<const double> x) const;
+  /// Keeps the flight at x (flown anywhere: another thread, another MPI rank) for result_at and
+  /// returns its scaled values: what nlp().evaluate gives at x.
+  NlpValues record(std::span<const double> x, const FlightResult& r) const;
   /// The scaled values of a flight (what the solver sees).
   NlpValues values_of(std::span<const double> x, const FlightResult& r) const;
   /// Names of the equality and inequality constraints, in order.

@@ -98,9 +98,9 @@ class Driver {
     }
     return x;
   }
-  NlpValues evaluate(const std::vector<double>& u) const {
-    const std::vector<double> x = x_of(u);
-    NlpValues v = problem_.evaluate(x);
+  NlpValues evaluate(const std::vector<double>& u) const { return defined_only(problem_.evaluate(x_of(u))); }
+  /// A point whose objective is not finite is undefined too.
+  static NlpValues defined_only(NlpValues v) {
     if (v.defined && !std::isfinite(v.objective)) v.defined = false;
     return v;
   }
@@ -151,7 +151,8 @@ class Driver {
     u[i] += d;
     return u;
   }
-  /// Values at u + step[i] e_i for every i of `which` (all when empty), in parallel.
+  /// Values at u + step[i] e_i for every i of `which` (all when empty): one batch
+  /// (NlpProblem::evaluate_batch), else `evaluate` in parallel.
   std::vector<NlpValues> neighbours(const std::vector<double>& u, const std::vector<double>& step,
                                     const std::vector<std::size_t>& which = {}) const {
     std::vector<std::size_t> idx = which;
@@ -159,6 +160,13 @@ class Driver {
       for (std::size_t i = 0; i < n_; ++i) idx.push_back(i);
     }
     std::vector<NlpValues> out(n_);
+    if (problem_.evaluate_batch) {
+      std::vector<std::vector<double>> xs;
+      for (std::size_t i : idx) xs.push_back(x_of(shifted(u, i, step[i])));
+      std::vector<NlpValues> values = problem_.evaluate_batch(xs);
+      for (std::size_t k = 0; k < idx.size(); ++k) out[idx[k]] = defined_only(std::move(values.at(k)));
+      return out;
+    }
     oneapi::tbb::parallel_for(std::size_t{0}, idx.size(), [&](std::size_t k) {
       out[idx[k]] = evaluate(shifted(u, idx[k], step[idx[k]]));
     });

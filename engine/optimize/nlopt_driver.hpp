@@ -1,7 +1,8 @@
 #pragma once
-/// What every NLopt method of this folder shares: the unit-box scaling of x, the parallel
-/// forward-difference gradients, the evaluation budget, the record of every evaluation, the
-/// recovery from undefined points and the choice of the best point.
+/// What every NLopt method of this folder shares: the unit-box scaling of x, the forward-difference
+/// gradients (one batch of neighbours per point, NlpProblem::evaluate_batch), the evaluation
+/// budget, the record of every evaluation, the recovery from undefined points and the choice of
+/// the best point.
 ///
 /// Undefined points (a flight that never lifts off or hits the ground) are reported to the method
 /// as infeasible: objective = the last defined objective + kUndefinedPenalty, every constraint

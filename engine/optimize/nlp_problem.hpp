@@ -28,6 +28,11 @@ struct NlpProblem {
   /// Values at x. Called concurrently from several threads (finite-difference gradients and
   /// seeds run in parallel): must be thread-safe and depend on x alone (deterministic results).
   std::function<NlpValues(std::span<const double> x)> evaluate;
+  /// Values at each point of a batch (a gradient's finite-difference neighbours), in the order of
+  /// `xs`: where they are computed is the caller's business (tools/ spreads them over the MPI ranks
+  /// of a run). Unset: `evaluate` at each point in parallel with oneTBB. Either way the values at a
+  /// point are those `evaluate` gives there (same bits).
+  std::function<std::vector<NlpValues>(const std::vector<std::vector<double>>& xs)> evaluate_batch;
 };
 
 /// How far `v` is from feasible: max(|h_i| - equality_tolerance, g_j - inequality_tolerance, 0);

@@ -2,8 +2,9 @@
 /// Gradient-based NLP solvers over NlpProblem (NLopt underneath), one file per method behind
 /// this interface: `slsqp` (sequential least squares QP, Kraft 1988: equality and inequality
 /// constraints directly) and `auglag` (augmented Lagrangian, Birgin & Martinez, with MMA
-/// subproblems: constraints as penalties). Gradients are forward differences in the unit box,
-/// evaluated in parallel with oneTBB; the result is identical for any thread count.
+/// subproblems: constraints as penalties). Gradients are forward differences in the unit box, the
+/// n neighbours of a point evaluated as one batch (NlpProblem::evaluate_batch: in parallel with
+/// oneTBB, or spread over MPI ranks); the result is identical for any thread and rank count.
 #include <atomic>
 #include <cstddef>
 #include <memory>
