@@ -6,6 +6,10 @@
       records mpi_ranks and one line per rank whose task counts add up. The same with an integer
       variable (2 combinations, each with its seed sweep) on 3 ranks, and with a rank that cannot read
       its study (reported once, the others do its tasks); bad input on rank 0 ends every rank (exit 2).
+  (d) ONE run on 3 ranks (the best seed of the seed sweep with SLSQP; the study's seed with AUGLAG,
+      3000 trajectories, at 1 and 2 threads per rank): identical to one process, and the gradients'
+      finite-difference flights were spread: the ranks' gradient_flights in mpi_hosts add up to the
+      file's gradient evaluations, and the ranks without the run flew some of them.
   (b) a rank interrupted on its own (SIGTERM to rank 1 only, during the runs): rank 1 ends with
       exit 130, rank 0 redoes its run whole, and the file is still identical to one process.
   (c) SIGTERM to one process and to every rank during the runs: exit 130, the file is written with
@@ -85,6 +89,43 @@ def test_identical(ref):
     assert r.stderr.count("theo: error:") == 1 and "exists: use --overwrite" in r.stderr, r.stderr
     print(f"(a) 2 and 3 ranks, 2 combinations on 3 ranks, a failed rank: identical to one process; bad input on "
           f"rank 0 ends every rank: {time.time() - t0:.1f} s")
+
+
+def gradient_flights(hosts):
+    return [int(h.split("gradient_flights=")[1].split()[0]) for h in hosts]
+
+
+def test_one_run_spread():
+    t0 = time.time()
+    cases = [("best seed, SLSQP", ["--top", "1"], "1"),
+             ("study seed, AUGLAG", ["--study-seed", *LONG_RUNS], "1"),
+             ("study seed, AUGLAG, 2 threads per rank", ["--study-seed", *LONG_RUNS], "2")]
+    refs = {}
+    for label, more, threads in cases:
+        key = " ".join(more)
+        if key not in refs:
+            refs[key] = path(f"one_run_ref_{len(refs)}.h5")
+            run([THEO] + optimize(STUDY, refs[key], "--threads", "2", *more))
+        out = path(f"one_run_np3_{threads}_{len(refs)}.h5")
+        r = run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", threads, *more))
+        same_file(out, refs[key], f"one run on 3 ranks, {label}")
+        hosts = check_provenance(out, 3)
+        flights = gradient_flights(hosts)
+        with h5py.File(out, "r") as f:
+            assert f["runs/run"].shape[0] == 1
+            gradient = int(np.sum(f["evaluations/gradient"][:] == 1))
+            traj = int(f["runs/trajectories"][0])
+        assert sum(flights) == gradient, f"{label}: ranks flew {flights} gradient flights, the file has {gradient}"
+        owner = [rank_total([h], "runs") for h in hosts].index(1)
+        helpers = [n for k, n in enumerate(flights) if k != owner]
+        # A gradient of the 6 variables splits into 3 parts of 2 while both other ranks wait for a
+        # task; the followers join after their first message, so they fly somewhat less than a third.
+        assert all(n > 0 for n in helpers), f"{label}: the ranks without the run flew none: {hosts}"
+        if traj > 1000:
+            assert all(n > gradient / 6 for n in helpers), f"{label}: little spread over the ranks: {hosts}"
+        assert f"gradient flights {flights[1]}" in r.stdout, r.stdout
+        print(f"(d) one run on 3 ranks ({label}): identical, {traj} trajectories, gradient flights per rank {flights}")
+    print(f"(d) {time.time() - t0:.1f} s")
 
 
 def start(cmd):
@@ -192,6 +233,7 @@ if __name__ == "__main__":
     ref = path("a_ref.h5")
     run([THEO] + optimize(STUDY, ref, "--threads", "2"))
     test_identical(ref)
+    test_one_run_spread()
     test_rank_interrupted_alone()
     test_interrupts()
     print(f"MPI optimize tests passed in {time.time() - t0:.1f} s")
