@@ -3,9 +3,12 @@
 # config_a_optimize.toml: seed sweep of 240 cases in 4 blocks, then 4 runs) with 1 rank x 2 threads
 # (no mpirun) and 2 ranks x 1 thread, in the order A B B A B A so that drift of a shared machine's
 # load cancels in the medians; then the same with AUGLAG (every run spends its 3000 trajectories:
-# 12,229 in all), a load closer to what a cluster job would distribute. Prints the optimizer's wall
-# time (the file's wall_time_s: study loaded to runs done, MPI start-up excluded) and the process
-# wall time (mpirun's start-up included), and checks each file against the first bit for bit.
+# 12,229 in all), a load closer to what a cluster job would distribute; then ONE run (the study's
+# seed, AUGLAG, 12,000 trajectories) at 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1
+# thread, where the second rank only flies parts of the run's gradients (finite-difference batches
+# of 6 flights split 3 + 3). Prints the optimizer's wall time (the file's wall_time_s: study loaded
+# to runs done, MPI start-up excluded), the process wall time (mpirun's start-up included) and the
+# number of gradient batches, and checks each file against the first of its job bit for bit.
 #   bench/bench_optimize_mpi.sh [THEO] [REPEATS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,13 +35,15 @@ def data(p):
     d = {}
     with h5py.File(p, "r") as f:
         f.visititems(lambda n, o: d.__setitem__(n, o[()].tobytes()) if isinstance(o, h5py.Dataset) else None)
-        return d, f.attrs["wall_time_s"], f.attrs["trajectories"]
-d, wall, traj = data(path)
+        g = f["evaluations"]
+        batches = len({(r, i) for r, i, k in zip(g["run"][:], g["iteration"][:], g["gradient"][:]) if k == 1})
+        return d, f.attrs["wall_time_s"], f.attrs["trajectories"], batches
+d, wall, traj, batches = data(path)
 if not os.path.exists(ref):
     shutil.copy(path, ref)
 same = data(ref)[0] == d
-print(f"  {label:22s} optimizer {wall:6.2f} s  process {end - start:6.2f} s  {traj} trajectories  "
-      f"identical to the first run: {'yes' if same else 'NO'}")
+print(f"  {label:30s} optimizer {wall:6.2f} s  process {end - start:6.2f} s  {traj} trajectories  "
+      f"{batches} gradients  identical to the first run: {'yes' if same else 'NO'}")
 with open(path + ".times", "w") as t:
     t.write(f"{wall} {end - start}\n")
 PY
@@ -51,14 +56,26 @@ median() {  # file column
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -r)"
 echo "engine: $("$theo" --version); mpirun: $(mpirun --version | head -1)"
-for solver in slsqp auglag; do
-  echo "$solver (load before: $(cut -d' ' -f1-3 /proc/loadavg))"
-  sets=(--set "optimize.algorithm=$solver")
+compare() {  # job RANKSxTHREADS... -- [theo options]: each layout once per repeat, the order rotated
+  local job=$1 layouts=() i k
+  shift
+  while [ "$1" != "--" ]; do layouts+=("$1"); shift; done
+  shift
+  echo "$job (load before: $(cut -d' ' -f1-3 /proc/loadavg))"
   for i in $(seq "$repeats"); do
-    run "$solver 1 rank x 2 threads" 1 2 "${solver}_1x2_$i" "${sets[@]}"
-    run "$solver 2 ranks x 1 thread" 2 1 "${solver}_2x1_$i" "${sets[@]}"
+    for k in "${!layouts[@]}"; do
+      local l=${layouts[$(((k + i) % ${#layouts[@]}))]}
+      run "$job ${l%x*} rank(s) x ${l#*x} thread(s)" "${l%x*}" "${l#*x}" "${job}_${l}_$i" "$@"
+    done
   done
-  a="$out/$solver 1 rank x 2 threads.times"; b="$out/$solver 2 ranks x 1 thread.times"
-  echo "  medians: 1 rank x 2 threads $(median "$a" 1) s optimizer / $(median "$a" 2) s process;" \
-       "2 ranks x 1 thread $(median "$b" 1) s / $(median "$b" 2) s (load after: $(cut -d' ' -f1-3 /proc/loadavg))"
-done
+  local medians=""
+  for l in "${layouts[@]}"; do
+    local t="$out/$job ${l%x*} rank(s) x ${l#*x} thread(s).times"
+    medians+=" $l: $(median "$t" 1) s optimizer / $(median "$t" 2) s process;"
+  done
+  echo "  medians:$medians (load after: $(cut -d' ' -f1-3 /proc/loadavg))"
+}
+
+compare slsqp 1x2 2x1 -- --set optimize.algorithm=slsqp
+compare auglag 1x2 2x1 -- --set optimize.algorithm=auglag
+compare onerun 1x1 1x2 2x1 -- --study-seed --set optimize.algorithm=auglag --set optimize.max_evaluations=12000

@@ -309,6 +309,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
     } catch (...) {
       if (!error) error = std::current_exception();
       queue.halt();
+      box_.fail();  // rank 0's worker must not wait for a split or outputs
     }
     const bool all_ended = std::all_of(followers.begin(), followers.end(), [](Follower f) { return f == Follower::ended; });
     if (all_ended && worker_done) break;
@@ -391,21 +392,30 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
         }
         finished = true;
       });
+      std::exception_ptr listen_error;  // this thread failed: the worker stops, then the rank reports it
       while (!finished) {  // the main thread keeps listening: rank 0 may say halt; sends the task's batches
-        if (stop && stop->load()) halted = true;
-        if (auto batch = box_.take_posted()) {
-          const cli::TaskBytes share = pack_pieces(0, *batch, 0, batch->size());
-          send_bytes(0, kShare, share.data(), share.size());
-        }
-        if (try_receive(m)) {
-          watch(m);
-        } else if (box_.open()) {
-          std::this_thread::sleep_for(kPieceSleep);
-        } else {
-          box_.wait_for_post(kIdleSleep);
+        try {
+          if (stop && stop->load()) halted = true;
+          if (auto batch = box_.take_posted()) {
+            const cli::TaskBytes share = pack_pieces(0, *batch, 0, batch->size());
+            send_bytes(0, kShare, share.data(), share.size());
+          }
+          if (try_receive(m)) {
+            watch(m);
+          } else if (box_.open()) {
+            std::this_thread::sleep_for(kPieceSleep);
+          } else {
+            box_.wait_for_post(kIdleSleep);
+          }
+        } catch (...) {
+          listen_error = std::current_exception();
+          halted = true;
+          box_.fail();
+          break;
         }
       }
       worker.join();
+      if (listen_error) std::rethrow_exception(listen_error);
       if (error) std::rethrow_exception(error);
       const cli::TaskBytes reply = indexed(task.index, out);
       send_bytes(0, halted ? kPartial : kResult, reply.data(), reply.size());

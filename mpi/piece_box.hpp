@@ -23,20 +23,23 @@ class PieceBox {
   /// of the first pieces this rank does itself (at least one).
   std::size_t post(std::vector<Bytes> pieces) {
     std::unique_lock lock(mutex_);
+    if (failed_) throw std::runtime_error(kFailedText);
     if (stage_ != Stage::none) throw std::logic_error("PieceBox: a batch is already out");
     outputs_.assign(pieces.size(), Bytes());
     posted_ = std::move(pieces);
     delivered_ = 0;
     stage_ = Stage::posted;
     changed_.notify_all();
-    changed_.wait(lock, [&] { return own_.has_value(); });
+    changed_.wait(lock, [&] { return own_.has_value() || failed_; });
+    if (failed_) throw std::runtime_error(kFailedText);
     return *own_;
   }
   /// Working thread, after post: waits for the outputs of every piece past its own and moves them
   /// into out (sized as the batch; out's own part is left as it is).
   void collect(std::vector<Bytes>& out) {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return delivered_ == outputs_.size() - *own_; });
+    changed_.wait(lock, [&] { return delivered_ == outputs_.size() - *own_ || failed_; });
+    if (failed_) throw std::runtime_error(kFailedText);
     for (std::size_t i = *own_; i < outputs_.size(); ++i) out[i] = std::move(outputs_[i]);
     stage_ = Stage::none;
     own_.reset();
@@ -69,6 +72,15 @@ class PieceBox {
     }
     changed_.notify_all();
   }
+  /// MPI thread: this rank's MPI side failed; the working thread's post and collect throw from now
+  /// on (its task fails instead of waiting for outputs that will not come).
+  void fail() {
+    {
+      const std::lock_guard lock(mutex_);
+      failed_ = true;
+    }
+    changed_.notify_all();
+  }
   /// A batch is posted and not yet collected: its outputs are awaited (poll MPI often).
   bool open() const {
     const std::lock_guard lock(mutex_);
@@ -83,12 +95,14 @@ class PieceBox {
  private:
   /// none: no batch; posted: waiting for the MPI thread; out: sent to rank 0 (split and outputs awaited).
   enum class Stage { none, posted, out };
+  static constexpr const char* kFailedText = "the batch of pieces was lost: this rank's MPI side failed";
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   Stage stage_ = Stage::none;
   std::vector<Bytes> posted_, outputs_;
   std::optional<std::size_t> own_;
   std::size_t delivered_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace theo::mpi
