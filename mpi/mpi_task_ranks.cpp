@@ -21,9 +21,29 @@ namespace {
 /// Sleep of a waiting loop with nothing to do: short against a task (a seed-sweep block or a run
 /// takes 10 ms to minutes), long enough that waiting takes no core from the working threads.
 constexpr std::chrono::microseconds kIdleSleep{200};
-/// Sleep of the same loops in a phase with pieces: a gradient's part takes ~0.1-1 ms (a flight
-/// 0.2-0.5 ms), so a 200 us poll would cost more than spreading it gains.
-constexpr std::chrono::microseconds kPieceSleep{20};
+/// First and longest sleep of the same loops after a message in a phase with pieces: a gradient's
+/// part takes ~0.1-1 ms (a flight 0.2-0.5 ms), so a 200 us poll would cost more than spreading
+/// it gains.
+constexpr std::chrono::microseconds kPieceSleep{10}, kPieceSleepMax{50};
+
+/// The sleeps of a waiting loop: in a phase with pieces from kPieceSleep after the last message,
+/// doubling up to kPieceSleepMax, so the answer to a message is quick while a longer wait costs
+/// fewer wake-ups (each costs ~5-25 us of system time on a loaded machine); else kIdleSleep.
+class PollSleep {
+ public:
+  explicit PollSleep(bool pieces) : pieces_(pieces) {}
+  void reset() { next_ = kPieceSleep; }
+  std::chrono::microseconds next() {
+    if (!pieces_) return kIdleSleep;
+    const auto d = next_;
+    next_ = std::min(2 * next_, kPieceSleepMax);
+    return d;
+  }
+
+ private:
+  bool pieces_;
+  std::chrono::microseconds next_ = kPieceSleep;
+};
 
 /// A task's output as rank 0 collects it.
 struct TaskOutput {
@@ -226,6 +246,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
       parts[std::size_t(h)] = std::move(part);
     }
   };
+  PollSleep poll{static_cast<bool>(pieces_)};
   for (;;) {
     bool busy = false;
     try {
@@ -313,7 +334,11 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
     }
     const bool all_ended = std::all_of(followers.begin(), followers.end(), [](Follower f) { return f == Follower::ended; });
     if (all_ended && worker_done) break;
-    if (!busy) box_.wait_for_post(pieces_ ? kPieceSleep : kIdleSleep);
+    if (busy) {
+      poll.reset();
+    } else {
+      box_.wait_for_post(poll.next());
+    }
   }
   worker.join();
   if (error) {
@@ -334,7 +359,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
 int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces, const std::atomic<bool>* stop) {
   state_ = State::following;
   pieces_ = pieces;
-  const std::chrono::microseconds idle_sleep = pieces_ ? kPieceSleep : kIdleSleep;  // a helper answers fast
+  PollSleep poll{static_cast<bool>(pieces_)};  // a helper answers fast
   try {
     send_text(0, kRequest, session_.host() + "\n" + std::to_string(this_rank_threads()));
     std::atomic<bool> halted{false};  // this task's stop: raised by this rank's signal or rank 0's kHalt
@@ -363,11 +388,12 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
       for (;;) {
         if (stop && stop->load()) halted = true;
         if (!try_receive(m)) {
-          std::this_thread::sleep_for(idle_sleep);
+          std::this_thread::sleep_for(poll.next());
         } else if (m.tag == kTask || m.tag == kAssign) {
           break;
         } else {
           watch(m);
+          poll.reset();
         }
       }
       if (m.tag == kAssign) {
@@ -399,11 +425,13 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
           if (auto batch = box_.take_posted()) {
             const cli::TaskBytes share = pack_pieces(0, *batch, 0, batch->size());
             send_bytes(0, kShare, share.data(), share.size());
+            poll.reset();
           }
           if (try_receive(m)) {
             watch(m);
+            poll.reset();
           } else if (box_.open()) {
-            std::this_thread::sleep_for(kPieceSleep);
+            std::this_thread::sleep_for(poll.next());
           } else {
             box_.wait_for_post(kIdleSleep);
           }
@@ -429,8 +457,12 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
 std::vector<cli::TaskBytes> MpiTaskRanks::share(const std::vector<cli::TaskBytes>& pieces) {
   std::vector<cli::TaskBytes> out(pieces.size());
   if (pieces.empty()) return out;
-  const std::size_t own = box_.post(pieces);
-  cli::do_pieces(pieces_, pieces, 0, own, out);
+  // Rank 0 keeps at least m / ranks pieces with the owner (its split has at most one part per
+  // rank): those are flown while the split is on its way.
+  const std::size_t surely_own = std::max<std::size_t>(1, pieces.size() / std::size_t(size()));
+  box_.post(pieces);
+  cli::do_pieces(pieces_, pieces, 0, surely_own, out);
+  cli::do_pieces(pieces_, pieces, surely_own, std::max(surely_own, box_.own()), out);
   box_.collect(out);
   return out;
 }

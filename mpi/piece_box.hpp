@@ -19,17 +19,24 @@ class PieceBox {
  public:
   using Bytes = std::vector<std::uint8_t>;
 
-  /// Working thread: hands `pieces` to the MPI thread and waits for the split; returns how many
-  /// of the first pieces this rank does itself (at least one).
-  std::size_t post(std::vector<Bytes> pieces) {
-    std::unique_lock lock(mutex_);
-    if (failed_) throw std::runtime_error(kFailedText);
-    if (stage_ != Stage::none) throw std::logic_error("PieceBox: a batch is already out");
-    outputs_.assign(pieces.size(), Bytes());
-    posted_ = std::move(pieces);
-    delivered_ = 0;
-    stage_ = Stage::posted;
+  /// Working thread: hands `pieces` to the MPI thread (and goes on: it may start on the pieces
+  /// that are surely its own while the split is on its way).
+  void post(std::vector<Bytes> pieces) {
+    {
+      const std::lock_guard lock(mutex_);
+      if (failed_) throw std::runtime_error(kFailedText);
+      if (stage_ != Stage::none) throw std::logic_error("PieceBox: a batch is already out");
+      outputs_.assign(pieces.size(), Bytes());
+      posted_ = std::move(pieces);
+      delivered_ = 0;
+      stage_ = Stage::posted;
+    }
     changed_.notify_all();
+  }
+  /// Working thread, after post: waits for the split; returns how many of the first pieces this
+  /// rank does itself (at least one).
+  std::size_t own() {
+    std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return own_.has_value() || failed_; });
     if (failed_) throw std::runtime_error(kFailedText);
     return *own_;
