@@ -137,3 +137,40 @@ TEST_CASE("every NLP method stops at its next evaluation when interrupted, keepi
     }
   }
 }
+
+TEST_CASE("every NLP method hands each gradient's neighbours to evaluate_batch, with the same result bit for bit",
+          "[optimize]") {
+  for (const std::string& algorithm : theo::nlp_algorithms()) {
+    SECTION(algorithm) {
+      theo::NlpOptions options;
+      options.algorithm = algorithm;
+      options.max_evaluations = 20000;
+      const theo::NlpProblem plain = staging_problem();
+      theo::NlpProblem batched = staging_problem();
+      std::size_t batches = 0, points = 0;
+      // Evaluated last to first, as a farm of ranks may complete them: the values go by index.
+      batched.evaluate_batch = [&](const std::vector<std::vector<double>>& xs) {
+        ++batches;
+        points += xs.size();
+        std::vector<theo::NlpValues> v(xs.size());
+        for (std::size_t k = xs.size(); k-- > 0;) v[k] = batched.evaluate(xs[k]);
+        return v;
+      };
+      const theo::NlpSummary a = theo::make_nlp_solver(options)->solve(plain, {1.0e6, 5.0e5});
+      const theo::NlpSummary b = theo::make_nlp_solver(options)->solve(batched, {1.0e6, 5.0e5});
+      REQUIRE(a.evaluated.size() == b.evaluated.size());
+      std::size_t gradient_points = 0;
+      for (std::size_t e = 0; e < a.evaluated.size(); ++e) {
+        CHECK(a.evaluated[e].x == b.evaluated[e].x);  // exact: the same bits
+        CHECK(a.evaluated[e].values.objective == b.evaluated[e].values.objective);
+        CHECK(a.evaluated[e].values.equality == b.evaluated[e].values.equality);
+        gradient_points += b.evaluated[e].gradient;
+      }
+      CHECK(a.x == b.x);
+      // No neighbour is undefined on this problem: one batch of n = 2 per gradient, each recorded.
+      CHECK(points == gradient_points);
+      CHECK(points == 2 * batches);
+      CHECK(batches > 0);
+    }
+  }
+}
