@@ -10,8 +10,9 @@
 /// one; rank 0's own main thread when rank 0's worker has none), which does it with its threads
 /// and sends the outputs to rank 0, which passes them on to the owner. The owner puts the outputs
 /// in piece order, so where a piece was done does not matter. With no rank free the owner does its
-/// batch alone (a round trip to rank 0, ~0.1 ms, per batch: bench/README.md). Pieces always run
-/// whole; a helper that fails has its part redone by rank 0.
+/// batch alone, after a round trip to rank 0 during which it starts on the m / ranks pieces that
+/// are surely its own (costs: bench/README.md). Pieces always run whole; a helper that fails has
+/// its part redone by rank 0.
 ///
 /// Messages on MPI_COMM_WORLD (tags of mpi/sweep_messages.hpp):
 ///
