@@ -250,6 +250,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
   for (;;) {
     bool busy = false;
     try {
+      ranks_[0].pieces += box_.take_kept();  // its worker's batches done alone
       if (auto batch = box_.take_posted()) {  // rank 0's worker shares a batch
         busy = true;
         split(0, std::move(*batch));
@@ -271,7 +272,9 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
         const auto r = static_cast<std::size_t>(m.source);
         RankRecord& rec = ranks_[r];
         const bool was_working = followers[r] == Follower::working;
-        if (m.tag == kShare && was_working) {
+        if (m.tag == kKept && was_working) {
+          rec.pieces += unpack_count(m.bytes);
+        } else if (m.tag == kShare && was_working) {
           split(m.source, unpack_pieces(m.bytes).items);
         } else if (m.tag == kPieceDone && followers[r] == Follower::helping) {
           Pieces done_part = unpack_pieces(m.bytes);
@@ -341,6 +344,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<cli::TaskByt
     }
   }
   worker.join();
+  ranks_[0].pieces += box_.take_kept();
   if (error) {
     state_ = State::settled;
     std::rethrow_exception(error);
@@ -363,6 +367,10 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
   try {
     send_text(0, kRequest, session_.host() + "\n" + std::to_string(this_rank_threads()));
     std::atomic<bool> halted{false};  // this task's stop: raised by this rank's signal or rank 0's kHalt
+    // Tells rank 0 how many pieces this rank's task did alone since the last time (its count).
+    const auto send_kept = [&] {
+      if (const std::uint64_t kept = box_.take_kept()) send_bytes(0, kKept, &kept, sizeof kept);
+    };
     // Everything from rank 0 but a task or the phase's end: halt, a part of another rank's batch to
     // do (waiting for a task), the split and the outputs of this rank's own batch (working).
     const auto watch = [&](const Message& m) {
@@ -422,6 +430,7 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
       while (!finished) {  // the main thread keeps listening: rank 0 may say halt; sends the task's batches
         try {
           if (stop && stop->load()) halted = true;
+          send_kept();
           if (auto batch = box_.take_posted()) {
             const cli::TaskBytes share = pack_pieces(0, *batch, 0, batch->size());
             send_bytes(0, kShare, share.data(), share.size());
@@ -445,6 +454,7 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
       worker.join();
       if (listen_error) std::rethrow_exception(listen_error);
       if (error) std::rethrow_exception(error);
+      send_kept();  // before the result: rank 0 counts it while this rank still works on the task
       const cli::TaskBytes reply = indexed(task.index, out);
       send_bytes(0, halted ? kPartial : kResult, reply.data(), reply.size());
     }
@@ -454,14 +464,29 @@ int MpiTaskRanks::follow(const cli::TaskWork& work, const cli::PieceWork& pieces
   }
 }
 
-std::vector<cli::TaskBytes> MpiTaskRanks::share(const std::vector<cli::TaskBytes>& pieces) {
+std::vector<cli::TaskBytes> MpiTaskRanks::share(const std::vector<cli::TaskBytes>& pieces, double min_spread_s) {
   std::vector<cli::TaskBytes> out(pieces.size());
   if (pieces.empty()) return out;
   // Rank 0 keeps at least m / ranks pieces with the owner (its split has at most one part per
   // rank): those are flown while the split is on its way.
   const std::size_t surely_own = std::max<std::size_t>(1, pieces.size() / std::size_t(size()));
+  const auto timed = [&](std::size_t begin, std::size_t end) {
+    const auto start = std::chrono::steady_clock::now();
+    cli::do_pieces(pieces_, pieces, begin, end, out);
+    if (end > begin) {
+      piece_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+                       double(end - begin);
+    }
+  };
+  // Not worth a round trip (or no piece time known yet, which this measures): alone, at once.
+  const double given_away_s = piece_seconds_ * double(pieces.size() - surely_own);
+  if (min_spread_s > 0 && !(piece_seconds_ >= 0 && given_away_s >= min_spread_s)) {
+    timed(0, pieces.size());
+    box_.keep(pieces.size());
+    return out;
+  }
   box_.post(pieces);
-  cli::do_pieces(pieces_, pieces, 0, surely_own, out);
+  timed(0, surely_own);
   cli::do_pieces(pieces_, pieces, surely_own, std::max(surely_own, box_.own()), out);
   box_.collect(out);
   return out;

@@ -11,8 +11,10 @@
 /// and sends the outputs to rank 0, which passes them on to the owner. The owner puts the outputs
 /// in piece order, so where a piece was done does not matter. With no rank free the owner does its
 /// batch alone, after a round trip to rank 0 during which it starts on the m / ranks pieces that
-/// are surely its own (costs: bench/README.md). Pieces always run whole; a helper that fails has
-/// its part redone by rank 0.
+/// are surely its own (costs: bench/README.md). A batch whose part given away would take less
+/// than the caller's min_spread_s is not posted at all: the owner does it alone at once and only
+/// tells rank 0 the count (kKept). Pieces always run whole; a helper that fails has its part
+/// redone by rank 0.
 ///
 /// Messages on MPI_COMM_WORLD (tags of mpi/sweep_messages.hpp):
 ///
@@ -24,6 +26,7 @@
 ///                        kFailed   error text           this rank cannot go on (it ends)
 ///                        kShare    pieces               owner: split this batch of my task
 ///                        kPieceDone first, outputs      helper: the part I was given, done
+///                        kKept     count (uint64)       owner: pieces I did alone, unposted
 ///   rank 0 -> follower   kTask     index, input         do this task
 ///                        kAssign   kStop / kInterrupted / kCancel: the phase is over
 ///                        kHalt     (empty)              rank 0 was interrupted: end the task early
@@ -55,7 +58,7 @@ class MpiTaskRanks final : public cli::TaskRanks {
   void lead(const std::string& phase, const std::vector<cli::TaskBytes>& inputs, const cli::TaskWork& work,
             const cli::PieceWork& pieces, const std::atomic<bool>* stop, const cli::TaskDone& done) override;
   int follow(const cli::TaskWork& work, const cli::PieceWork& pieces, const std::atomic<bool>* stop) override;
-  std::vector<cli::TaskBytes> share(const std::vector<cli::TaskBytes>& pieces) override;
+  std::vector<cli::TaskBytes> share(const std::vector<cli::TaskBytes>& pieces, double min_spread_s) override;
   void print_summary(std::ostream& out) const override;
   std::string hosts() const override;
 
@@ -83,6 +86,8 @@ class MpiTaskRanks final : public cli::TaskRanks {
   std::vector<RankRecord> ranks_;
   cli::PieceWork pieces_;  ///< the current phase's
   PieceBox box_;           ///< this rank's batch out (its working thread's share)
+  /// Wall time per piece of this rank's last pieces [s] (< 0: none yet); its working thread's.
+  double piece_seconds_ = -1.0;
 };
 
 }  // namespace theo::mpi

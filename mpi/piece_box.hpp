@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace theo::mpi {
@@ -50,6 +51,17 @@ class PieceBox {
     for (std::size_t i = *own_; i < outputs_.size(); ++i) out[i] = std::move(outputs_[i]);
     stage_ = Stage::none;
     own_.reset();
+  }
+  /// Working thread: it did `count` pieces of a batch alone, without posting it (too short to be
+  /// worth a round trip): counted in this rank's gradient flights by the MPI thread.
+  void keep(std::size_t count) {
+    const std::lock_guard lock(mutex_);
+    kept_ += count;
+  }
+  /// MPI thread: the pieces kept since the last call.
+  std::size_t take_kept() {
+    const std::lock_guard lock(mutex_);
+    return std::exchange(kept_, 0);
   }
   /// MPI thread: the batch just posted, once.
   std::optional<std::vector<Bytes>> take_posted() {
@@ -108,6 +120,7 @@ class PieceBox {
   Stage stage_ = Stage::none;
   std::vector<Bytes> posted_, outputs_;
   std::optional<std::size_t> own_;
+  std::size_t kept_ = 0;
   std::size_t delivered_ = 0;
   bool failed_ = false;
 };

@@ -26,7 +26,7 @@ namespace theo::mpi {
 /// the same way.
 enum Tag : int {
   kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kResult = 5, kPartial = 6,
-  kAssign = 10, kTask = 11, kHalt = 12, kShare = 13, kSplit = 14, kPiece = 15, kPieceDone = 16,
+  kAssign = 10, kTask = 11, kHalt = 12, kShare = 13, kSplit = 14, kPiece = 15, kPieceDone = 16, kKept = 17,
 };
 /// kAssign values that are not chunk indices.
 inline constexpr std::int64_t kStop = -1;         ///< no more work: end normally

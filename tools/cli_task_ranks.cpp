@@ -18,7 +18,7 @@ void LocalTasks::lead(const std::string&, const std::vector<TaskBytes>& inputs, 
   });
 }
 
-std::vector<TaskBytes> LocalTasks::share(const std::vector<TaskBytes>& pieces) {
+std::vector<TaskBytes> LocalTasks::share(const std::vector<TaskBytes>& pieces, double /*min_spread_s*/) {
   std::vector<TaskBytes> out(pieces.size());
   do_pieces(pieces_, pieces, 0, pieces.size(), out);
   return out;

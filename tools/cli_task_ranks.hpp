@@ -26,6 +26,13 @@ using PieceWork = std::function<TaskBytes(const TaskBytes& input)>;
 /// Receives a task's output on rank 0.
 using TaskDone = std::function<void(std::size_t index, TaskBytes output)>;
 
+/// Default of `theo optimize --spread-min-ms` [s]: under MPI a gradient's flights are spread over
+/// other ranks only if the part given away would take this long. A spread costs a round trip
+/// through rank 0 before the owner may go past its sure share (~0.3 ms on an idle 2-core machine,
+/// more with wake-ups under load, bench/README.md); config A's gradients (6 flights of ~0.13 ms)
+/// lost 25-53 % when spread there, so only batches two orders of magnitude longer are.
+inline constexpr double kDefaultMinSpread_s = 0.010;
+
 class TaskRanks {
  public:
   virtual ~TaskRanks() = default;
@@ -44,8 +51,10 @@ class TaskRanks {
   virtual int follow(const TaskWork& work, const PieceWork& pieces, const std::atomic<bool>* stop) = 0;
   /// From inside a TaskWork (its thread): the outputs of `pieces` (the lead's PieceWork on each),
   /// in their order, wherever they were done. Pieces always run whole (they are short: a few
-  /// flights), also once `stop` is raised.
-  virtual std::vector<TaskBytes> share(const std::vector<TaskBytes>& pieces) = 0;
+  /// flights), also once `stop` is raised. Under MPI the batch is spread over other ranks only
+  /// when the part it would give away is expected to take at least `min_spread_s` [s] (from the
+  /// time of this rank's last pieces; 0: always): a spread costs a round trip through rank 0.
+  virtual std::vector<TaskBytes> share(const std::vector<TaskBytes>& pieces, double min_spread_s) = 0;
   /// Rank 0, after the last lead: one line per rank (host, threads, tasks of each phase).
   virtual void print_summary(std::ostream& out) const = 0;
   /// Rank 0: the same as a root attribute text, one line per rank ("" for one process).
@@ -61,7 +70,7 @@ class LocalTasks final : public TaskRanks {
             const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done) override;
   int follow(const TaskWork&, const PieceWork&, const std::atomic<bool>*) override { return 0; }
   /// The pieces in parallel on the current oneTBB arena.
-  std::vector<TaskBytes> share(const std::vector<TaskBytes>& pieces) override;
+  std::vector<TaskBytes> share(const std::vector<TaskBytes>& pieces, double min_spread_s) override;
   void print_summary(std::ostream&) const override {}
   std::string hosts() const override { return {}; }
 

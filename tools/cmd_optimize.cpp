@@ -48,6 +48,7 @@ struct OptimizeArgs {
   std::size_t top = 0;  ///< 0: the study's optimize.seeds
   bool study_seed = false, overwrite = false;
   int threads = 0;
+  double spread_min_ms = kDefaultMinSpread_s * 1e3;  ///< --spread-min-ms (TaskRanks::share)
 };
 
 /// One integer combination: its fixed values and the design problem over the continuous variables.
@@ -223,7 +224,7 @@ TaskBytes fly_design_point(const std::vector<Combination>& combos, const TaskByt
 /// gradient's neighbours are shared out through `tasks` (fly_design_point). Ends `interrupted` at
 /// its next trajectory once `stop` is raised.
 TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combination>& combos, TaskRanks& tasks,
-                             const TaskBytes& input, const std::atomic<bool>* stop) {
+                             double min_spread_s, const TaskBytes& input, const std::atomic<bool>* stop) {
   const RunTask task = decode_run_task(input);
   const FlightDesignProblem& problem = *combos.at(task.combination).problem;
   NlpOptions options = spec.solver;
@@ -232,7 +233,7 @@ TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combina
   nlp.evaluate_batch = [&](const std::vector<std::vector<double>>& xs) {
     std::vector<TaskBytes> points;
     for (const auto& x : xs) points.push_back(encode_run_task({task.combination, x}));
-    const std::vector<TaskBytes> flown = tasks.share(points);
+    const std::vector<TaskBytes> flown = tasks.share(points, min_spread_s);
     std::vector<NlpValues> values;
     for (std::size_t i = 0; i < xs.size(); ++i) values.push_back(problem.record(xs[i], decode_flights(flown[i]).at(0)));
     return values;
@@ -364,6 +365,7 @@ OptimizationRecord new_record(const OptimizeArgs& a, const OptimizeSpec& spec, i
   if (a.top > 0) given << " --top " << a.top;
   if (a.study_seed) given << " --study-seed";
   if (a.threads > 0) given << " --threads " << a.threads;
+  if (a.spread_min_ms != kDefaultMinSpread_s * 1e3) given << " --spread-min-ms " << number_text(a.spread_min_ms);
   for (const auto& s : a.sets) given << " --set " << s;
   rec.options_given = given.str();
   return rec;
@@ -384,7 +386,7 @@ int run_optimize_command(const OptimizeArgs& a, TaskRanks* ranks) {
     return fly_seed_sweep_block(spec, combos, in, halt);
   };
   const TaskWork optimize_run = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
-    return optimize_from_seed(spec, combos, tasks, in, halt);
+    return optimize_from_seed(spec, combos, tasks, a.spread_min_ms * 1e-3, in, halt);
   };
   const PieceWork fly_point = [&](const TaskBytes& in) { return fly_design_point(combos, in); };
   if (distributed && ranks->rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
@@ -494,6 +496,10 @@ void register_optimize(CLI::App& app, Action& action, TaskRanks* ranks) {
   cmd->add_option("--top", a->top, "seeds per integer combination (default: optimize.seeds)")->check(CLI::Range(1, 10000));
   cmd->add_flag("--study-seed", a->study_seed, "start from the study's own values only (skip any seed sweep)");
   cmd->add_option("--threads", a->threads, "worker threads (per MPI rank; default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--spread-min-ms", a->spread_min_ms,
+                  "under MPI: spread a gradient's flights over idle ranks only if the part given away would "
+                  "take at least this long (default 10; 0: always)")
+      ->check(CLI::Range(0.0, 1.0e6));
   cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
   cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
   cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_optimize_command(*a, ranks); }; });

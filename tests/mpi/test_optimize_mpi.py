@@ -99,7 +99,8 @@ def test_one_run_spread():
             refs[key] = path(f"one_run_ref_{len(refs)}.h5")
             run([THEO] + optimize(STUDY, refs[key], "--threads", "2", *more))
         out = path(f"one_run_np3_{threads}_{len(refs)}.h5")
-        r = run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", threads, *more))
+        # --spread-min-ms 0: spread every gradient (config A's are far below the 10 ms default).
+        r = run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", threads, "--spread-min-ms", "0", *more))
         same_file(out, refs[key], f"one run on 3 ranks, {label}")
         hosts = check_provenance(out, 3)
         flights = gradient_flights(hosts)
@@ -117,6 +118,16 @@ def test_one_run_spread():
             assert all(n > gradient / 6 for n in helpers), f"{label}: little spread over the ranks: {hosts}"
         assert f"gradient flights {flights[1]}" in r.stdout, r.stdout
         print(f"(d) one run on 3 ranks ({label}): identical, {traj} trajectories, gradient flights per rank {flights}")
+    # A threshold no gradient reaches: the owner flies every batch alone, without a round trip, and
+    # the file is the same; the counts (kept batches reported to rank 0) still add up.
+    out = path("one_run_np3_kept.h5")
+    run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", "1", "--spread-min-ms", "1e6", "--study-seed", *LONG_RUNS))
+    same_file(out, refs[" ".join(["--study-seed", *LONG_RUNS])], "one run on 3 ranks, nothing spread")
+    flights = gradient_flights(check_provenance(out, 3))
+    with h5py.File(out, "r") as f:
+        gradient = int(np.sum(f["evaluations/gradient"][:] == 1))
+    assert sum(flights) == gradient and sorted(flights)[:2] == [0, 0], f"nothing spread: {flights}, {gradient}"
+    print(f"(d) one run on 3 ranks, nothing spread: identical, gradient flights per rank {flights}")
     print(f"(d) {time.time() - t0:.1f} s")
 
 
