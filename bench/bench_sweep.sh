@@ -32,7 +32,7 @@ run table_2_4_t2 2 "${sets[@]}"
 r1=$(cat "$out/table_2_4_t1.rate"); r2=$(cat "$out/table_2_4_t2.rate")
 awk -v a="$r1" -v b="$r2" 'BEGIN { printf "parallel efficiency (2 threads vs 1, same run): %.1f%%\n", 100 * b / (2 * a) }' 
 # Memory independent of grid size: 10x more cases, same peak RSS.
-run memory_small_4860 2 --set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' \
+run memory_small_7128 2 --set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' \
   --set 'sweep.axes.stage2_propellant_kg={values=[500000.0,550000.0]}'
-run memory_large_48600 2 --set 'sweep.axes.stage1_propellant_kg={values=[800000.0,850000.0,900000.0,950000.0,1000000.0]}' \
+run memory_large_71280 2 --set 'sweep.axes.stage1_propellant_kg={values=[800000.0,850000.0,900000.0,950000.0,1000000.0]}' \
   --set 'sweep.axes.stage2_propellant_kg={values=[450000.0,500000.0,550000.0,600000.0]}'

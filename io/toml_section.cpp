@@ -20,6 +20,7 @@ TomlSection::TomlSection(const toml::table& table, std::filesystem::path file, s
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
 
 std::string TomlSection::key_path(const std::string& key) const {
+  if (key.empty()) return path_;  // the section itself (e.g. "sweep.axes: no axes")
   return path_.empty() ? key : path_ + "." + key;
 }
 

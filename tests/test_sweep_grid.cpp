@@ -463,7 +463,7 @@ pitch_length_s = { values = [13.5, 100.0] }
     const fs::path p = write_study(t, "empty", "[sweep]\n[sweep.axes]\n");
     const std::string e = error_of([&] { spec_of(p); });
     CHECK_THAT(e, Catch::Contains("empty.toml"));
-    CHECK_THAT(e, Catch::Contains("no axes"));
+    CHECK_THAT(e, Catch::Contains("sweep.axes: no axes"));  // the section's path, no trailing dot
   }
   {
     const fs::path p = write_study(t, "noaxes", "[sweep]\ncase_limit = 10\n");
