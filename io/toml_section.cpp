@@ -14,7 +14,6 @@ namespace theo {
 bool is_positive(double v) { return v > 0.0; }
 bool is_non_negative(double v) { return v >= 0.0; }
 bool is_fraction_open(double v) { return v > 0.0 && v < 1.0; }
-bool is_angle_up_to_90_deg(double v) { return v > 0.0 && v <= 90.0; }
 
 TomlSection::TomlSection(const toml::table& table, std::filesystem::path file, std::string path)
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}

@@ -70,6 +70,5 @@ class TomlSection {
 bool is_positive(double v);
 bool is_non_negative(double v);
 bool is_fraction_open(double v);  ///< 0 < v < 1
-bool is_angle_up_to_90_deg(double v);  ///< 0 < v <= 90 (a flight-path-angle tolerance, an alpha limit)
 
 }  // namespace theo

@@ -1,5 +1,6 @@
 #include "tools/cli_tolerance_options.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "engine/core/number_text.hpp"
@@ -8,6 +9,29 @@
 #include "tools/cli_validators.hpp"
 
 namespace theo::cli {
+
+namespace {
+
+/// Checks an option's value by SuccessTolerances' own violation(), so the ranges are stated once
+/// (engine/models/mission.cpp): `into` puts the value into default tolerances; the message is
+/// CLI11's "--fpa-tol-deg: value 95 must be in (0, 90] deg".
+template <class Into>
+CLI::Validator tolerance_check(Into into) {
+  return CLI::Validator(
+      [into](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+          return "value " + text + " is not a finite number";
+        }
+        SuccessTolerances tol;
+        into(tol, value);
+        const auto v = tol.violation();
+        return v ? "value " + text + " must be " + v->constraint : std::string();
+      },
+      "");
+}
+
+}  // namespace
 
 SuccessTolerances ToleranceOverrides::applied_to(SuccessTolerances tol) const {
   if (altitude_fraction) tol.altitude_fraction = *altitude_fraction;
@@ -21,15 +45,15 @@ void add_tolerance_options(CLI::App& cmd, ToleranceOverrides& into) {
   cmd.add_option("--altitude-tol", into.altitude_fraction,
                  "altitude tolerance, fraction of the target altitude (thesis: " +
                      number_text(thesis.altitude_fraction) + ")")
-      ->check(tolerance_fraction());
+      ->check(tolerance_check([](SuccessTolerances& t, double x) { t.altitude_fraction = x; }));
   cmd.add_option("--velocity-tol", into.velocity_fraction,
                  "inertial speed tolerance, fraction of circular speed (thesis: " +
                      number_text(thesis.velocity_fraction) + ")")
-      ->check(tolerance_fraction());
+      ->check(tolerance_check([](SuccessTolerances& t, double x) { t.velocity_fraction = x; }));
   cmd.add_option("--fpa-tol-deg", into.fpa_deg,
                  "inertial flight-path-angle tolerance [deg] (thesis: " +
                      fixed(thesis.flight_path_angle_rad * units::kDegPerRad, 1) + ")")
-      ->check(fpa_tolerance_deg());
+      ->check(tolerance_check([](SuccessTolerances& t, double x) { t.flight_path_angle_rad = x * units::kRadPerDeg; }));
 }
 
 }  // namespace theo::cli

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "io/toml_section.hpp"
-
 namespace theo::cli {
 
 namespace detail {
@@ -31,10 +29,6 @@ inline CLI::Validator positive_value() {
 inline CLI::Validator non_negative_value() {
   return detail::number_check([](double x) { return x >= 0.0; }, ">= 0");
 }
-/// In (0, 1): a success tolerance as a fraction of its target, as the study's [tolerances] checks it.
-inline CLI::Validator tolerance_fraction() { return detail::number_check(is_fraction_open, "in (0, 1)"); }
-/// In (0, 90] deg: a flight-path-angle tolerance, as the study's [tolerances] checks it.
-inline CLI::Validator fpa_tolerance_deg() { return detail::number_check(is_angle_up_to_90_deg, "in (0, 90]"); }
 /// In [0, 1].
 inline CLI::Validator unit_fraction() {
   return detail::number_check([](double x) { return x >= 0.0 && x <= 1.0; }, "in [0, 1]");
