@@ -25,7 +25,7 @@ namespace theo::ode {
 
 /// A located event's bracket is at most this wide, relative to max(1 s, |t|) [-].
 inline constexpr double kEventTimeTolerance = 1e-10;
-/// Cap on the witness evaluations of one event location (it converges in well under 10).
+/// Cap on the witness evaluations of one event location (a Table 2.4 flight's take ~15 each).
 inline constexpr int kMaxEventIterations = 60;
 
 /// Mutable stepper state carried across segments of one trajectory.
