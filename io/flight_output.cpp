@@ -24,11 +24,10 @@ void write_provenance(const io::Object& root, const Study& study) {
   root.set_attribute("overrides", std::string_view(overrides));
   // The structural limits every flight of the file was checked against, in SI, after bases,
   // overrides and struct defaults (plots and margins read them here, not from the study text).
-  const StructuralLimits& limits = study.flight.limits;
-  root.set_attribute("limit_max_dynamic_pressure_pa", limits.max_dynamic_pressure_pa);
-  root.set_attribute("limit_max_angle_of_attack_rad", limits.max_angle_of_attack_rad);
-  root.set_attribute("limit_angle_of_attack_ceiling_m", limits.angle_of_attack_ceiling_m);
-  root.set_attribute("limit_max_q_alpha_pa_rad", limits.max_q_alpha_pa_rad);
+  const StructuralLimits& l = study.flight.limits;
+  const std::array<double, kLimitAttributes.size()> limits{l.max_dynamic_pressure_pa, l.max_angle_of_attack_rad,
+                                                           l.angle_of_attack_ceiling_m, l.max_q_alpha_pa_rad};
+  for (std::size_t i = 0; i < limits.size(); ++i) root.set_attribute(kLimitAttributes[i], limits[i]);
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
   gmtime_r(&now, &utc);

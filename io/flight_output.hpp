@@ -2,6 +2,7 @@
 /// Writers for one flown trajectory: the time history and burnout record to HDF5 (the modern
 /// mav.out) and the time history to CSV. Column names, units and descriptions come from
 /// engine/flight/flight_history.hpp and engine/flight/flight_result_columns.hpp.
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -25,11 +26,15 @@ void write_flight_hdf5(const std::filesystem::path& path, const Study& study,
 /// leading `#` comment line per column).
 void write_history_csv(const std::filesystem::path& path, const FlightHistory& history);
 
+/// The root attributes (SI) holding the structural limits a file's flights were checked against,
+/// in StructuralLimits' field order: written by write_provenance, required by `theo plot`.
+inline constexpr std::array<const char*, 4> kLimitAttributes{
+    "limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad", "limit_angle_of_attack_ceiling_m",
+    "limit_max_q_alpha_pa_rad"};
+
 /// Attaches the provenance every THEO file carries: study name, full text, resolved study
 /// (bases merged, overrides applied: what was flown), overrides, the structural limits flown
-/// (`limit_max_dynamic_pressure_pa`, `limit_max_angle_of_attack_rad`,
-/// `limit_angle_of_attack_ceiling_m`, `limit_max_q_alpha_pa_rad`; SI), engine version, creation
-/// time (UTC, ISO 8601).
+/// (kLimitAttributes), engine version, creation time (UTC, ISO 8601).
 void write_provenance(const io::Object& root, const Study& study);
 
 }  // namespace theo

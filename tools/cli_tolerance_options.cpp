@@ -1,6 +1,5 @@
 #include "tools/cli_tolerance_options.hpp"
 
-#include <cmath>
 #include <string>
 
 #include "engine/core/number_text.hpp"
@@ -17,16 +16,12 @@ namespace {
 /// CLI11's "--fpa-tol-deg: value 95 must be in (0, 90] deg".
 template <class Into>
 CLI::Validator tolerance_check(Into into) {
-  return CLI::Validator(
-      [into](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
-          return "value " + text + " is not a finite number";
-        }
+  return finite_number_check(
+      [into](double value) {
         SuccessTolerances tol;
         into(tol, value);
         const auto v = tol.violation();
-        return v ? "value " + text + " must be " + v->constraint : std::string();
+        return v ? std::string(v->constraint) : std::string();
       },
       "");
 }

@@ -4,20 +4,30 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace theo::cli {
 
-namespace detail {
-inline CLI::Validator number_check(bool (*ok)(double), const char* constraint) {
+/// A finite number whose range `broken(value)` checks: it returns the constraint the value breaks
+/// ("in (0, 1)"), or "" when it is in range. `description` is CLI11's text for the help.
+template <class Broken>
+CLI::Validator finite_number_check(Broken broken, std::string description) {
   return CLI::Validator(
-      [ok, constraint](std::string& text) -> std::string {
+      [broken](std::string& text) -> std::string {
         double value = 0.0;
         if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
           return "value " + text + " is not a finite number";
         }
-        return ok(value) ? std::string() : "value " + text + " must be " + constraint;
+        const std::string constraint = broken(value);
+        return constraint.empty() ? std::string() : "value " + text + " must be " + constraint;
       },
-      constraint);
+      std::move(description));
+}
+
+namespace detail {
+inline CLI::Validator number_check(bool (*ok)(double), const char* constraint) {
+  return finite_number_check([ok, constraint](double v) { return ok(v) ? std::string() : std::string(constraint); },
+                             constraint);
 }
 }  // namespace detail
 

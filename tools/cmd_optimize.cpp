@@ -365,7 +365,7 @@ OptimizationRecord new_record(const OptimizeArgs& a, const OptimizeSpec& spec, i
   if (a.top > 0) given << " --top " << a.top;
   if (a.study_seed) given << " --study-seed";
   if (a.threads > 0) given << " --threads " << a.threads;
-  if (a.spread_min_ms != kDefaultMinSpread_s * 1e3) given << " --spread-min-ms " << number_text(a.spread_min_ms);
+  if (a.spread_min_ms != OptimizeArgs{}.spread_min_ms) given << " --spread-min-ms " << number_text(a.spread_min_ms);
   for (const auto& s : a.sets) given << " --set " << s;
   rec.options_given = given.str();
   return rec;

@@ -17,6 +17,7 @@
 #include "io/hdf5_error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/atomic_output.hpp"
+#include "io/flight_output.hpp"
 #include "tools/cli_outputs.hpp"
 #include "tools/cli_commands.hpp"
 #include "tools/cli_python_plot.hpp"
@@ -92,8 +93,7 @@ void check_flight_file(const std::string& path, const std::vector<const Panel*>&
   for (const std::string& n : needed) {
     if (!f.contains(n)) throw ConfigError(path + ": not a complete THEO flight file (no /" + n + ")");
   }
-  for (const char* limit : {"limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad",
-                            "limit_angle_of_attack_ceiling_m", "limit_max_q_alpha_pa_rad"}) {
+  for (const char* limit : kLimitAttributes) {
     if (!f.has_attribute(limit)) {
       throw ConfigError(path + ": no " + limit + " attribute (the limits the flight was checked against are "
                         "unknown; files written before THEO recorded them: fly the study again)");
