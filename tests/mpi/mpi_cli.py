@@ -66,6 +66,11 @@ def rank_lines(p, ranks):
     return hosts
 
 
+def rank_values(hosts, key):
+    """Each rank's `key=N` from its mpi_hosts line, in rank order."""
+    return [int(h.split(f"{key}=")[1].split()[0]) for h in hosts]
+
+
 def rank_total(hosts, key):
     """The sum over ranks of `key=N` in their mpi_hosts lines."""
-    return sum(int(h.split(f"{key}=")[1].split()[0]) for h in hosts)
+    return sum(rank_values(hosts, key))

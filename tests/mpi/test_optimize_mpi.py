@@ -26,7 +26,7 @@ import time
 import h5py
 import numpy as np
 
-from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, same_file
+from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, rank_values, run, same_file
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from theo_cli import ScratchDir  # noqa: E402  (tests/theo_cli.py, shared with the other Python tests)
@@ -83,10 +83,6 @@ def test_identical(ref):
           f"rank 0 ends every rank: {time.time() - t0:.1f} s")
 
 
-def gradient_flights(hosts):
-    return [int(h.split("gradient_flights=")[1].split()[0]) for h in hosts]
-
-
 def test_one_run_spread():
     t0 = time.time()
     cases = [("best seed, SLSQP", ["--top", "1"], "1"),
@@ -103,13 +99,13 @@ def test_one_run_spread():
         r = run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", threads, "--spread-min-ms", "0", *more))
         same_file(out, refs[key], f"one run on 3 ranks, {label}")
         hosts = check_provenance(out, 3)
-        flights = gradient_flights(hosts)
+        flights = rank_values(hosts, "gradient_flights")
         with h5py.File(out, "r") as f:
             assert f["runs/run"].shape[0] == 1
             gradient = int(np.sum(f["evaluations/gradient"][:] == 1))
             traj = int(f["runs/trajectories"][0])
         assert sum(flights) == gradient, f"{label}: ranks flew {flights} gradient flights, the file has {gradient}"
-        owner = [rank_total([h], "runs") for h in hosts].index(1)
+        owner = rank_values(hosts, "runs").index(1)
         helpers = [n for k, n in enumerate(flights) if k != owner]
         # A gradient of the 6 variables splits into 3 parts of 2 while both other ranks wait for a
         # task; the followers join after their first message, so they fly somewhat less than a third.
@@ -123,7 +119,7 @@ def test_one_run_spread():
     out = path("one_run_np3_kept.h5")
     run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", "1", "--spread-min-ms", "1e6", "--study-seed", *LONG_RUNS))
     same_file(out, refs[" ".join(["--study-seed", *LONG_RUNS])], "one run on 3 ranks, nothing spread")
-    flights = gradient_flights(check_provenance(out, 3))
+    flights = rank_values(check_provenance(out, 3), "gradient_flights")
     with h5py.File(out, "r") as f:
         gradient = int(np.sum(f["evaluations/gradient"][:] == 1))
     assert sum(flights) == gradient and sorted(flights)[:2] == [0, 0], f"nothing spread: {flights}, {gradient}"
