@@ -66,6 +66,8 @@ class FlightRun {
   std::vector<TimeEvent> time_events() const;
   void sample(double t, const FlightStateVector& y);
   StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
+  /// d/dt of limit_quantities at a full point (one filled by `evaluate`).
+  StepMaxima<kExtremeCount>::Values limit_rates(const FlightPoint& p);
   void track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end);
   void apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
              FlightResult& out);
@@ -86,8 +88,10 @@ class FlightRun {
   StepMaxima<kExtremeCount> extremes_;
   FlightPoint scratch_;             ///< off-cache evaluations of the extremum search
   bool below_alpha_ceiling_ = true; ///< the alpha limit applies (changed only at the located crossing)
-  double segment_start_t_ = kNaN;   ///< start of the current integration segment [s] …
-  StepMaxima<kExtremeCount>::Values segment_start_q_{};  ///< … and the limit quantities there
+  /// Start of the current integration segment [s] and its full point, kept where the tracker
+  /// evaluates that start afresh (after an event instant); NaN otherwise.
+  double segment_start_t_ = kNaN;
+  FlightPoint segment_start_;
   double next_sample_t_ = 0;
   int mode_version_ = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
@@ -138,15 +142,30 @@ StepMaxima<kExtremeCount>::Values FlightRun::limit_quantities(const FlightPoint&
           p.heating_w_m2};
 }
 
+StepMaxima<kExtremeCount>::Values FlightRun::limit_rates(const FlightPoint& p) {
+  const KinematicRates r = dyn_.kinematic_rates(p, mode_, cursors_);
+  const double abs_alpha = std::abs(p.alpha_rad);
+  return {r.dynamic_pressure_pa_s, below_alpha_ceiling_ ? r.abs_alpha_rad_s : 0.0,
+          r.dynamic_pressure_pa_s * abs_alpha + p.dynamic_pressure_pa * r.abs_alpha_rad_s,
+          r.heating_w_m2_s};
+}
+
 void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end) {
   if (!mode_.lifted_off) return;
   // The mode is constant on the step, so every evaluation below is the one-sided limit from inside.
-  extremes_.add_step(d.t_begin, d.t_end, [&](double t) {
-    if (t == d.t_end) return limit_quantities(point(t, y_end));
-    if (t == segment_start_t_) return segment_start_q_;
-    dyn_.evaluate_kinematics(t, d.at(t), mode_, cursors_, scratch_);
-    return limit_quantities(scratch_);
-  });
+  // The end rates come in closed form from the full points there: the cached one at the end, the
+  // segment's first at a start the tracker evaluates afresh.
+  extremes_.add_step(
+      d.t_begin, d.t_end,
+      [&](double t) {
+        if (t == d.t_end) return limit_quantities(point(t, y_end));
+        if (t == segment_start_t_) return limit_quantities(segment_start_);
+        dyn_.evaluate_kinematics(t, d.at(t), mode_, cursors_, scratch_);
+        return limit_quantities(scratch_);
+      },
+      [&](double t, const StepMaxima<kExtremeCount>::Values&, double) {
+        return limit_rates(t == d.t_end ? point(t, y_end) : segment_start_);
+      });
 }
 
 void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double pitch_now_rad,
@@ -268,9 +287,10 @@ FlightResult FlightRun::run() {
   bool done = false;
   while (!done) {
     const double t_target = events[next].t_s;
-    // The integrator evaluates the start point anyway (cached): keep its limit quantities.
-    segment_start_t_ = t;
-    segment_start_q_ = limit_quantities(point(t, y));
+    // The integrator evaluates the start point anyway (cached): keep it where the tracker will
+    // need it after the first step (whose end point then holds the cache).
+    segment_start_t_ = extremes_.continuous() ? kNaN : t;
+    if (!extremes_.continuous()) segment_start_ = point(t, y);
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
                                                                        t_target, opt, ec, st);
     switch (seg.end) {

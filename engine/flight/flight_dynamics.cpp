@@ -35,10 +35,10 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.r = y.segment<3>(idx::r);
   p.v = y.segment<3>(idx::v);
   p.mass_kg = y[idx::mass];
-  const double r_norm = p.r.norm();
-  const double inv_r = 1.0 / r_norm;
+  p.radius_m = p.r.norm();
+  const double inv_r = 1.0 / p.radius_m;
   p.up = p.r * inv_r;
-  p.altitude_m = r_norm - c_.planet.surface_radius_m(p.r.z() * inv_r);
+  p.altitude_m = p.radius_m - c_.planet.surface_radius_m(p.r.z() * inv_r);
   p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
   p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
@@ -59,16 +59,20 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
       break;
     case Attitude::Pitching: {
       const double delta = mode.pitch_start_rad + mode.pitch_rate_rad_s * (t - mode.pitch_start_s);
-      Eigen::Vector3d h;
+      Eigen::Vector3d& h = p.pitch_horizontal;
       const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
       const double v_hn = v_h.norm();
       if (mode.pitch_in_launch_plane || v_hn < 1e-9) {
         const LocalFrame f = local_frame(p.r);  // the launch azimuth's horizontal
         h = cos_azimuth_ * f.north + sin_azimuth_ * f.east;
+        p.pitch_horizontal_speed_m_s = 0.0;
       } else {
         h = v_h * (1.0 / v_hn);
+        p.pitch_horizontal_speed_m_s = v_hn;
       }
       const SineCosine sc = sine_cosine(delta);
+      p.pitch_sin = sc.sin;
+      p.pitch_cos = sc.cos;
       p.body_axis = sc.cos * h + sc.sin * up;
       break;
     }
@@ -80,11 +84,12 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   // In the gravity turn the body axis is the velocity direction itself: alpha is exactly zero.
   if (mode.attitude == Attitude::GravityTurn || !moving) {
     p.alpha_rad = 0.0;
+    p.alpha_sine = 0.0;
   } else {
     const double cos_a = p.body_axis.dot(p.v_rel_hat);
-    const double sin_a = (p.body_axis - cos_a * p.v_rel_hat).norm();
+    p.alpha_sine = (p.body_axis - cos_a * p.v_rel_hat).norm();
     const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
-    p.alpha_rad = sign * angle_from_sine_cosine(sin_a, cos_a);
+    p.alpha_rad = sign * angle_from_sine_cosine(p.alpha_sine, cos_a);
   }
 }
 
@@ -138,6 +143,76 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     // On the pad: carried round by the Earth (v = omega x r), the pad reacting the rest.
     p.acceleration = centripetal_acceleration(p.r, omega_rad_s_);
   }
+}
+
+namespace {
+
+/// d/dt of the unit vector w/|w| given dw/dt: the part of w' normal to it, over |w|.
+Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit, double norm, const Eigen::Vector3d& w_rate) {
+  return (w_rate - w_rate.dot(unit) * unit) * (1.0 / norm);
+}
+
+}  // namespace
+
+KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const FlightMode& mode,
+                                               FlightCursors& cur) const {
+  KinematicRates out;
+  const double r_norm = p.radius_m;
+  const double radial_speed_m_s = p.up.dot(p.v);
+  // Altitude above the ellipsoid along the radius, |r| - r0(sin phi): both terms move.
+  const double sin_lat = p.up.z();
+  const double sin_lat_rate_1_s = (p.v.z() - sin_lat * radial_speed_m_s) / r_norm;
+  const double altitude_rate_m_s =
+      radial_speed_m_s - c_.planet.surface_radius_slope_m(sin_lat) * sin_lat_rate_1_s;
+  const double density_rate =
+      c_.atmosphere.density_gradient_kg_m4(p.altitude_m, cur.atmosphere) * altitude_rate_m_s;
+
+  // v_rel = v - omega x r, so dv_rel/dt = a - omega x v (the same form one derivative up).
+  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, omega_rad_s_);
+  const double speed = p.speed_rel_m_s;
+  out.speed_rel_m_s2 = a_rel.dot(p.v_rel_hat);
+  out.dynamic_pressure_pa_s =
+      0.5 * density_rate * speed * speed + p.air.density_kg_m3 * speed * out.speed_rel_m_s2;
+  out.heating_w_m2_s = c_.heating_k_factor * (out.dynamic_pressure_pa_s * speed +
+                                              p.dynamic_pressure_pa * out.speed_rel_m_s2);
+
+  // |alpha| = angle between the body axis b and v_hat: cos|alpha| = b . v_hat, so
+  // d|alpha|/dt = -(b' . v_hat + b . v_hat') / sin|alpha|.
+  const bool moving = speed > 1e-9;  // as evaluate_kinematics
+  if (mode.attitude == Attitude::GravityTurn || !moving) return out;
+  const Eigen::Vector3d up_rate = unit_vector_rate(p.up, r_norm, p.v);
+  Eigen::Vector3d body_rate = up_rate;  // vertical: b = up
+  if (mode.attitude == Attitude::Pitching) {
+    const Eigen::Vector3d& h = p.pitch_horizontal;
+    Eigen::Vector3d h_rate;
+    if (p.pitch_horizontal_speed_m_s > 0.0) {
+      // h = v_h / |v_h| with v_h = v_rel - (v_rel . up) up.
+      const double v_up = p.v_rel.dot(p.up);
+      const Eigen::Vector3d v_h_rate =
+          a_rel - (a_rel.dot(p.up) + p.v_rel.dot(up_rate)) * p.up - v_up * up_rate;
+      h_rate = unit_vector_rate(h, p.pitch_horizontal_speed_m_s, v_h_rate);
+    } else {
+      // h = cos(az) north + sin(az) east, east = (z x up)/|z x up|, north = up x east.
+      const Eigen::Vector3d e{-p.up.y(), p.up.x(), 0.0};
+      const double en = e.norm();
+      if (en > 1e-12) {
+        const Eigen::Vector3d east = e * (1.0 / en);
+        const Eigen::Vector3d east_rate = unit_vector_rate(east, en, {-up_rate.y(), up_rate.x(), 0.0});
+        const Eigen::Vector3d north_rate = up_rate.cross(east) + p.up.cross(east_rate);
+        h_rate = cos_azimuth_ * north_rate + sin_azimuth_ * east_rate;
+      } else {
+        h_rate.setZero();  // over a pole east is fixed (local_frame's convention)
+      }
+    }
+    // b = cos(delta) h + sin(delta) up, delta' = the pitch rate.
+    body_rate = mode.pitch_rate_rad_s * (p.pitch_cos * p.up - p.pitch_sin * h) + p.pitch_cos * h_rate +
+                p.pitch_sin * up_rate;
+  }
+  const Eigen::Vector3d v_hat_rate = (a_rel - out.speed_rel_m_s2 * p.v_rel_hat) * (1.0 / speed);
+  if (p.alpha_sine > 1e-12) {
+    out.abs_alpha_rad_s = -(body_rate.dot(p.v_rel_hat) + p.body_axis.dot(v_hat_rate)) / p.alpha_sine;
+  }
+  return out;
 }
 
 void FlightDynamics::derivative(const FlightPoint& p, const FlightMode& mode,

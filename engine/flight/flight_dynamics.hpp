@@ -58,6 +58,7 @@ struct FlightPoint {
   double t_s = 0;
   Eigen::Vector3d r, v;          ///< ECI [m], [m/s]
   double mass_kg = 0;
+  double radius_m = 0;           ///< |r| [m]
   Eigen::Vector3d up;            ///< local vertical (geocentric radial) unit vector
   double altitude_m = 0;
   Eigen::Vector3d v_rel;         ///< Earth-relative velocity, ECI axes [m/s]
@@ -70,12 +71,28 @@ struct FlightPoint {
   double thrust_n = 0;
   double mass_flow_kg_s = 0;
   Eigen::Vector3d body_axis;     ///< unit thrust direction [-]
+  /// While pitching: the unit horizontal the pitch angle is measured from (launch azimuth or
+  /// the relative velocity's horizontal part) and sin, cos of the pitch angle delta [-].
+  Eigen::Vector3d pitch_horizontal;
+  double pitch_sin = 0, pitch_cos = 0;
+  /// |horizontal part of v_rel| [m/s] when pitch_horizontal is its direction, else 0 (launch azimuth).
+  double pitch_horizontal_speed_m_s = 0;
   double alpha_rad = 0;          ///< signed angle of attack (body axis above velocity: > 0)
+  double alpha_sine = 0;         ///< sin|alpha| [-] (0 where alpha is 0 by construction)
   double reference_area_m2 = 0;
   double drag_coefficient = 0, lift_coefficient = 0;
   double drag_n = 0, lift_n = 0;
   Eigen::Vector3d gravity;       ///< gravitational acceleration [m/s^2]
   Eigen::Vector3d acceleration;  ///< total inertial acceleration [m/s^2]
+};
+
+/// Time derivatives of the limit quantities at one point as the state moves with dy/dt (the
+/// extremum tracker's Hermite needs them at each step end, one-sided from inside the step).
+struct KinematicRates {
+  double dynamic_pressure_pa_s = 0;  ///< dq/dt [Pa/s]
+  double speed_rel_m_s2 = 0;         ///< d|v_rel|/dt [m/s^2]
+  double abs_alpha_rad_s = 0;        ///< d|alpha|/dt [rad/s] (0 where alpha is 0 by construction)
+  double heating_w_m2_s = 0;         ///< d(k q V)/dt [W/m^2/s]
 };
 
 /// Pitch angle delta [rad]: body-axis elevation above the local horizontal.
@@ -94,6 +111,12 @@ class FlightDynamics {
   /// left as they were). What the limit quantities need, at about half the cost.
   void evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
                            FlightPoint& p) const;
+  /// Rates of q, |v_rel|, |alpha| and heating at `p`, a point filled by `evaluate` (its velocity
+  /// and acceleration are dr/dt and dv/dt), in closed form: the chain rule through altitude
+  /// (with the ellipsoid radius's change), the atmosphere's density gradient, v_rel' = a - omega x v
+  /// and the pitch law's body-axis rate. A fraction of the `evaluate_kinematics` that a
+  /// difference of the whole point would cost.
+  KinematicRates kinematic_rates(const FlightPoint& p, const FlightMode& mode, FlightCursors& cursors) const;
   /// dy/dt at (t, y) in `mode`.
   void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
   const FlightConfig& config() const { return c_; }

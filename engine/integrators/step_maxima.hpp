@@ -2,12 +2,12 @@
 /// Running maxima of M scalar quantities Q_j(t) of a piecewise-smooth trajectory, located on the
 /// dense output of each accepted integration step to integration accuracy (not at step ends).
 ///
-/// Per step [a, b] the tracker knows Q and its one-sided time derivative at both ends (the
-/// derivative by a difference over kDerivativeStepFraction of the step, inside the step). The
-/// cubic Hermite through these predicts where Q has an interior maximum; only a step whose
-/// predicted maximum could beat the running maximum is searched (Brent, on the true Q evaluated on
-/// the interpolated state), so the cost is one extra evaluation per step plus a handful per
-/// peak. A call of `break_continuity()` marks an event instant: the next step's start is then
+/// Per step [a, b] the tracker knows Q and its one-sided time derivative at both ends (from the
+/// caller's `rate`, e.g. in closed form, or by default a difference over kDerivativeStepFraction
+/// of the step, inside the step). The cubic Hermite through these predicts where Q has an
+/// interior maximum; only a step whose predicted maximum could beat the running maximum is
+/// searched (Brent, on the true Q evaluated on the interpolated state), so the cost is the end
+/// derivative per step plus a handful of evaluations per peak. A call of `break_continuity()` marks an event instant: the next step's start is then
 /// evaluated afresh (the one-sided limit after the event), and no Hermite or search ever spans
 /// the instant, so nothing is fitted across a discontinuity.
 #include <algorithm>
@@ -48,11 +48,27 @@ class StepMaxima {
 
   /// The next step begins at an event instant (or the first step of the trajectory).
   void break_continuity() { continuous_ = false; }
+  /// False when the next step's start will be evaluated afresh (eval(a), rate(a)).
+  bool continuous() const { return continuous_; }
 
   /// One accepted step on [a, b]. `eval(t)` returns every quantity at t in [a, b] from this
-  /// step's interpolant and mode (at a and b: the one-sided limits from inside the step).
+  /// step's interpolant and mode (at a and b: the one-sided limits from inside the step). The end
+  /// derivatives are one-sided differences over kDerivativeStepFraction of the step.
   template <class Eval>
   void add_step(double a, double b, Eval&& eval) {
+    add_step(a, b, eval, [&](double t, const Values& q, double inside_s) {
+      const Values q_inside = eval(t + inside_s);
+      Values rate;
+      for (int j = 0; j < M; ++j) rate[j] = (q_inside[j] - q[j]) / inside_s;
+      return rate;
+    });
+  }
+
+  /// The same with the end derivatives from `rate(t, q, inside_s)` (t = a or b, q = eval(t)):
+  /// the one-sided dQ/dt from inside the step, which lies towards t + inside_s (inside_s =
+  /// +-kDerivativeStepFraction h: what a difference needs; a closed form ignores it).
+  template <class Eval, class Rate>
+  void add_step(double a, double b, Eval&& eval, Rate&& rate) {
     const double h = b - a;
     if (!(h > 0)) return;
     const Values qb = eval(b);
@@ -65,14 +81,12 @@ class StepMaxima {
       return;
     }
     const double eps = kDerivativeStepFraction * h;
+    db = rate(b, qb, -eps);
     if (!continuous_) {
       qa_ = eval(a);
-      const Values qa_plus = eval(a + eps);
-      for (int j = 0; j < M; ++j) da_[j] = (qa_plus[j] - qa_[j]) / eps;
+      da_ = rate(a, qa_, eps);
       consider(qa_, a);
     }
-    const Values qb_minus = eval(b - eps);
-    for (int j = 0; j < M; ++j) db[j] = (qb[j] - qb_minus[j]) / eps;
     consider(qb, b);
     for (int j = 0; j < M; ++j) search(j, a, b, qa_[j], da_[j], qb[j], db[j], eval);
     qa_ = qb, da_ = db, continuous_ = true;

@@ -20,6 +20,11 @@ class AtmosphereModel {
   AtmosphereState at(double altitude_m, std::size_t& hint) const {
     return std::visit([&](const auto& m) { return m.at(altitude_m, hint); }, model_);
   }
+  /// d(density)/d(altitude) at `altitude_m` [kg/m^4], of the same interpolant `at` uses (at a
+  /// piece or table boundary: the piece above it; 0 where `at` is clamped).
+  double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
+    return std::visit([&](const auto& m) { return m.density_gradient_kg_m4(altitude_m, hint); }, model_);
+  }
 
  private:
   std::variant<Us76Atmosphere, TableAtmosphere> model_;

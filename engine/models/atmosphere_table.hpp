@@ -20,6 +20,10 @@ class TableAtmosphere {
 
   /// Air at geometric altitude `altitude_m` [m]; `hint` is the caller's cursor into the table.
   AtmosphereState at(double altitude_m, std::size_t& hint) const;
+  /// d(density)/d(altitude) of the linear interpolant [kg/m^4] (0 outside the table: clamped).
+  double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
+    return density_.slope(altitude_m, hint);
+  }
 
  private:
   Table1D density_;

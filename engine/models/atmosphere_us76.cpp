@@ -383,6 +383,18 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
   return {f[0], f[2], f[3], us76::speed_of_sound_m_s(f[1])};
 }
 
+double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
+  const Model& m = model();
+  if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
+  if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * m.top_log_pressure_slope_1_m;
+  const std::size_t i = m.locate(altitude_m);
+  const Model::Piece& p = m.pieces[i];
+  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
+  constexpr std::size_t kDensity = 3;  // the quantity order of `at`: T, sound-speed T, P, rho
+  return (p.c[1][kDensity] + t * (2.0 * p.c[2][kDensity] + 3.0 * t * p.c[3][kDensity])) * p.inv_width_1_m;
+}
+
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {
   const Model& m = model();
   if (!(altitude_m >= kBottom_m) || altitude_m > kTop_m) {

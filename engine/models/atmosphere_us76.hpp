@@ -17,6 +17,9 @@ class Us76Atmosphere {
   /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (the
   /// tabulation is indexed by altitude bins).
   AtmosphereState at(double altitude_m, std::size_t& hint) const;
+  /// d(density)/d(altitude) of the tabulation [kg/m^4]: the derivative of the density's cubic
+  /// piece (0 below the bottom, where `at` clamps; the exponential's slope above 1000 km).
+  double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const;
   /// The standard's formulas evaluated directly (exp/log per call): the tabulation's reference.
   static AtmosphereState exact(double altitude_m);
   /// Same, without a cursor.

@@ -1,0 +1,144 @@
+/// The closed-form rates of the limit quantities (FlightDynamics::kinematic_rates) and the
+/// atmosphere's density gradient they use, against central differences.
+///
+/// A rate at (t, y) is the derivative of Q(t, y) along the state's motion, dQ/dt = dQ/dt|_y +
+/// grad_y Q . f(t, y); on the straight line s -> (t + s, y + s f) it is the slope at s = 0, so
+/// [Q(t + d, y + d f) - Q(t - d, y - d f)] / 2d equals it to O(d^2). With d = 1 ms and the time
+/// scales of an ascent (q, V, alpha change by O(1) over >= 1 s), the difference's error is below
+/// 1e-6 of the rate; the tolerance 1e-5 leaves a margin for rounding (Q to 1e-16 over 2d = 2e-3 s).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "engine/flight/flight_dynamics.hpp"
+#include "engine/models/atmosphere_table.hpp"
+#include "engine/models/atmosphere_us76.hpp"
+
+namespace {
+
+using namespace theo;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// The quantities the rates are of, at one point of evaluate_kinematics.
+struct Quantities {
+  double q, speed, abs_alpha, heating;
+};
+
+Quantities quantities(const FlightDynamics& dyn, double t, const FlightStateVector& y, const FlightMode& mode) {
+  FlightCursors cur;
+  FlightPoint p;
+  dyn.evaluate_kinematics(t, y, mode, cur, p);
+  return {p.dynamic_pressure_pa, p.speed_rel_m_s, std::abs(p.alpha_rad), p.heating_w_m2};
+}
+
+/// A rate against its central difference: within 1e-5 of the rate plus `floor` (for a zero rate).
+void check_rate(double closed_form, double difference, double floor, const char* what) {
+  INFO(what << ": closed form " << closed_form << ", central difference " << difference);
+  CHECK(std::abs(closed_form - difference) <= 1e-5 * std::abs(difference) + floor);
+}
+
+}  // namespace
+
+TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differences along the motion",
+          "[extrema]") {
+  FlightConfig cfg;  // WGS-84 with J2, US76
+  cfg.aerodynamics = Aerodynamics(Table1D({0.0, 1.0, 3.0, 10.0}, {0.3, 0.7, 0.4, 0.25}, "cd"),
+                                  Table1D({0.0, 1.0, 5.0, 10.0}, {0.05, 0.06, 0.075, 0.07}, "cl_alpha"));
+  CoreStage s1;
+  s1.engines.engine = {"test", 7.5e6, 300.0, 2.0};
+  s1.engines.engine_count = 2;
+  s1.propellant_mass_kg = 8e5;
+  s1.inert_mass_kg = 1e5;
+  cfg.vehicle.stage1 = s1;
+  cfg.vehicle.core_diameter_m = 8.0;
+  cfg.site.azimuth_rad = 70.0 * kDeg;
+  const FlightDynamics dyn(cfg);
+  const Planet& planet = cfg.planet;
+
+  struct Case {
+    const char* name;
+    Attitude attitude;
+    bool launch_plane;
+    double lat_deg, lon_deg, alt_m, speed_m_s, gamma_deg, heading_deg, pitch_deg, rate_deg_s;
+  };
+  const Case cases[] = {
+      {"vertical rise", Attitude::Vertical, true, 28.4, -80.6, 300.0, 60.0, 85.0, 90.0, 0.0, 0.0},
+      {"primary pitch (launch plane)", Attitude::Pitching, true, 28.4, -80.6, 2500.0, 180.0, 84.0, 70.0, 86.0, -0.41},
+      {"pitch in the velocity plane", Attitude::Pitching, false, 30.1, -75.0, 38000.0, 1400.0, 28.0, 95.0, 24.0, -0.16},
+      {"pitch above 100 km", Attitude::Pitching, false, -20.0, 120.0, 141300.0, 5200.0, 4.0, 210.0, 1.0, 0.012},
+      {"gravity turn", Attitude::GravityTurn, false, 45.0, 10.0, 22000.0, 900.0, 35.0, 300.0, 0.0, 0.0},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    // State: position above the ellipsoid at the geocentric latitude, v_rel from gamma and heading.
+    const double phi = c.lat_deg * kDeg, lon = c.lon_deg * kDeg;
+    const Eigen::Vector3d u(std::cos(phi) * std::cos(lon), std::cos(phi) * std::sin(lon), std::sin(phi));
+    const Eigen::Vector3d e(-std::sin(lon), std::cos(lon), 0.0);
+    const Eigen::Vector3d n = u.cross(e);
+    const Eigen::Vector3d r = (planet.surface_radius_m(std::sin(phi)) + c.alt_m) * u;
+    const double gam = c.gamma_deg * kDeg, hdg = c.heading_deg * kDeg;
+    const Eigen::Vector3d v_rel =
+        c.speed_m_s * (std::sin(gam) * u + std::cos(gam) * (std::sin(hdg) * e + std::cos(hdg) * n));
+    FlightStateVector y = FlightStateVector::Zero();
+    y.segment<3>(idx::r) = r;
+    y.segment<3>(idx::v) = v_rel + planet.angular_velocity().cross(r);
+    y[idx::mass] = 1.2e6;
+
+    FlightMode mode;
+    mode.lifted_off = true;
+    mode.stage1_burning = true;
+    mode.attitude = c.attitude;
+    mode.pitch_in_launch_plane = c.launch_plane;
+    mode.pitch_start_s = 10.0;
+    mode.pitch_start_rad = c.pitch_deg * kDeg;
+    mode.pitch_rate_rad_s = c.rate_deg_s * kDeg;
+    const double t = 12.0;  // 2 s into the pitch event
+
+    FlightCursors cur;
+    FlightPoint p;
+    dyn.evaluate(t, y, mode, cur, p);
+    FlightStateVector f;
+    dyn.derivative(p, mode, f);
+    const KinematicRates rates = dyn.kinematic_rates(p, mode, cur);
+
+    constexpr double d = 1e-3;
+    const Quantities plus = quantities(dyn, t + d, y + d * f, mode);
+    const Quantities minus = quantities(dyn, t - d, y - d * f, mode);
+    const auto diff = [&](double Quantities::*field) { return (plus.*field - minus.*field) / (2 * d); };
+    check_rate(rates.dynamic_pressure_pa_s, diff(&Quantities::q), 1e-9, "dq/dt [Pa/s]");
+    check_rate(rates.speed_rel_m_s2, diff(&Quantities::speed), 1e-9, "dV/dt [m/s^2]");
+    check_rate(rates.abs_alpha_rad_s, diff(&Quantities::abs_alpha), 1e-12, "d|alpha|/dt [rad/s]");
+    check_rate(rates.heating_w_m2_s, diff(&Quantities::heating), 1e-6, "d(kqV)/dt [W/m^2/s]");
+    if (c.attitude == Attitude::GravityTurn) CHECK(rates.abs_alpha_rad_s == 0.0);
+    else CHECK(std::abs(rates.abs_alpha_rad_s) > 1e-5);  // the pitch law moves the body off v_rel
+  }
+}
+
+TEST_CASE("density gradient: US76 tabulation and table atmosphere against central differences",
+          "[atmosphere]") {
+  SECTION("US76: inside layers and pieces, -5 to 1200 km") {
+    const Us76Atmosphere atm;
+    // Away from the piece ends that are kinks of the formulas (layer bases, the upper table's
+    // rows at whole kilometres), where the gradient jumps and a central difference averages.
+    for (double h : {-3200.0, 1300.0, 7700.0, 15200.0, 25500.0, 40300.0, 49100.0, 60700.0, 75200.0,
+                     88400.0, 105370.0, 115630.0, 151700.0, 302300.0, 803900.0, 1200000.0}) {
+      INFO("altitude " << h << " m");
+      std::size_t hint = 0;
+      constexpr double dh = 0.5;
+      const double difference = (atm.at(h + dh).density_kg_m3 - atm.at(h - dh).density_kg_m3) / (2 * dh);
+      const double gradient = atm.density_gradient_kg_m4(h, hint);
+      CHECK(gradient < 0.0);
+      CHECK(gradient == Approx(difference).epsilon(1e-6));
+    }
+    std::size_t hint = 0;
+    CHECK(atm.density_gradient_kg_m4(-6000.0, hint) == 0.0);  // clamped below -5 km, as `at`
+  }
+  SECTION("table atmosphere: the linear interpolant's slope, 0 where clamped") {
+    const TableAtmosphere atm({0.0, 1000.0, 3000.0}, {1.2, 1.1, 0.8}, {101325.0, 90000.0, 70000.0},
+                              {288.0, 281.5, 268.5}, "test table");
+    std::size_t hint = 0;
+    CHECK(atm.density_gradient_kg_m4(500.0, hint) == Approx(-1e-4).epsilon(1e-12));
+    CHECK(atm.density_gradient_kg_m4(2000.0, hint) == Approx(-1.5e-4).epsilon(1e-12));
+    CHECK(atm.density_gradient_kg_m4(3500.0, hint) == 0.0);
+  }
+}
