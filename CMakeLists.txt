@@ -42,6 +42,9 @@ list(FILTER THEO_ENGINE_SOURCES EXCLUDE REGEX "/engine/optimize/")
 add_library(theo_engine STATIC ${THEO_ENGINE_SOURCES})
 target_include_directories(theo_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(theo_engine PUBLIC Eigen3::Eigen TBB::tbb)
+# The engine never reads errno after a math call, so sqrt needs no error branch (values are
+# unchanged: bench/README.md issue 10, -1.0 % instructions, /cases bitwise identical).
+target_compile_options(theo_engine PRIVATE -fno-math-errno)
 
 # engine/optimize/: NLP solvers (NLopt) and the flight design problem; its own target because of NLopt.
 file(GLOB THEO_OPTIMIZE_SOURCES CONFIGURE_DEPENDS engine/optimize/*.cpp)
