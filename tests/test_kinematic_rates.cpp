@@ -87,11 +87,9 @@ TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differ
     FlightMode mode;
     mode.lifted_off = true;
     mode.stage1_burning = true;
+    mode.start_pitch(10.0, c.pitch_deg * kDeg, c.rate_deg_s * kDeg);
     mode.attitude = c.attitude;
     mode.pitch_in_launch_plane = c.launch_plane;
-    mode.pitch_start_s = 10.0;
-    mode.pitch_start_rad = c.pitch_deg * kDeg;
-    mode.pitch_rate_rad_s = c.rate_deg_s * kDeg;
     const double t = 12.0;  // 2 s into the pitch event
 
     FlightCursors cur;

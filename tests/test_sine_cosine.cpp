@@ -48,3 +48,27 @@ TEST_CASE("sine_cosine at closed forms and on its fallback", "[angles]") {
   CHECK(std::isnan(theo::sine_cosine(std::numeric_limits<double>::quiet_NaN()).sin));
   CHECK(std::isnan(theo::sine_cosine(std::numeric_limits<double>::infinity()).cos));
 }
+
+TEST_CASE("sine_cosine_of_sum: a pitch start plus rate * time, within 2^-51 of sin and cos", "[angles]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> start(-0.5, 1.6), turned(-0.785, 0.785);
+  double worst = 0.0;
+  for (int i = 0; i < 300000; ++i) {
+    const double a = start(rng), b = turned(rng);
+    const theo::SineCosine sc = theo::sine_cosine_of_sum(a, theo::sine_cosine(a), b);
+    // The exact sum a + b is not a double: compare with long double sin and cos of it. Bound: a's sine and
+    // cosine and the kernels within 1 ulp each, two products and a sum rounded: <= 2^-51 absolute.
+    const long double x = static_cast<long double>(a) + static_cast<long double>(b);
+    worst = std::max({worst, std::abs(static_cast<double>(sc.sin - std::sin(x))),
+                      std::abs(static_cast<double>(sc.cos - std::cos(x)))});
+  }
+  INFO("worst absolute deviation: " << worst);
+  CHECK(worst <= 0x1p-51);
+  // At b = 0 it returns a's values exactly; beyond pi/4 (and for NaN) it falls back.
+  const theo::SineCosine at_start = theo::sine_cosine_of_sum(1.2, theo::sine_cosine(1.2), 0.0);
+  CHECK(at_start.sin == theo::sine_cosine(1.2).sin);
+  CHECK(at_start.cos == theo::sine_cosine(1.2).cos);
+  const theo::SineCosine far = theo::sine_cosine_of_sum(0.3, theo::sine_cosine(0.3), 2.5);
+  CHECK(far.sin == theo::sine_cosine(2.8).sin);
+  CHECK(std::isnan(theo::sine_cosine_of_sum(0.3, theo::sine_cosine(0.3), std::nan("")).cos));
+}

@@ -126,11 +126,8 @@ TEST_CASE("thesis rates: ECI dynamics reproduce Eq. 2.7-2.9 and 2.13-2.15 at non
     FlightMode mode;
     mode.lifted_off = true;
     mode.stage1_burning = true;
-    mode.attitude = Attitude::Pitching;
+    mode.start_pitch(100.0, gam + alpha, 0.0);
     mode.pitch_in_launch_plane = false;
-    mode.pitch_start_s = 100.0;
-    mode.pitch_start_rad = gam + alpha;
-    mode.pitch_rate_rad_s = 0.0;
     FlightCursors cur;
     FlightPoint p;
     dyn.evaluate(100.0, y, mode, cur, p);

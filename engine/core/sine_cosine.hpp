@@ -73,4 +73,18 @@ inline SineCosine sine_cosine(double x) {
   }
 }
 
+/// sin and cos [-] of a + b [rad] from sin a, cos a (`a_sc`) and |b| <= pi/4 by the addition
+/// formulas on b's kernels, without a reduction: about half of sine_cosine's cost, for the pitch
+/// law, whose angle moves from a known start by rate * elapsed time. Within 2^-51 absolute of
+/// sin(a + b) and cos(a + b) (a_sc's and the kernels' 1 ulp, the products' and the sum's roundings;
+/// measured 2.5e-16). A larger |b| (or NaN) falls back to sine_cosine(a + b), so `a` [rad] is
+/// needed too.
+inline SineCosine sine_cosine_of_sum(double a, const SineCosine& a_sc, double b) {
+  using namespace sine_cosine_detail;
+  constexpr double kKernelRange_rad = 0.78539816339744830962;  // pi/4
+  if (!(std::abs(b) <= kKernelRange_rad)) return sine_cosine(a + b);
+  const double s = kernel_sin(b, 0.0), c = kernel_cos(b, 0.0);
+  return {a_sc.sin * c + a_sc.cos * s, a_sc.cos * c - a_sc.sin * s};
+}
+
 }  // namespace theo

@@ -194,10 +194,7 @@ void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double
       break;
     case TimeEventKind::PitchStart: {
       const PitchEvent& ev = pitch_events_[e.index];
-      mode_.attitude = Attitude::Pitching;
-      mode_.pitch_start_s = t;
-      mode_.pitch_start_rad = pitch_now_rad;  // delta is continuous at an event start
-      mode_.pitch_rate_rad_s = ev.rate_rad_s;
+      mode_.start_pitch(t, pitch_now_rad, ev.rate_rad_s);  // delta is continuous at an event start
       if (e.index == 0) out.primary_pitch_start_s = t;
       break;
     }

@@ -58,7 +58,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
       p.body_axis = moving ? p.v_rel_hat : up;
       break;
     case Attitude::Pitching: {
-      const double delta = mode.pitch_start_rad + mode.pitch_rate_rad_s * (t - mode.pitch_start_s);
+      const double turned_rad = mode.pitch_rate_rad_s * (t - mode.pitch_start_s);  // delta - delta_0
       Eigen::Vector3d& h = p.pitch_horizontal;
       const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
       const double v_hn = v_h.norm();
@@ -70,7 +70,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
         h = v_h * (1.0 / v_hn);
         p.pitch_horizontal_speed_m_s = v_hn;
       }
-      const SineCosine sc = sine_cosine(delta);
+      const SineCosine sc = sine_cosine_of_sum(mode.pitch_start_rad, mode.pitch_start_sc, turned_rad);
       p.pitch_sin = sc.sin;
       p.pitch_cos = sc.cos;
       p.body_axis = sc.cos * h + sc.sin * up;

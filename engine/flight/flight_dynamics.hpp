@@ -11,6 +11,7 @@
 /// thesis's §2.4.11 work-arounds are not needed): the thesis's V, gamma, azimuth are derived.
 #include <Eigen/Core>
 
+#include "engine/core/sine_cosine.hpp"
 #include "engine/models/aerodynamics.hpp"
 #include "engine/models/atmosphere_state.hpp"
 #include "engine/flight/flight_config.hpp"
@@ -45,7 +46,18 @@ struct FlightMode {
   bool pitch_in_launch_plane = true;  ///< pitch plane from launch azimuth (until primary ends)
   double pitch_start_s = 0.0;         ///< current pitch event start [s]
   double pitch_start_rad = 0.0;       ///< delta at the event start [rad]
+  SineCosine pitch_start_sc{0.0, 1.0};  ///< sin, cos of pitch_start_rad [-] (the pitch law adds to it)
   double pitch_rate_rad_s = 0.0;      ///< current pitch rate [rad/s]
+
+  /// Enters a pitch event at t [s] from pitch angle delta [rad] at `rate` [rad/s] (sets the four
+  /// pitch fields together, so the angle and its sine and cosine cannot disagree).
+  void start_pitch(double t_s, double delta_rad, double rate_rad_s) {
+    attitude = Attitude::Pitching;
+    pitch_start_s = t_s;
+    pitch_start_rad = delta_rad;
+    pitch_start_sc = sine_cosine(delta_rad);
+    pitch_rate_rad_s = rate_rad_s;
+  }
 };
 
 struct FlightCursors {
