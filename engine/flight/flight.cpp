@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -44,17 +45,24 @@ class FlightRun {
 
  private:
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
-  /// side, witnesses, extremes). The state is compared bit for bit (one memcmp instead of twelve
-  /// branches, 2.6 % of all instructions); values equal but differently signed zeros only miss.
+  /// side, witnesses, extremes). The state is compared bit for bit, as one OR of the twelve
+  /// XORs (twelve branches were 2.6 % of all instructions, a memcmp call 1.8 %); values equal but
+  /// differently signed zeros only miss.
   const FlightPoint& point(double t, const FlightStateVector& y) {
-    if (!(cache_valid_ && t == cache_t_ &&
-          std::memcmp(y.data(), cache_y_.data(), sizeof(double) * kStateSize) == 0)) {
+    if (!(cache_valid_ && t == cache_t_ && same_bits(y, cache_y_))) {
       dyn_.evaluate(t, y, mode_, cursors_, cache_);
       cache_t_ = t;
       cache_y_ = y;
       cache_valid_ = true;
     }
     return cache_;
+  }
+  static bool same_bits(const FlightStateVector& a, const FlightStateVector& b) {
+    std::uint64_t differing_bits = 0;
+    for (int i = 0; i < kStateSize; ++i) {
+      differing_bits |= std::bit_cast<std::uint64_t>(a[i]) ^ std::bit_cast<std::uint64_t>(b[i]);
+    }
+    return differing_bits == 0;
   }
   /// The right-hand side changed discontinuously: drop the cached point and derivative.
   void set_mode_changed() {
