@@ -48,7 +48,6 @@ ode::ErrorControl<N> control(double tol) {
   ode::ErrorControl<N> ec;
   ec.rtol = tol;
   ec.atol = ode::Vec<N>::Constant(tol);
-  ec.controlled = ode::Vec<N>::Ones();
   return ec;
 }
 

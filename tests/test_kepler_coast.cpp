@@ -63,7 +63,6 @@ ode::ErrorControl<6> coast_control(double rtol) {
   ode::ErrorControl<6> ec;
   ec.rtol = rtol;
   ec.atol << 1e-6, 1e-6, 1e-6, 1e-9, 1e-9, 1e-9;
-  ec.controlled.setOnes();
   return ec;
 }
 

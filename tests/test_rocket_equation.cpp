@@ -21,7 +21,6 @@ ode::ErrorControl<2> control() {
   ode::ErrorControl<2> ec;
   ec.rtol = 1e-13;
   ec.atol << 1e-9, 1e-9;
-  ec.controlled.setOnes();
   return ec;
 }
 

@@ -87,7 +87,6 @@ StepMaxima<1> integrate_tracking(F f, theo::ode::Vec<N> y, double t_end, int j, 
   theo::ode::ErrorControl<N> ec;
   ec.rtol = opt.relative_tolerance;
   ec.atol.setConstant(1e-10);
-  ec.controlled.setOnes();
   theo::ode::StepperState<N> st;
   StepMaxima<1> m;
   auto no_witness = [](double, const theo::ode::Vec<N>&, std::array<double, 1>& g) { g[0] = 1.0; };

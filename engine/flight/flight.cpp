@@ -253,14 +253,12 @@ FlightResult FlightRun::run() {
   if (history_) next_sample_t_ = history_->interval_s;
 
   const IntegratorOptions& opt = c_.integrator;
-  ode::ErrorControl<kStateSize> ec;
+  ode::ErrorControl<kStateSize, idx::fed_back> ec;  // the budget quadratures ride along uncontrolled
   ec.rtol = opt.relative_tolerance;
   ec.atol.setConstant(1.0);
   ec.atol.segment<3>(idx::r).setConstant(opt.position_tolerance_m);
   ec.atol.segment<3>(idx::v).setConstant(opt.velocity_tolerance_m_s);
   ec.atol[idx::mass] = opt.mass_tolerance_kg;
-  ec.controlled.setZero();
-  ec.controlled.head<7>().setOnes();  // the budget quadratures ride along uncontrolled
   ode::StepperState<kStateSize>& st = stepper_;
 
   auto rhs = [this](double tt, const FlightStateVector& yy, FlightStateVector& dydt) {

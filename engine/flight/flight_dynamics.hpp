@@ -30,6 +30,9 @@ using FlightStateVector = ode::Vec<kStateSize>;
 namespace idx {
 inline constexpr int r = 0, v = 3, mass = 6, dv_prop = 7, dv_steer = 8, dv_drag = 9,
                      dv_gravity = 10, dv_centrifugal = 11;
+/// r, v and mass: what the right-hand side reads and the error control weighs; the budget
+/// integrals after them are quadratures (ode::ErrorControl).
+inline constexpr int fed_back = 7;
 }
 
 enum class Attitude : std::int8_t { Vertical, Pitching, GravityTurn };

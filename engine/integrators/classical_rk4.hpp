@@ -27,18 +27,22 @@ inline constexpr int kErrorOrder = 3;
 
 /// Takes the step (t, y) -> t + h given k1 = f(t, y); fills `out` (with the RK4(3) error norm
 /// when `ec` is given, NaN otherwise) and `d`'s form.
-template <int N, class Rhs>
+template <int N, int F, class Rhs>
 void classical_rk4_step(Rhs& f, double t, const Vec<N>& y, const Vec<N>& k1, double h,
-                        const ErrorControl<N>* ec, StepAttempt<N>& out, DenseStep<N>& d) {
+                        const ErrorControl<N, F>* ec, StepAttempt<N>& out, DenseStep<N>& d) {
   Vec<N> k2, k3, k4;
-  f(t + 0.5 * h, y + (0.5 * h) * k1, k2);
-  f(t + 0.5 * h, y + (0.5 * h) * k2, k3);
-  f(t + h, y + h * k3, k4);
+  Vec<N> ys = y;  // stage state: only its first F components change (set_stage_state)
+  set_stage_state<N, F>(ys, y, (0.5 * h) * k1);
+  f(t + 0.5 * h, ys, k2);
+  set_stage_state<N, F>(ys, y, (0.5 * h) * k2);
+  f(t + 0.5 * h, ys, k3);
+  set_stage_state<N, F>(ys, y, h * k3);
+  f(t + h, ys, k4);
   out.y1 = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   f(t + h, out.y1, out.f1);
   out.evaluations = classical_rk4::kEvaluations;
   out.error_order = classical_rk4::kErrorOrder;
-  out.error_norm = ec ? error_norm(Vec<N>((h / 6.0) * (k4 - out.f1)), y, out.y1, *ec)
+  out.error_norm = ec ? error_norm(Vec<F>(((h / 6.0) * (k4 - out.f1)).template head<F>()), y, out.y1, *ec)
                       : std::numeric_limits<double>::quiet_NaN();
   d.form = DenseForm::Hermite;
 }

@@ -32,20 +32,27 @@ inline constexpr int kEvaluations = 6;
 
 /// Attempts the step (t, y) -> t + h given k1 = f(t, y); fills `out`, and `d`'s interpolant
 /// (y0, y1, f0, f1 and the continuous-extension coefficients; times are the caller's).
-template <int N, class Rhs>
+template <int N, int F, class Rhs>
 void dormand_prince45_step(Rhs& f, double t, const Vec<N>& y, const Vec<N>& k1, double h,
-                           const ErrorControl<N>& ec, StepAttempt<N>& out, DenseStep<N>& d) {
+                           const ErrorControl<N, F>& ec, StepAttempt<N>& out, DenseStep<N>& d) {
   using namespace dormand_prince45;
   Vec<N> k2, k3, k4, k5, k6;
-  f(t + c2 * h, y + h * (a21 * k1), k2);
-  f(t + c3 * h, y + h * (a31 * k1 + a32 * k2), k3);
-  f(t + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3), k4);
-  f(t + c5 * h, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), k5);
-  f(t + h, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), k6);
+  Vec<N> ys = y;  // stage state: only its first F components change (set_stage_state)
+  set_stage_state<N, F>(ys, y, h * (a21 * k1));
+  f(t + c2 * h, ys, k2);
+  set_stage_state<N, F>(ys, y, h * (a31 * k1 + a32 * k2));
+  f(t + c3 * h, ys, k3);
+  set_stage_state<N, F>(ys, y, h * (a41 * k1 + a42 * k2 + a43 * k3));
+  f(t + c4 * h, ys, k4);
+  set_stage_state<N, F>(ys, y, h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
+  f(t + c5 * h, ys, k5);
+  set_stage_state<N, F>(ys, y, h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+  f(t + h, ys, k6);
   out.y1 = y + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
   f(t + h, out.y1, out.f1);
   out.evaluations = kEvaluations;
-  const Vec<N> err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * out.f1);
+  const Vec<F> err =
+      (h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * out.f1)).template head<F>();
   out.error_norm = error_norm(err, y, out.y1, ec);
   out.error_order = kErrorOrder;
   d.form = DenseForm::DormandPrince;

@@ -9,12 +9,15 @@
 
 namespace theo::ode {
 
-/// Error weights: components whose tolerance is infinite are not error-controlled (quadratures).
-template <int N>
+/// Error weights of an N-component system whose first F components are the state proper: the
+/// right-hand side reads only them, and only they are error-controlled. Components F..N-1 are
+/// quadratures riding along (dq/dt = g(t, y_0..F-1)): integrated with the same weights, never
+/// read by f, so the steppers form stage states for the first F only.
+template <int N, int F = N>
 struct ErrorControl {
+  static_assert(F >= 1 && F <= N);
   double rtol = 1e-9;
-  Vec<N> atol;
-  Vec<N> controlled;  ///< 1 for error-controlled components, 0 otherwise
+  Vec<N> atol;  ///< absolute tolerance per component (the quadratures' entries are unused)
 };
 
 /// Step-size controller constants (Hairer, Nørsett & Wanner I, §II.4): the next step is
@@ -24,18 +27,25 @@ inline constexpr double kSafetyFactor = 0.9;
 inline constexpr double kMinStepFactor = 0.2;
 inline constexpr double kMaxStepFactor = 5.0;
 
-/// Root-mean-square of the local error estimate `err` in units of the allowed error
-/// atol + rtol max(|y|, |y_new|), over all components (uncontrolled ones contribute 0):
-/// <= 1 means the step is accepted.
-template <int N>
-double error_norm(const Vec<N>& err, const Vec<N>& y, const Vec<N>& y_new, const ErrorControl<N>& ec) {
+/// Root-mean-square of the local error estimate `err` of the F controlled components in units of
+/// the allowed error atol + rtol max(|y|, |y_new|), over all N components (the quadratures count
+/// as zero error): <= 1 means the step is accepted.
+template <int N, int F>
+double error_norm(const Vec<F>& err, const Vec<N>& y, const Vec<N>& y_new, const ErrorControl<N, F>& ec) {
   double norm2 = 0.0;
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < F; ++i) {
     const double sc = ec.atol[i] + ec.rtol * std::max(std::abs(y[i]), std::abs(y_new[i]));
-    const double e = ec.controlled[i] * err[i] / sc;
+    const double e = err[i] / sc;
     norm2 += e * e;
   }
   return std::sqrt(norm2 / N);
+}
+
+/// The stage state y + (increment's first F components), with the quadratures' entries left at
+/// y's: the right-hand side never reads them (ErrorControl), so they are not formed.
+template <int N, int F, class Increment>
+void set_stage_state(Vec<N>& stage, const Vec<N>& y, const Increment& increment) {
+  stage.template head<F>() = y.template head<F>() + increment.template head<F>();
 }
 
 /// x^(-1/N) [-] for finite normal x > 0, within 10 ulp (the last Newton step's x y^N carries

@@ -58,10 +58,10 @@ struct SegmentResult {
 /// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g.
 /// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
 /// On return, t and y hold the end point (the event instant for StateEvent).
-template <int N, int K, class Rhs, class Witness, class OnStep>
+template <int N, int K, class Rhs, class Witness, class OnStep, int F>
 SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, double& t,
                                    Vec<N>& y, double t_end, const IntegratorOptions& opt,
-                                   const ErrorControl<N>& ec, StepperState<N>& st) {
+                                   const ErrorControl<N, F>& ec, StepperState<N>& st) {
   SegmentResult<K> result;
   if (!(t_end > t)) return result;
   DenseStep<N> d;
@@ -133,7 +133,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         h = clipped ? std::max(hs * factor, h_wanted) : hs * factor;
       }
     } else {
-      classical_rk4_step<N>(f, t, y, k1, hs, nullptr, a, d);
+      classical_rk4_step<N, F>(f, t, y, k1, hs, nullptr, a, d);
       st.rhs_evaluations += a.evaluations;
     }
     const Vec<N>& ynew = a.y1;
