@@ -148,7 +148,7 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
 namespace {
 
 /// d/dt of the unit vector w/|w| given dw/dt: the part of w' normal to it, over |w|.
-Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit, double norm, const Eigen::Vector3d& w_rate) {
+EIGEN_STRONG_INLINE Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit, double norm, const Eigen::Vector3d& w_rate) {
   return (w_rate - w_rate.dot(unit) * unit) * (1.0 / norm);
 }
 

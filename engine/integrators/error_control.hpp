@@ -42,9 +42,10 @@ double error_norm(const Vec<F>& err, const Vec<N>& y, const Vec<N>& y_new, const
 }
 
 /// The stage state y + (increment's first F components), with the quadratures' entries left at
-/// y's: the right-hand side never reads them (ErrorControl), so they are not formed.
+/// y's: the right-hand side never reads them (ErrorControl), so they are not formed. Forced inline
+/// (Eigen's macro): out of line, its calls cost 2.3 % of a sweep's instructions.
 template <int N, int F, class Increment>
-void set_stage_state(Vec<N>& stage, const Vec<N>& y, const Increment& increment) {
+EIGEN_STRONG_INLINE void set_stage_state(Vec<N>& stage, const Vec<N>& y, const Increment& increment) {
   stage.template head<F>() = y.template head<F>() + increment.template head<F>();
 }
 
