@@ -14,6 +14,7 @@
 /// Error: within 1 ulp of the exact values away from the zeros of sin and cos, and within
 /// 2^-53 absolute at them (tested against std::sin / std::cos in tests/test_sine_cosine.cpp).
 #include <cmath>
+#include <numbers>
 
 namespace theo {
 
@@ -81,7 +82,7 @@ inline SineCosine sine_cosine(double x) {
 /// needed too.
 inline SineCosine sine_cosine_of_sum(double a, const SineCosine& a_sc, double b) {
   using namespace sine_cosine_detail;
-  constexpr double kKernelRange_rad = 0.78539816339744830962;  // pi/4
+  constexpr double kKernelRange_rad = std::numbers::pi / 4;
   if (!(std::abs(b) <= kKernelRange_rad)) return sine_cosine(a + b);
   const double s = kernel_sin(b, 0.0), c = kernel_cos(b, 0.0);
   return {a_sc.sin * c + a_sc.cos * s, a_sc.cos * c - a_sc.sin * s};

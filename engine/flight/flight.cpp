@@ -57,6 +57,7 @@ class FlightRun {
     }
     return cache_;
   }
+  /// a and b bit for bit equal (no branch per component).
   static bool same_bits(const FlightStateVector& a, const FlightStateVector& b) {
     std::uint64_t differing_bits = 0;
     for (int i = 0; i < kStateSize; ++i) {

@@ -8,6 +8,14 @@
 
 namespace theo {
 
+namespace {
+/// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction).
+constexpr double kMovingSpeed_m_s = 1e-9;
+/// sin|alpha| [-] above which the lift direction (the normal of v_rel towards the body axis) and
+/// the rate of |alpha| are defined.
+constexpr double kMinimumAlphaSine = 1e-12;
+}  // namespace
+
 FlightDynamics::FlightDynamics(const FlightConfig& config)
     : c_(config), omega_rad_s_(config.planet.rotation_rate_rad_s()) {
   const Vehicle& veh = c_.vehicle;
@@ -47,7 +55,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.heating_w_m2 = c_.heating_k_factor * p.dynamic_pressure_pa * p.speed_rel_m_s;
 
   // Attitude: body axis from the pitch law.
-  const bool moving = p.speed_rel_m_s > 1e-9;
+  const bool moving = p.speed_rel_m_s > kMovingSpeed_m_s;
   const Eigen::Vector3d& up = p.up;
   if (moving) p.v_rel_hat = p.v_rel * (1.0 / p.speed_rel_m_s);
   switch (mode.attitude) {
@@ -122,15 +130,14 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   p.drag_coefficient = c_.aerodynamics.drag_coefficient(p.mach, cur.aero);
   p.drag_n = p.drag_coefficient * qa;
   Eigen::Vector3d aero = -p.drag_n * p.v_rel_hat;
-  const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;  // as for alpha
-  const double sin_a = normal.norm();
-  if (c_.aerodynamics.lift_model() != LiftModelKind::None && sin_a > 1e-12) {
-    const double sign = p.alpha_rad < 0 ? -1.0 : 1.0;  // alpha's sign: atan2 > 0 when sin_a > 0
+  if (c_.aerodynamics.lift_model() != LiftModelKind::None && p.alpha_sine > kMinimumAlphaSine) {
+    const double sign = p.alpha_rad < 0 ? -1.0 : 1.0;  // alpha's sign (alpha != 0 here)
     p.lift_coefficient = c_.aerodynamics.lift_coefficient(p.mach, p.alpha_rad, cur.aero);
     p.lift_n = p.lift_coefficient * qa;
     // Positive CL lifts toward increasing flight-path angle: the upward normal of v_rel in the
-    // plane of v_rel and the body axis.
-    aero += (p.lift_n * sign / sin_a) * normal;
+    // plane of v_rel and the body axis (whose length is sin|alpha|, as evaluate_kinematics found).
+    const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;
+    aero += (p.lift_n * sign / p.alpha_sine) * normal;
   } else {
     p.lift_coefficient = 0.0;
     p.lift_n = 0.0;
@@ -148,7 +155,8 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
 namespace {
 
 /// d/dt of the unit vector w/|w| given dw/dt: the part of w' normal to it, over |w|.
-EIGEN_STRONG_INLINE Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit, double norm, const Eigen::Vector3d& w_rate) {
+EIGEN_STRONG_INLINE Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit, double norm,
+                                                     const Eigen::Vector3d& w_rate) {
   return (w_rate - w_rate.dot(unit) * unit) * (1.0 / norm);
 }
 
@@ -178,7 +186,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
 
   // |alpha| = angle between the body axis b and v_hat: cos|alpha| = b . v_hat, so
   // d|alpha|/dt = -(b' . v_hat + b . v_hat') / sin|alpha|.
-  const bool moving = speed > 1e-9;  // as evaluate_kinematics
+  const bool moving = speed > kMovingSpeed_m_s;
   if (mode.attitude == Attitude::GravityTurn || !moving) return out;
   const Eigen::Vector3d up_rate = unit_vector_rate(p.up, r_norm, p.v);
   Eigen::Vector3d body_rate = up_rate;  // vertical: b = up
@@ -209,7 +217,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
                 p.pitch_sin * up_rate;
   }
   const Eigen::Vector3d v_hat_rate = (a_rel - out.speed_rel_m_s2 * p.v_rel_hat) * (1.0 / speed);
-  if (p.alpha_sine > 1e-12) {
+  if (p.alpha_sine > kMinimumAlphaSine) {
     out.abs_alpha_rad_s = -(body_rate.dot(p.v_rel_hat) + p.body_axis.dot(v_hat_rate)) / p.alpha_sine;
   }
   return out;
