@@ -13,6 +13,7 @@
 #include "engine/flight/flight_dynamics.hpp"
 #include "engine/models/atmosphere_table.hpp"
 #include "engine/models/atmosphere_us76.hpp"
+#include "tests/test_core_vehicle.hpp"
 
 namespace {
 
@@ -44,13 +45,7 @@ TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differ
   FlightConfig cfg;  // WGS-84 with J2, US76
   cfg.aerodynamics = Aerodynamics(Table1D({0.0, 1.0, 3.0, 10.0}, {0.3, 0.7, 0.4, 0.25}, "cd"),
                                   Table1D({0.0, 1.0, 5.0, 10.0}, {0.05, 0.06, 0.075, 0.07}, "cl_alpha"));
-  CoreStage s1;
-  s1.engines.engine = {"test", 7.5e6, 300.0, 2.0};
-  s1.engines.engine_count = 2;
-  s1.propellant_mass_kg = 8e5;
-  s1.inert_mass_kg = 1e5;
-  cfg.vehicle.stage1 = s1;
-  cfg.vehicle.core_diameter_m = 8.0;
+  test::set_core_vehicle(cfg);
   cfg.site.azimuth_rad = 70.0 * kDeg;
   const FlightDynamics dyn(cfg);
   const Planet& planet = cfg.planet;

@@ -41,6 +41,7 @@
 
 #include "engine/models/atmosphere_us76.hpp"
 #include "engine/flight/flight_dynamics.hpp"
+#include "tests/test_core_vehicle.hpp"
 
 namespace {
 
@@ -85,13 +86,7 @@ TEST_CASE("thesis rates: ECI dynamics reproduce Eq. 2.7-2.9 and 2.13-2.15 at non
   // Constant CD = 0.45 and CL_alpha = 0.04 / deg (flat tables), so D and L have closed forms.
   cfg.aerodynamics = Aerodynamics(Table1D({0.0, 30.0}, {0.45, 0.45}, "cd"),
                                   Table1D({0.0, 30.0}, {0.04, 0.04}, "cl_alpha"));
-  CoreStage s1;
-  s1.engines.engine = {"test", 7.5e6, 300.0, 2.0};
-  s1.engines.engine_count = 2;
-  s1.propellant_mass_kg = 8e5;
-  s1.inert_mass_kg = 1e5;
-  cfg.vehicle.stage1 = s1;
-  cfg.vehicle.core_diameter_m = 8.0;
+  test::set_core_vehicle(cfg);
   const FlightDynamics dyn(cfg);
 
   const double w = pc.rotation_rate_rad_s, R = pc.equatorial_radius_m, mu = pc.gm_m3_s2;
