@@ -46,7 +46,8 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.radius_m = p.r.norm();
   const double inv_r = 1.0 / p.radius_m;
   p.up = p.r * inv_r;
-  p.altitude_m = p.radius_m - c_.planet.surface_radius_m(p.r.z() * inv_r);
+  p.surface_radius_m = c_.planet.surface_radius_m(p.r.z() * inv_r);
+  p.altitude_m = p.radius_m - p.surface_radius_m;
   p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
   p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
@@ -171,7 +172,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
   const double sin_lat = p.up.z();
   const double sin_lat_rate_1_s = (p.v.z() - sin_lat * radial_speed_m_s) / r_norm;
   const double altitude_rate_m_s =
-      radial_speed_m_s - c_.planet.surface_radius_slope_m(sin_lat) * sin_lat_rate_1_s;
+      radial_speed_m_s - c_.planet.surface_radius_slope_m(sin_lat, p.surface_radius_m) * sin_lat_rate_1_s;
   const double density_rate =
       c_.atmosphere.density_gradient_kg_m4(p.altitude_m, cur.atmosphere) * altitude_rate_m_s;
 

@@ -75,7 +75,8 @@ struct FlightPoint {
   double mass_kg = 0;
   double radius_m = 0;           ///< |r| [m]
   Eigen::Vector3d up;            ///< local vertical (geocentric radial) unit vector
-  double altitude_m = 0;
+  double surface_radius_m = 0;   ///< ellipsoid radius under the vehicle (thesis Eq. 2.3) [m]
+  double altitude_m = 0;         ///< radius_m - surface_radius_m [m]
   Eigen::Vector3d v_rel;         ///< Earth-relative velocity, ECI axes [m/s]
   double speed_rel_m_s = 0;
   Eigen::Vector3d v_rel_hat;     ///< unit v_rel (the body axis when v_rel = 0) [-]

@@ -79,11 +79,11 @@ class Planet {
     const double s2 = sin_geocentric_latitude * sin_geocentric_latitude;
     return 1.0 / std::sqrt((1.0 - s2) * inv_a2_ + s2 * inv_b2_);
   }
-  /// d r0 / d(sin geocentric latitude) [m]: r0 = w^(-1/2) with w = (1 - s^2)/a^2 + s^2/b^2, so
+  /// d r0 / d(sin geocentric latitude) [m], given r0_m = surface_radius_m(s) [m] (a caller that
+  /// has it need not compute it again): r0 = w^(-1/2) with w = (1 - s^2)/a^2 + s^2/b^2, so
   /// dr0/ds = -r0^3 s (1/b^2 - 1/a^2). Zero on a sphere; what an altitude rate needs besides d|r|/dt.
-  double surface_radius_slope_m(double sin_geocentric_latitude) const {
-    const double r0 = surface_radius_m(sin_geocentric_latitude);
-    return -r0 * r0 * r0 * sin_geocentric_latitude * (inv_b2_ - inv_a2_);
+  double surface_radius_slope_m(double sin_geocentric_latitude, double r0_m) const {
+    return -r0_m * r0_m * r0_m * sin_geocentric_latitude * (inv_b2_ - inv_a2_);
   }
   /// Altitude above the ellipsoid along the radius (thesis Eq. 2.3 convention) [m].
   double altitude_m(const Eigen::Vector3d& r) const;
