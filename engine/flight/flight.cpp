@@ -256,7 +256,6 @@ FlightResult FlightRun::run() {
   const IntegratorOptions& opt = c_.integrator;
   ode::ErrorControl<kStateSize, idx::fed_back> ec;  // the budget quadratures ride along uncontrolled
   ec.rtol = opt.relative_tolerance;
-  ec.atol.setConstant(1.0);
   ec.atol.segment<3>(idx::r).setConstant(opt.position_tolerance_m);
   ec.atol.segment<3>(idx::v).setConstant(opt.velocity_tolerance_m_s);
   ec.atol[idx::mass] = opt.mass_tolerance_kg;

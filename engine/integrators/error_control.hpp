@@ -17,7 +17,7 @@ template <int N, int F = N>
 struct ErrorControl {
   static_assert(F >= 1 && F <= N);
   double rtol = 1e-9;
-  Vec<N> atol;  ///< absolute tolerance per component (the quadratures' entries are unused)
+  Vec<F> atol;  ///< absolute tolerance of each controlled component
 };
 
 /// Step-size controller constants (Hairer, Nørsett & Wanner I, §II.4): the next step is
