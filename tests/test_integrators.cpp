@@ -399,6 +399,57 @@ TEST_CASE("integrators: steps forced short by time events take RK4(3) at 4 evalu
   CHECK(e_without <= 200 * kTol);
 }
 
+TEST_CASE("integrators: a forced step far inside tolerance does not keep RK4(3) off longer forced steps", "[integrators]") {
+  // A 1 ms segment (an event just after another) then the 200 forced 0.05 s steps of the test
+  // above. The 1 ms step's RK4(3) error is ~5e-3 h^4 = 5e-15, so its step factor is the clamped
+  // maximum (5): that says only "longer steps pass too", not "at most 5 ms". Every one of the 201
+  // steps must still be tried with RK4(3) (a bound of 5 ms would send all 200 to Dormand-Prince).
+  constexpr double kTol = 1e-6;
+  IntegratorOptions o = options(kDormandPrinceRk43, 0.0, kTol);
+  o.initial_step_s = 1.0;
+  NoWitness w;
+  Recorder<2> rec;
+  ode::StepperState<2> st;
+  double t = 0.0;
+  ode::Vec<2> y(1.0, 0.0);
+  for (int i = 0; i <= 200; ++i) {
+    const double t_end = i == 0 ? 1e-3 : 1e-3 + 0.05 * i;
+    REQUIRE(ode::integrate_segment<2, 0>(oscillator, w, rec, t, y, t_end, o, control<2>(kTol), st).end ==
+            ode::SegmentEnd::ReachedEnd);
+    st.derivative_valid = true;  // continuous right-hand side at each segment end (FSAL)
+  }
+  CHECK(st.low_order_attempts == 201);
+  CHECK(st.rejected_steps == 0);
+  CHECK(st.rhs_evaluations == 1 + 4 * 201);
+  CHECK(std::hypot(y[0] - std::cos(t), y[1] + std::sin(t)) <= 201 * kTol);
+}
+
+TEST_CASE("integrators: an adaptive step within the safety margin of a time event is stretched onto it", "[integrators]") {
+  // y' = 1 has zero local error, so the first trial step (initial_step_s) is accepted as it is.
+  // A trial of 0.95 s towards t_end = 1 s lies within kStretchToEventFraction (0.9) of the segment:
+  // one step onto 1 s, not a 0.95 s step and a 0.05 s sliver. A trial of 0.85 s is not stretched.
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43);
+  INFO(name(m));
+  auto constant = [](double, const ode::Vec<1>&, ode::Vec<1>& dy) { dy[0] = 1.0; };
+  const auto steps_for = [&](double first_step_s) {
+    IntegratorOptions o = options(m, 0.0, 1e-8);
+    o.initial_step_s = first_step_s;
+    NoWitness w;
+    Recorder<1> rec;
+    ode::StepperState<1> st;
+    double t = 0.0;
+    ode::Vec<1> y(0.0);
+    REQUIRE(ode::integrate_segment<1, 0>(constant, w, rec, t, y, 1.0, o, control<1>(1e-8), st).end ==
+            ode::SegmentEnd::ReachedEnd);
+    CHECK(t == 1.0);
+    CHECK(y[0] == Approx(1.0).epsilon(1e-15));
+    return st.accepted_steps;
+  };
+  STATIC_REQUIRE(ode::kStretchToEventFraction == 0.9);
+  CHECK(steps_for(0.95) == 1);
+  CHECK(steps_for(0.85) == 2);
+}
+
 TEST_CASE("integrators: the step controller's inverse root matches pow to a few ulp", "[integrators]") {
   // The controller's factor err^(-1/(q+1)) for q = 3 (RK4(3)) and 4 (Dormand-Prince), over
   // error norms 1e-30 .. 1e30, against std::pow; the promise is 10 ulp (n roundings in x y^n).

@@ -25,6 +25,11 @@ namespace theo::ode {
 
 /// A located event's bracket is at most this wide, relative to max(1 s, |t|) [-].
 inline constexpr double kEventTimeTolerance = 1e-10;
+/// An adaptive step of at least this fraction of the time left to a known time event is stretched
+/// onto the event [-]. The controller proposes steps with the margin kSafetyFactor below the one
+/// its error estimate allows, so a step lengthened by up to 1 / kSafetyFactor still expects to
+/// pass (if it does not, the error test rejects it as any other).
+inline constexpr double kStretchToEventFraction = kSafetyFactor;
 /// Cap on the witness evaluations of one event location (a Table 2.4 flight's take ~15 each).
 inline constexpr int kMaxEventIterations = 60;
 
@@ -32,8 +37,9 @@ inline constexpr int kMaxEventIterations = 60;
 template <int N>
 struct StepperState {
   double next_h = 0.0;  ///< proposed next adaptive step [s] (0: use the initial step)
-  /// Longest forced step RK4(3) is expected to take within tolerance, from its last attempt [s]
-  /// (0: not tried yet, so the next forced step tries it).
+  /// Longest forced step RK4(3) is expected to take within tolerance [s], from its last attempt
+  /// whose step factor was not clamped at the maximum (0: not known yet, so the next forced step
+  /// tries it).
   double low_order_h = 0.0;
   /// dy/dt at the end of the last segment. A caller whose event left the right-hand side
   /// continuous there (a thrust-curve breakpoint) keeps it valid, saving one evaluation (FSAL);
@@ -87,9 +93,14 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
       result.end = SegmentEnd::StepFailure;
       return result;
     }
-    // Land exactly on t_end (a known time event), never step over it.
+    // Land exactly on t_end (a known time event), never step over it. An adaptive step that would
+    // end within its controller's safety margin short of t_end is stretched onto it
+    // (kStretchToEventFraction): the sliver left otherwise would cost a whole step.
     const double h_wanted = std::min(h, opt.max_step_s);
-    const bool clipped = h_wanted >= (t_end - t) * (1.0 - 1e-12);
+    const double remaining = t_end - t;
+    const bool stretched = adaptive && h_wanted >= kStretchToEventFraction * remaining &&
+                           remaining <= opt.max_step_s;
+    const bool clipped = stretched || h_wanted >= remaining * (1.0 - 1e-12);
     const double t_new = clipped ? t_end : t + h_wanted;
     const double hs = t_new - t;
 
@@ -101,8 +112,16 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         classical_rk4_step(f, t, y, k1, hs, &ec, a, d);
         st.rhs_evaluations += a.evaluations;
         ++st.low_order_attempts;
-        st.low_order_h = std::isfinite(a.error_norm) ? hs * step_factor(a.error_norm, a.error_order)
-                                                     : kMinStepFactor * hs;
+        const double factor = std::isfinite(a.error_norm) ? step_factor(a.error_norm, a.error_order)
+                                                          : kMinStepFactor;
+        // A saturated factor (an error far below tolerance, as on a short step) only says that
+        // longer steps pass too: it must not lower the estimate a longer step gave, nor turn "not
+        // known yet" (0) into a bound.
+        if (factor < kMaxStepFactor) {
+          st.low_order_h = hs * factor;
+        } else if (st.low_order_h > 0.0) {
+          st.low_order_h = std::max(st.low_order_h, hs * factor);
+        }
         accepted = a.error_norm <= 1.0;  // false for NaN; h (Dormand–Prince's proposal) stays as it was
         if (!accepted) ++st.rejected_steps;
       }
