@@ -57,6 +57,14 @@ class FlightRun {
     }
     return cache_;
   }
+  /// The point at (t, y) for a reader of what `evaluate_kinematics` fills only (witnesses after
+  /// lift-off, the extremum search): the cached point if it is this one, else a kinematics-only
+  /// evaluation into scratch_, which is not cached (the next right-hand side is elsewhere).
+  const FlightPoint& kinematic_point(double t, const FlightStateVector& y) {
+    if (cache_valid_ && t == cache_t_ && same_bits(y, cache_y_)) return cache_;
+    dyn_.evaluate_kinematics(t, y, mode_, cursors_, scratch_);
+    return scratch_;
+  }
   /// a and b bit for bit equal (no branch per component).
   static bool same_bits(const FlightStateVector& a, const FlightStateVector& b) {
     std::uint64_t differing_bits = 0;
@@ -95,7 +103,7 @@ class FlightRun {
   bool cache_valid_ = false;
   ode::StepperState<kStateSize> stepper_;
   StepMaxima<kExtremeCount> extremes_;
-  FlightPoint scratch_;             ///< off-cache evaluations of the extremum search
+  FlightPoint scratch_;             ///< off-cache kinematics-only evaluations (kinematic_point)
   bool below_alpha_ceiling_ = true; ///< the alpha limit applies (changed only at the located crossing)
   /// Start of the current integration segment [s] and its full point, kept where the tracker
   /// evaluates that start afresh (after an event instant); NaN otherwise.
@@ -108,10 +116,14 @@ class FlightRun {
 
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
+  const std::vector<double> breakpoints_s = veh.boosters ? veh.boosters->breakpoints_s() : std::vector<double>{};
+  // Every event below: one allocation instead of the growth steps (booster, 4 stage, time limit).
+  constexpr std::size_t kNonPitchNonBreakpointEvents = 6;
   std::vector<TimeEvent> ev;
+  ev.reserve(breakpoints_s.size() + kNonPitchNonBreakpointEvents + 2 * pitch_events_.size());
   if (veh.boosters) {
     const double t_end = veh.boosters->burn_time_s();
-    for (double t : veh.boosters->breakpoints_s()) {
+    for (double t : breakpoints_s) {
       if (t > 0 && t < t_end) ev.push_back({t, TimeEventKind::BoosterBreakpoint, 0});
     }
     ev.push_back({t_end, TimeEventKind::BoosterBurnout, 0});
@@ -127,8 +139,12 @@ std::vector<TimeEvent> FlightRun::time_events() const {
     ev.push_back({pitch_events_[i].end_s(), TimeEventKind::PitchEnd, i});
   }
   ev.push_back({c_.max_flight_time_s, TimeEventKind::TimeLimit, 0});
-  std::stable_sort(ev.begin(), ev.end(), [](const TimeEvent& a, const TimeEvent& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.kind < b.kind);
+  // Time, then kind (the order simultaneous events apply in), then index: a total order, so
+  // std::sort needs no stability (stable_sort's buffer allocation was 0.7 % of a sweep).
+  std::sort(ev.begin(), ev.end(), [](const TimeEvent& a, const TimeEvent& b) {
+    if (a.t_s != b.t_s) return a.t_s < b.t_s;
+    if (a.kind != b.kind) return a.kind < b.kind;
+    return a.index < b.index;
   });
   return ev;
 }
@@ -169,8 +185,7 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
       [&](double t) {
         if (t == d.t_end) return limit_quantities(point(t, y_end));
         if (t == segment_start_t_) return limit_quantities(segment_start_);
-        dyn_.evaluate_kinematics(t, d.at(t), mode_, cursors_, scratch_);
-        return limit_quantities(scratch_);
+        return limit_quantities(kinematic_point(t, d.at(t)));
       },
       [&](double t, const StepMaxima<kExtremeCount>::Values&, double) {
         return limit_rates(t == d.t_end ? point(t, y_end) : segment_start_);
@@ -265,7 +280,9 @@ FlightResult FlightRun::run() {
     dyn_.derivative(point(tt, yy), mode_, dydt);
   };
   auto witness = [this](double tt, const FlightStateVector& yy, std::array<double, kWitnessCount>& g) {
-    const FlightPoint& p = point(tt, yy);
+    // Before lift-off the pad balance needs thrust and gravity; after it, every witness reads
+    // kinematic quantities only (heating, altitude), so event location costs no forces.
+    const FlightPoint& p = mode_.lifted_off ? kinematic_point(tt, yy) : point(tt, yy);
     g[kLiftoff] = mode_.lifted_off ? 1.0 : dyn_.pad_weight_minus_thrust_n(p);
     g[kJettison] = (mode_.lifted_off && mode_.shroud_attached)
                        ? p.heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;

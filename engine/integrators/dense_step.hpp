@@ -10,7 +10,7 @@ using Vec = Eigen::Matrix<double, N, 1>;
 
 /// Which interpolant a step carries.
 enum class DenseForm {
-  /// Cubic Hermite on (y0, f0, y1, f1): 3rd order, for RK4 and Bogacki–Shampine 3(2) steps.
+  /// Cubic Hermite on (y0, f0, y1, f1): 3rd order, for classical RK4 steps.
   Hermite,
   /// Hairer's 4th-order continuous extension of Dormand–Prince 5(4) (dopri5.f, CONTD5).
   DormandPrince,
