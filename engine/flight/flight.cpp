@@ -45,14 +45,12 @@ class FlightRun {
 
  private:
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
-  /// side, witnesses, extremes). The state is compared bit for bit, as one OR of the twelve
-  /// XORs (twelve branches were 2.6 % of all instructions, a memcmp call 1.8 %); values equal but
-  /// differently signed zeros only miss.
+  /// side, witnesses, extremes).
   const FlightPoint& point(double t, const FlightStateVector& y) {
-    if (!(cache_valid_ && t == cache_t_ && same_bits(y, cache_y_))) {
+    if (!cached(t, y)) {
       dyn_.evaluate(t, y, mode_, cursors_, cache_);
       cache_t_ = t;
-      cache_y_ = y;
+      cache_y_ = y.head<idx::fed_back>();
       cache_valid_ = true;
     }
     return cache_;
@@ -61,15 +59,19 @@ class FlightRun {
   /// lift-off, the extremum search): the cached point if it is this one, else a kinematics-only
   /// evaluation into scratch_, which is not cached (the next right-hand side is elsewhere).
   const FlightPoint& kinematic_point(double t, const FlightStateVector& y) {
-    if (cache_valid_ && t == cache_t_ && same_bits(y, cache_y_)) return cache_;
+    if (cached(t, y)) return cache_;
     dyn_.evaluate_kinematics(t, y, mode_, cursors_, scratch_);
     return scratch_;
   }
-  /// a and b bit for bit equal (no branch per component).
-  static bool same_bits(const FlightStateVector& a, const FlightStateVector& b) {
+  /// The cache holds the point at (t, y). A point depends on t and the fed-back components only
+  /// (r, v, mass: the budget quadratures are never read), so only they are compared, bit for
+  /// bit, as one OR of their XORs (a branch per component was 2.6 % of all instructions, a
+  /// memcmp call 1.8 %); values equal but differently signed zeros only miss.
+  bool cached(double t, const FlightStateVector& y) const {
+    if (!(cache_valid_ && t == cache_t_)) return false;
     std::uint64_t differing_bits = 0;
-    for (int i = 0; i < kStateSize; ++i) {
-      differing_bits |= std::bit_cast<std::uint64_t>(a[i]) ^ std::bit_cast<std::uint64_t>(b[i]);
+    for (int i = 0; i < idx::fed_back; ++i) {
+      differing_bits |= std::bit_cast<std::uint64_t>(y[i]) ^ std::bit_cast<std::uint64_t>(cache_y_[i]);
     }
     return differing_bits == 0;
   }
@@ -99,7 +101,7 @@ class FlightRun {
   FlightCursors cursors_;
   FlightPoint cache_;
   double cache_t_ = 0;
-  FlightStateVector cache_y_;
+  ode::Vec<idx::fed_back> cache_y_;  ///< the fed-back components of the cached point's state
   bool cache_valid_ = false;
   ode::StepperState<kStateSize> stepper_;
   StepMaxima<kExtremeCount> extremes_;
