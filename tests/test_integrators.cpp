@@ -399,6 +399,42 @@ TEST_CASE("integrators: steps forced short by time events take RK4(3) at 4 evalu
   CHECK(e_without <= 200 * kTol);
 }
 
+TEST_CASE("integrators: stops inside a segment take the steps of separate segments, bit for bit", "[integrators]") {
+  // The flight's thrust-curve breakpoints: 0.05 s apart over 10 s. Passed as `stops` to one
+  // segment, every step must be the one that ending a segment at each stop and starting the
+  // next with the derivative kept (FSAL) takes: the same end state to the bit, the same counts.
+  // Stops at or before the start and at or after t_end change nothing.
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
+  INFO(name(m));
+  IntegratorOptions o = options(m, 0.02, 1e-6);
+  o.initial_step_s = 1.0;
+  NoWitness w;
+  Recorder<2> rec;
+  std::vector<double> stops{-1.0, 0.0};
+  for (int i = 1; i < 200; ++i) stops.push_back(0.05 * i);
+  stops.insert(stops.end(), {10.0, 11.0});
+
+  ode::StepperState<2> separate;
+  double t_separate = 0.0;
+  ode::Vec<2> y_separate(1.0, 0.0);
+  for (int i = 1; i <= 200; ++i) {
+    REQUIRE(ode::integrate_segment<2, 0>(oscillator, w, rec, t_separate, y_separate, i < 200 ? stops[i + 1] : 10.0, o,
+                                         control<2>(1e-6), separate).end == ode::SegmentEnd::ReachedEnd);
+    separate.derivative_valid = true;
+  }
+  ode::StepperState<2> one;
+  double t_one = 0.0;
+  ode::Vec<2> y_one(1.0, 0.0);
+  REQUIRE(ode::integrate_segment<2, 0>(oscillator, w, rec, t_one, y_one, 10.0, o, control<2>(1e-6), one, stops).end ==
+          ode::SegmentEnd::ReachedEnd);
+  CHECK(t_one == t_separate);
+  CHECK(y_one[0] == y_separate[0]);
+  CHECK(y_one[1] == y_separate[1]);
+  CHECK(one.accepted_steps == separate.accepted_steps);
+  CHECK(one.rhs_evaluations == separate.rhs_evaluations);
+  CHECK(one.accepted_steps >= 200);  // at least one step per 0.05 s: no stop was stepped over
+}
+
 TEST_CASE("integrators: a forced step far inside tolerance does not keep RK4(3) off longer forced steps", "[integrators]") {
   // A 1 ms segment (an event just after another) then the 200 forced 0.05 s steps of the test
   // above. The 1 ms step's RK4(3) error is ~5e-3 h^4 = 5e-15, so its step factor is the clamped

@@ -17,10 +17,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Time events in the order they are applied when simultaneous.
+/// Time events in the order they are applied when simultaneous. (Thrust-curve breakpoints are
+/// not events: nothing changes there; they are the integrator's stops, FlightRun::breakpoints_s_.)
 enum class TimeEventKind : int {
-  BoosterBreakpoint, BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd,
-  PitchStart, TimeLimit,
+  BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd, PitchStart, TimeLimit,
 };
 struct TimeEvent {
   double t_s;
@@ -39,7 +39,8 @@ class FlightRun {
   FlightRun(const FlightConfig& c, FlightHistory* history)
       : c_(c), dyn_(c), history_(history),
         pitch_events_(c.initial_state ? std::vector<PitchEvent>{}
-                                      : c.pitch.events(c.vehicle.final_burnout_s())) {}
+                                      : c.pitch.events(c.vehicle.final_burnout_s())),
+        breakpoints_s_(booster_breakpoints_s(c.vehicle)) {}
 
   FlightResult run();
 
@@ -82,6 +83,8 @@ class FlightRun {
     stepper_.derivative_valid = false;
     extremes_.break_continuity();
   }
+  /// The boosters' thrust-curve breakpoints inside their burn, in mission time [s], ascending.
+  static std::vector<double> booster_breakpoints_s(const Vehicle& veh);
   std::vector<TimeEvent> time_events() const;
   void sample(double t, const FlightStateVector& y);
   StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
@@ -97,6 +100,10 @@ class FlightRun {
   FlightHistory* history_;
   /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
   const std::vector<PitchEvent> pitch_events_;
+  /// Steps end exactly on these (f's time derivative jumps there), within one integration
+  /// segment: the right-hand side and the mode stay as they are.
+  const std::vector<double> breakpoints_s_;
+  std::size_t next_breakpoint_row_ = 0;  ///< the first breakpoint the history has no row for yet
   FlightMode mode_;
   FlightCursors cursors_;
   FlightPoint cache_;
@@ -116,20 +123,21 @@ class FlightRun {
   int sampled_mode_version_ = -1;   ///< mode_version_ of the last sample
 };
 
+std::vector<double> FlightRun::booster_breakpoints_s(const Vehicle& veh) {
+  if (!veh.boosters) return {};
+  std::vector<double> t = veh.boosters->breakpoints_s();
+  const double t_end = veh.boosters->burn_time_s();
+  std::erase_if(t, [&](double x) { return !(x > 0 && x < t_end); });
+  return t;
+}
+
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
-  const std::vector<double> breakpoints_s = veh.boosters ? veh.boosters->breakpoints_s() : std::vector<double>{};
   // Every event below: one allocation instead of the growth steps (booster, 4 stage, time limit).
-  constexpr std::size_t kNonPitchNonBreakpointEvents = 6;
+  constexpr std::size_t kNonPitchEvents = 6;
   std::vector<TimeEvent> ev;
-  ev.reserve(breakpoints_s.size() + kNonPitchNonBreakpointEvents + 2 * pitch_events_.size());
-  if (veh.boosters) {
-    const double t_end = veh.boosters->burn_time_s();
-    for (double t : breakpoints_s) {
-      if (t > 0 && t < t_end) ev.push_back({t, TimeEventKind::BoosterBreakpoint, 0});
-    }
-    ev.push_back({t_end, TimeEventKind::BoosterBurnout, 0});
-  }
+  ev.reserve(kNonPitchEvents + 2 * pitch_events_.size());
+  if (veh.boosters) ev.push_back({veh.boosters->burn_time_s(), TimeEventKind::BoosterBurnout, 0});
   if (veh.stage1) ev.push_back({veh.stage1->burn_time_s(), TimeEventKind::Stage1Burnout, 0});
   if (veh.stage2) {
     const double t_ign = veh.stage2_ignition_s();
@@ -198,7 +206,6 @@ void FlightRun::apply(const TimeEvent& e, double t, FlightStateVector& y, double
                       FlightResult& out) {
   const Vehicle& veh = c_.vehicle;
   switch (e.kind) {
-    case TimeEventKind::BoosterBreakpoint: return;  // thrust is continuous there: nothing changes
     case TimeEventKind::BoosterBurnout:
       mode_.boosters_attached = false;
       y[idx::mass] -= veh.boosters->count * veh.boosters->motor.inert_mass_kg;
@@ -300,7 +307,15 @@ FlightResult FlightRun::run() {
         next_sample_t_ += history_->interval_s;
       }
     }
-    track_extremes(d, d.t_end == d.t0 + d.h ? d.y1 : d.at(d.t_end));
+    const bool whole_step = d.t_end == d.t0 + d.h;
+    const FlightStateVector& y_end = whole_step ? d.y1 : d.at(d.t_end);
+    if (history_) {  // a row at each breakpoint, as at every event instant
+      for (; next_breakpoint_row_ < breakpoints_s_.size() && breakpoints_s_[next_breakpoint_row_] <= d.t_end;
+           ++next_breakpoint_row_) {
+        if (breakpoints_s_[next_breakpoint_row_] == d.t_end) sample(d.t_end, y_end);
+      }
+    }
+    track_extremes(d, y_end);
   };
 
   const std::vector<TimeEvent> events = time_events();
@@ -314,7 +329,7 @@ FlightResult FlightRun::run() {
     segment_start_t_ = extremes_.continuous() ? kNaN : t;
     if (!extremes_.continuous()) segment_start_ = point(t, y);
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(rhs, witness, on_step, t, y,
-                                                                       t_target, opt, ec, st);
+                                                                       t_target, opt, ec, st, breakpoints_s_);
     switch (seg.end) {
       case ode::SegmentEnd::NonFinite: out.status = FlightStatus::NonFinite; done = true; continue;
       case ode::SegmentEnd::StepFailure:
@@ -355,7 +370,7 @@ FlightResult FlightRun::run() {
     const double pitch_now = pitch_starts ? pitch_angle_rad(point(t, y)) : kNaN;
     while (next < events.size() && events[next].t_s <= t) {
       const TimeEvent& e = events[next++];
-      if (!mode_.lifted_off && e.kind != TimeEventKind::BoosterBreakpoint) {
+      if (!mode_.lifted_off) {
         out.status = e.kind == TimeEventKind::PitchStart ? FlightStatus::PitchBeforeLiftoff
                                                          : FlightStatus::NoLiftoff;
         done = true;

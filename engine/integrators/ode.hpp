@@ -5,7 +5,8 @@
 ///    step forced short by a time event, the cheaper RK4(3) when it meets the same error test
 ///    (`IntegratorOptions::low_order_forced_steps`, classical_rk4.hpp),
 ///  - fixed-step classical RK4 with cubic Hermite dense output.
-/// A segment is integrated from t0 to a known time event t_end (hit exactly, never stepped over);
+/// A segment is integrated from t0 to a known time event t_end, landing on every stop on the way
+/// (a kink of f in time) as on t_end: hit exactly, never stepped over;
 /// state events are sign changes of witness functions g_k(t, y) from > 0 to <= 0, located on the
 /// dense output by Illinois regula falsi, so no discontinuity is smeared across a step.
 /// Header-only so the right-hand side inlines; everything here is per-task state.
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "engine/integrators/classical_rk4.hpp"
 #include "engine/integrators/dense_step.hpp"
@@ -63,13 +65,20 @@ struct SegmentResult {
 /// Integrates dy/dt = f(t, y) from (t, y) to t_end or to the first state event.
 /// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g.
 /// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
+/// `stops` (ascending): times at which a step must end although f is continuous there (a
+/// thrust-curve breakpoint: f's time derivative jumps). Each one in (t, t_end) is landed on
+/// exactly, as t_end is, and the segment runs on (first-same-as-last derivative, step
+/// proposal): the same steps as ending the segment there and starting the next with
+/// `derivative_valid`, without the caller's per-segment work.
 /// On return, t and y hold the end point (the event instant for StateEvent).
 template <int N, int K, class Rhs, class Witness, class OnStep, int F>
 SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, double& t,
                                    Vec<N>& y, double t_end, const IntegratorOptions& opt,
-                                   const ErrorControl<N, F>& ec, StepperState<N>& st) {
+                                   const ErrorControl<N, F>& ec, StepperState<N>& st,
+                                   std::span<const double> stops = {}) {
   SegmentResult<K> result;
   if (!(t_end > t)) return result;
+  auto next_stop = std::upper_bound(stops.begin(), stops.end(), t);
   DenseStep<N> d;
   d.r3.setZero();  // used by the Dormand–Prince form only
   d.r4.setZero();
@@ -93,15 +102,17 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
       result.end = SegmentEnd::StepFailure;
       return result;
     }
-    // Land exactly on t_end (a known time event), never step over it. An adaptive step that would
-    // end within its controller's safety margin short of t_end is stretched onto it
-    // (kStretchToEventFraction): the sliver left otherwise would cost a whole step.
+    // Land exactly on the next stop or t_end (known time events), never step over them. An
+    // adaptive step that would end within its controller's safety margin short of one is
+    // stretched onto it (kStretchToEventFraction): the sliver left otherwise would cost a whole step.
+    while (next_stop != stops.end() && *next_stop <= t) ++next_stop;
+    const double t_land = (next_stop != stops.end() && *next_stop < t_end) ? *next_stop : t_end;
     const double h_wanted = std::min(h, opt.max_step_s);
-    const double remaining = t_end - t;
+    const double remaining = t_land - t;
     const bool stretched = adaptive && h_wanted >= kStretchToEventFraction * remaining &&
                            remaining <= opt.max_step_s;
     const bool clipped = stretched || h_wanted >= remaining * (1.0 - 1e-12);
-    const double t_new = clipped ? t_end : t + h_wanted;
+    const double t_new = clipped ? t_land : t + h_wanted;
     const double hs = t_new - t;
 
     if (adaptive) {
@@ -148,7 +159,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
           }
           continue;
         }
-        // Accepted. A step shortened to land on t_end says nothing against the longer one wanted.
+        // Accepted. A step shortened to land on a stop or t_end says nothing against the longer one wanted.
         h = clipped ? std::max(hs * factor, h_wanted) : hs * factor;
       }
     } else {
