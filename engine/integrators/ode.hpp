@@ -44,8 +44,9 @@ struct StepperState {
   /// tries it).
   double low_order_h = 0.0;
   /// dy/dt at the end of the last segment. A caller whose event left the right-hand side
-  /// continuous there (a thrust-curve breakpoint) keeps it valid, saving one evaluation (FSAL);
-  /// any discontinuity (staging, pitch edge, jettison) must clear `derivative_valid`.
+  /// continuous there keeps it valid, saving one evaluation (FSAL; a kink such as a thrust-curve
+  /// breakpoint is better a `stop` inside the segment); any discontinuity (staging, pitch edge,
+  /// jettison) must clear `derivative_valid`.
   Vec<N> derivative = Vec<N>::Zero();
   bool derivative_valid = false;
   long rhs_evaluations = 0;
