@@ -9,7 +9,8 @@
 namespace theo {
 
 namespace {
-/// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction).
+/// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction);
+/// the same for v_rel's horizontal part (the pitch plane follows it).
 constexpr double kMovingSpeed_m_s = 1e-9;
 /// sin|alpha| [-] above which the lift direction (the normal of v_rel towards the body axis) and
 /// the rate of |alpha| are defined.
@@ -71,7 +72,7 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
       Eigen::Vector3d& h = p.pitch_horizontal;
       const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
       const double v_hn = v_h.norm();
-      if (mode.pitch_in_launch_plane || v_hn < 1e-9) {
+      if (mode.pitch_in_launch_plane || v_hn < kMovingSpeed_m_s) {  // no horizontal direction yet
         const LocalFrame f = local_frame(p.r);  // the launch azimuth's horizontal
         h = cos_azimuth_ * f.north + sin_azimuth_ * f.east;
         p.pitch_horizontal_speed_m_s = 0.0;
@@ -204,7 +205,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
       // h = cos(az) north + sin(az) east, east = (z x up)/|z x up|, north = up x east.
       const Eigen::Vector3d e{-p.up.y(), p.up.x(), 0.0};
       const double en = e.norm();
-      if (en > 1e-12) {
+      if (en > kPoleEastNorm) {
         const Eigen::Vector3d east = e * (1.0 / en);
         const Eigen::Vector3d east_rate = unit_vector_rate(east, en, {-up_rate.y(), up_rate.x(), 0.0});
         const Eigen::Vector3d north_rate = up_rate.cross(east) + p.up.cross(east_rate);

@@ -7,9 +7,10 @@
 /// of the step, inside the step). The cubic Hermite through these predicts where Q has an
 /// interior maximum; only a step whose predicted maximum could beat the running maximum is
 /// searched (Brent, on the true Q evaluated on the interpolated state), so the cost is the end
-/// derivative per step plus a handful of evaluations per peak. A call of `break_continuity()` marks an event instant: the next step's start is then
-/// evaluated afresh (the one-sided limit after the event), and no Hermite or search ever spans
-/// the instant, so nothing is fitted across a discontinuity.
+/// derivative per step plus a handful of evaluations per peak. A call of `break_continuity()`
+/// marks an event instant: the next step's start is then evaluated afresh (the one-sided limit
+/// after the event), and no Hermite or search ever spans the instant, so nothing is fitted
+/// across a discontinuity.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -12,7 +12,7 @@ LocalFrame local_frame(const Eigen::Vector3d& r) {
   f.up = r.normalized();
   const Eigen::Vector3d e{-f.up.y(), f.up.x(), 0.0};  // z x up
   const double en = e.norm();
-  f.east = en > 1e-12 ? Eigen::Vector3d(e / en) : Eigen::Vector3d(0.0, 1.0, 0.0);
+  f.east = en > kPoleEastNorm ? Eigen::Vector3d(e / en) : Eigen::Vector3d(0.0, 1.0, 0.0);
   f.north = f.up.cross(f.east);
   return f;
 }

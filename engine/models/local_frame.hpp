@@ -10,6 +10,10 @@ struct LocalFrame {
   Eigen::Vector3d up, east, north;  ///< unit vectors in ECI
 };
 
+/// |z x up| [-] below which the position counts as over a pole, where east has no direction and
+/// is taken along +y (local_frame, and the rate of its horizontal in FlightDynamics).
+inline constexpr double kPoleEastNorm = 1e-12;
+
 /// Frame at ECI position r [m] (z is the spin axis). At the poles east is taken along +y.
 LocalFrame local_frame(const Eigen::Vector3d& r);
 
