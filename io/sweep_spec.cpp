@@ -25,7 +25,7 @@ void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepA
                               const std::vector<DesignParameter>& params, const std::filesystem::path& file) {
   std::vector<std::size_t> pitch_axes;
   for (std::size_t k = 0; k < axes.size(); ++k) {
-    if (axes[k].name.rfind("pitch.", 0) == 0) pitch_axes.push_back(k);
+    if (is_pitch_program_key(axes[k].name)) pitch_axes.push_back(k);
   }
   std::uint64_t combos = 1;
   for (std::size_t k : pitch_axes) {

@@ -1,5 +1,6 @@
 /// run_sweep (oneTBB pipeline): blocks arrive in index order, every case once, bitwise the same
-/// results for 1 and 2 threads, each row equal to fly(case_config(...)); a stop flag ends the run
+/// results for 1 and 2 threads, each row equal to fly(case_config(...)) although the runner flies the vertical rise its pitch
+/// axes share once per worker (SharedRise); a stop flag ends the run
 /// early on a block boundary; sub-ranges [begin, end) fly exactly those cases.
 #include <oneapi/tbb/global_control.h>
 #include <unistd.h>
@@ -7,36 +8,22 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "engine/flight/flight.hpp"
-#include "engine/flight/flight_result_columns.hpp"
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/study.hpp"
 #include "io/sweep_spec.hpp"
+#include "result_bits.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::uint64_t bits(double v) {
-  std::uint64_t u;
-  std::memcpy(&u, &v, sizeof u);
-  return u;
-}
-
-/// Every recorded field of `r`, as bit patterns (NaN payloads included).
-std::vector<std::uint64_t> fields(const theo::FlightResult& r) {
-  std::vector<std::uint64_t> out;
-  for (const theo::ResultColumn& c : theo::result_columns()) out.push_back(bits(c.get(r)));
-  out.push_back(static_cast<std::uint64_t>(r.status));
-  out.push_back(static_cast<std::uint64_t>(r.target_class));
-  return out;
-}
+using theo_test::result_bits;
 
 struct Fixture {
   fs::path dir;
@@ -123,15 +110,15 @@ TEST_CASE("run_sweep: index order, every case once, identical for 1 and 2 thread
       INFO("case " << index);
       const theo::FlightResult ref =
           theo::fly(theo::case_config(f.study.flight, f.spec.grid, f.spec.configure, index));
-      REQUIRE(fields(one.blocks[b].results[i]) == fields(ref));
-      REQUIRE(fields(two.blocks[b].results[i]) == fields(ref));
+      REQUIRE(result_bits(one.blocks[b].results[i]) == result_bits(ref));
+      REQUIRE(result_bits(two.blocks[b].results[i]) == result_bits(ref));
       successes += ref.target_class == theo::TargetClass::Success;
       burnouts += ref.status == theo::FlightStatus::Burnout;
     }
   }
   // The grid is not degenerate: the cases differ (some reach burnout, not all the same).
   CHECK(burnouts > 0);
-  CHECK(fields(one.blocks.front().results.front()) != fields(one.blocks.back().results.back()));
+  CHECK(result_bits(one.blocks.front().results.front()) != result_bits(one.blocks.back().results.back()));
   (void)successes;
 
   // A different chunk size and default pipeline bound: same results.
@@ -143,7 +130,7 @@ TEST_CASE("run_sweep: index order, every case once, identical for 1 and 2 thread
   for (std::uint64_t index = 0; index < n; ++index) {
     const auto& b = big.blocks[index / 64];
     const auto& o = one.blocks[index / 5];
-    REQUIRE(fields(b.results[index - b.first_case]) == fields(o.results[index - o.first_case]));
+    REQUIRE(result_bits(b.results[index - b.first_case]) == result_bits(o.results[index - o.first_case]));
   }
 }
 
@@ -159,8 +146,8 @@ TEST_CASE("run_sweep: sub-range and empty range", "[sweep][runner]") {
   for (const auto& b : r.blocks) {
     for (std::size_t i = 0; i < b.results.size(); ++i) {
       const std::uint64_t index = b.first_case + i;
-      REQUIRE(fields(b.results[i]) ==
-              fields(theo::fly(theo::case_config(f.study.flight, f.spec.grid, f.spec.configure, index))));
+      REQUIRE(result_bits(b.results[i]) ==
+              result_bits(theo::fly(theo::case_config(f.study.flight, f.spec.grid, f.spec.configure, index))));
     }
   }
   opt.begin = opt.end = 30;
@@ -190,7 +177,7 @@ TEST_CASE("run_sweep: a stop flag stops early on a block boundary", "[sweep][run
     // What was delivered is right.
     for (const auto& b : r.blocks) {
       for (std::size_t i = 0; i < b.results.size(); ++i) {
-        REQUIRE(fields(b.results[i]) == fields(theo::fly(theo::case_config(
+        REQUIRE(result_bits(b.results[i]) == result_bits(theo::fly(theo::case_config(
                                             f.study.flight, f.spec.grid, f.spec.configure, b.first_case + i))));
       }
     }

@@ -69,27 +69,28 @@ struct FlightCursors {
 };
 
 /// Every quantity at one instant; shared by the right-hand side, witnesses, extremes and history.
+/// Zero-initialised: a flight's state holds points and is copied whole (SharedRise).
 struct FlightPoint {
   double t_s = 0;
-  Eigen::Vector3d r, v;          ///< ECI [m], [m/s]
+  Eigen::Vector3d r = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();  ///< ECI [m], [m/s]
   double mass_kg = 0;
   double radius_m = 0;           ///< |r| [m]
-  Eigen::Vector3d up;            ///< local vertical (geocentric radial) unit vector
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();  ///< local vertical (geocentric radial) unit vector
   double surface_radius_m = 0;   ///< ellipsoid radius under the vehicle (thesis Eq. 2.3) [m]
   double altitude_m = 0;         ///< radius_m - surface_radius_m [m]
-  Eigen::Vector3d v_rel;         ///< Earth-relative velocity, ECI axes [m/s]
+  Eigen::Vector3d v_rel = Eigen::Vector3d::Zero();  ///< Earth-relative velocity, ECI axes [m/s]
   double speed_rel_m_s = 0;
-  Eigen::Vector3d v_rel_hat;     ///< unit v_rel (the body axis when v_rel = 0) [-]
+  Eigen::Vector3d v_rel_hat = Eigen::Vector3d::Zero();  ///< unit v_rel (the body axis when v_rel = 0) [-]
   AtmosphereState air;
   double mach = 0;
   double dynamic_pressure_pa = 0;
   double heating_w_m2 = 0;       ///< k * q * V (thesis Eq. 3.5 in consistent units)
   double thrust_n = 0;
   double mass_flow_kg_s = 0;
-  Eigen::Vector3d body_axis;     ///< unit thrust direction [-]
+  Eigen::Vector3d body_axis = Eigen::Vector3d::Zero();  ///< unit thrust direction [-]
   /// While pitching: the unit horizontal the pitch angle is measured from (launch azimuth or
   /// the relative velocity's horizontal part) and sin, cos of the pitch angle delta [-].
-  Eigen::Vector3d pitch_horizontal;
+  Eigen::Vector3d pitch_horizontal = Eigen::Vector3d::Zero();
   double pitch_sin = 0, pitch_cos = 0;
   /// |horizontal part of v_rel| [m/s] when pitch_horizontal is its direction, else 0 (launch azimuth).
   double pitch_horizontal_speed_m_s = 0;
@@ -98,8 +99,8 @@ struct FlightPoint {
   double reference_area_m2 = 0;
   double drag_coefficient = 0, lift_coefficient = 0;
   double drag_n = 0, lift_n = 0;
-  Eigen::Vector3d gravity;       ///< gravitational acceleration [m/s^2]
-  Eigen::Vector3d acceleration;  ///< total inertial acceleration [m/s^2]
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< gravitational acceleration [m/s^2]
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< total inertial acceleration [m/s^2]
 };
 
 /// Time derivatives of the limit quantities at one point as the state moves with dy/dt (the

@@ -89,6 +89,8 @@ std::string DesignParameter::constraint() const {
   return integer ? "an integer" : "finite";
 }
 
+bool is_pitch_program_key(const std::string& canonical_key) { return canonical_key.starts_with("pitch."); }
+
 std::string canonical_design_key(const std::string& key) {
   static const std::map<std::string, std::string> aliases = {
       {"pitch_start_s", "pitch.primary.start_s"},

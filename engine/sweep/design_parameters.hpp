@@ -42,6 +42,10 @@ struct DesignParameter {
 /// pitch_length_s, pitch_rate_deg_s, stage1_propellant_kg and stage2_propellant_kg.
 std::string canonical_design_key(const std::string& key);
 
+/// True for a key of the pitch program (`pitch.primary.*`, `pitch.secondary[i].*`; canonical form):
+/// flights that differ only in such keys rise alike until their first pitch event (SharedRise).
+bool is_pitch_program_key(const std::string& canonical_key);
+
 /// The parameter for `key` (alias or canonical) on configurations shaped like `base`. Throws
 /// ConfigError "<where>: <why>" when the key names no design parameter, or a stage, booster set or
 /// pitch event `base` does not have.

@@ -1,5 +1,6 @@
 #include "engine/sweep/sweep_runner.hpp"
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/task_arena.h>
@@ -8,6 +9,7 @@
 #include <memory>
 
 #include "engine/flight/flight.hpp"
+#include "engine/sweep/shared_rises.hpp"
 
 namespace theo {
 
@@ -27,6 +29,9 @@ std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const C
                                  : 4 * static_cast<std::size_t>(oneapi::tbb::this_task_arena::max_concurrency());
   std::uint64_t next = options.begin;
   std::uint64_t delivered = options.begin;
+  // Each worker's vertical rises, kept across its chunks (results do not depend on which worker
+  // flies a case: SharedRise gives fly()'s bits).
+  oneapi::tbb::enumerable_thread_specific<SharedRises> rises([&grid] { return SharedRises(grid); });
 
   oneapi::tbb::parallel_pipeline(
       tokens,
@@ -49,9 +54,11 @@ std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const C
               oneapi::tbb::filter_mode::parallel,
               [&](std::shared_ptr<SweepBlock> block) {
                 FlightConfig cfg = base;
+                SharedRises& shared = rises.local();
                 for (std::size_t i = 0; i < block->results.size(); ++i) {
-                  configure(cfg, grid.values(block->first_case + i));
-                  block->results[i] = fly(cfg);
+                  const std::vector<double> values = grid.values(block->first_case + i);
+                  configure(cfg, values);
+                  block->results[i] = shared.fly(cfg, values);
                 }
                 return block;
               }) &

@@ -1,0 +1,165 @@
+#pragma once
+/// One flight in progress (internal to engine/flight: `fly` and SharedRise use it). Its immutable
+/// part (configuration, dynamics, time events, breakpoints) is built from the FlightConfig; all that
+/// changes as it flies is one FlightRunState (Drake's System and Context), which can be copied out
+/// at a thrust-curve breakpoint and into another flight of the same vehicle (SharedRise).
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/flight/flight_config.hpp"
+#include "engine/flight/flight_dynamics.hpp"
+#include "engine/flight/flight_history.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "engine/integrators/ode.hpp"
+#include "engine/integrators/step_maxima.hpp"
+
+namespace theo::detail {
+
+/// Time events in the order they are applied when simultaneous. (Thrust-curve breakpoints are
+/// not events: nothing changes there; they are the integrator's stops, FlightRun::breakpoints_s_.)
+enum class TimeEventKind : int {
+  BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd, PitchStart, TimeLimit,
+};
+struct TimeEvent {
+  double t_s;
+  TimeEventKind kind;
+  int index;
+};
+
+enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
+
+/// The quantities whose maxima the flight reports, in StepMaxima order.
+enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
+
+/// Everything of one flight that changes as it flies. Two flights of one configuration in equal
+/// states fly on identically, bit for bit: nothing else they hold changes.
+struct FlightRunState {
+  double t_s = 0.0;
+  FlightStateVector y = FlightStateVector::Zero();
+  FlightResult out;             ///< what is known so far (event times, lift-off, counts at the end)
+  std::size_t next_event = 0;   ///< the first time event not applied yet
+  bool done = false;            ///< the flight has ended (out.status says how)
+  /// The state is at a breakpoint inside an integration segment (SharedRise's pause), so the next
+  /// segment continues it: no segment-start bookkeeping.
+  bool inside_segment = false;
+  FlightMode mode;
+  FlightCursors cursors;
+  FlightPoint cache;            ///< the point at (cache_t_s, cache_y) when cache_valid
+  double cache_t_s = 0.0;
+  ode::Vec<idx::fed_back> cache_y = ode::Vec<idx::fed_back>::Zero();  ///< the fed-back components of the cached point's state
+  bool cache_valid = false;
+  ode::StepperState<kStateSize> stepper;
+  StepMaxima<kExtremeCount> extremes;
+  bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
+  /// Start of the current integration segment [s] and its full point, kept where the tracker
+  /// evaluates that start afresh (after an event instant); NaN otherwise.
+  double segment_start_t_s = 0.0;
+  FlightPoint segment_start;
+  double next_sample_t_s = 0.0;
+  std::size_t next_breakpoint_row = 0;  ///< the first breakpoint the history has no row for yet
+  int mode_version = 0;            ///< counts discrete changes, so each instant is sampled once per mode
+  int sampled_mode_version = -1;   ///< mode_version of the last sample
+};
+
+/// Mutable state of one flight plus the callbacks the integrator needs.
+class FlightRun {
+ public:
+  /// `with_pitch_program = false` flies the configuration without its pitch events (vertical until
+  /// burnout): the shared rise of flights that differ only in their pitch programs.
+  FlightRun(const FlightConfig& c, FlightHistory* history, bool with_pitch_program = true);
+
+  /// The whole flight: start, fly on to the end, finish.
+  FlightResult run();
+  /// The state at t = 0 (on the pad, lift-off at ignition where thrust already exceeds weight).
+  void start();
+  /// Flies on from the current state. With `pause_at_breakpoint`, returns true at the next
+  /// thrust-curve breakpoint it lands on, the state then inside that integration segment
+  /// (flying on from there takes the steps it would have taken without the pause, bit for bit:
+  /// ode::integrate_segment's stops); otherwise, and when the flight ends first, returns false
+  /// at the end.
+  bool fly_on(bool pause_at_breakpoint = false);
+  /// The burnout record of the ended flight.
+  FlightResult finish();
+
+  const FlightRunState& state() const { return s_; }
+  /// Continues from `s`, a state of a flight whose configuration equals this one's in everything
+  /// but the pitch events, all of which start after s.t_s (SharedRise).
+  void resume(const FlightRunState& s) { s_ = s; }
+  /// The boosters' thrust-curve breakpoints inside their burn, in mission time [s], ascending.
+  const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
+
+ private:
+  /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
+  /// side, witnesses, extremes).
+  const FlightPoint& point(double t, const FlightStateVector& y) {
+    if (!cached(t, y)) {
+      dyn_.evaluate(t, y, s_.mode, s_.cursors, s_.cache);
+      s_.cache_t_s = t;
+      s_.cache_y = y.head<idx::fed_back>();
+      s_.cache_valid = true;
+    }
+    return s_.cache;
+  }
+  /// The point at (t, y) for a reader of what `evaluate_kinematics` fills only (witnesses after
+  /// lift-off, the extremum search): the cached point if it is this one, else a kinematics-only
+  /// evaluation into scratch_, which is not cached (the next right-hand side is elsewhere).
+  const FlightPoint& kinematic_point(double t, const FlightStateVector& y) {
+    if (cached(t, y)) return s_.cache;
+    dyn_.evaluate_kinematics(t, y, s_.mode, s_.cursors, scratch_);
+    return scratch_;
+  }
+  /// The cache holds the point at (t, y). A point depends on t and the fed-back components only
+  /// (r, v, mass: the budget quadratures are never read), so only they are compared, bit for
+  /// bit, as one OR of their XORs (a branch per component was 2.6 % of all instructions, a
+  /// memcmp call 1.8 %); values equal but differently signed zeros only miss.
+  bool cached(double t, const FlightStateVector& y) const {
+    if (!(s_.cache_valid && t == s_.cache_t_s)) return false;
+    std::uint64_t differing_bits = 0;
+    for (int i = 0; i < idx::fed_back; ++i) {
+      differing_bits |= std::bit_cast<std::uint64_t>(y[i]) ^ std::bit_cast<std::uint64_t>(s_.cache_y[i]);
+    }
+    return differing_bits == 0;
+  }
+  /// The right-hand side changed discontinuously: drop the cached point and derivative.
+  void set_mode_changed() {
+    ++s_.mode_version;
+    s_.cache_valid = false;
+    s_.stepper.derivative_valid = false;
+    s_.extremes.break_continuity();
+  }
+  static std::vector<double> booster_breakpoints_s(const Vehicle& veh);
+  std::vector<TimeEvent> time_events() const;
+  ode::ErrorControl<kStateSize, idx::fed_back> error_control() const;
+  void sample(double t, const FlightStateVector& y);
+  StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
+  /// d/dt of limit_quantities at a full point (one filled by `evaluate`).
+  StepMaxima<kExtremeCount>::Values limit_rates(const FlightPoint& p);
+  void track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end);
+  /// The flight's own step: history rows and extremes.
+  void on_step(const ode::DenseStep<kStateSize>& d);
+  /// The witness functions at (t, y) (Witness order).
+  void witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g);
+  /// Applies the state event `event` located at the current state; false if it ends the flight.
+  void apply_state_event(int event);
+  /// Applies every time event at the current instant, in kind order, and ends the flight at final burnout.
+  void apply_time_events();
+  void apply(const TimeEvent& e, double pitch_now_rad);
+
+  const FlightConfig& c_;
+  FlightDynamics dyn_;
+  FlightHistory* history_;
+  /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
+  const std::vector<PitchEvent> pitch_events_;
+  /// Steps end exactly on these (f's time derivative jumps there), within one integration
+  /// segment: the right-hand side and the mode stay as they are.
+  const std::vector<double> breakpoints_s_;
+  const std::vector<TimeEvent> events_;  ///< sorted by time, then kind, then index
+  const ode::ErrorControl<kStateSize, idx::fed_back> ec_;  ///< the budget quadratures ride along uncontrolled
+  FlightRunState s_;
+  FlightPoint scratch_;  ///< off-cache kinematics-only evaluations (kinematic_point)
+};
+
+}  // namespace theo::detail

@@ -1,0 +1,62 @@
+/// SharedRise: flights that differ only in their pitch programs, flown on from the vertical rise's
+/// kept breakpoint states, give fly()'s results bit for bit (every recorded field, the counts of
+/// steps and right-hand sides included), whatever order their pitch starts come in, with a pitch
+/// start before the first breakpoint, on a breakpoint, between breakpoints and late in the booster
+/// burn, for a vehicle that lifts off at ignition and for one whose lift-off is a located event.
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/flight/flight.hpp"
+#include "engine/flight/shared_rise.hpp"
+#include "engine/sweep/design_parameters.hpp"
+#include "io/study.hpp"
+#include "result_bits.hpp"
+
+namespace {
+
+using theo_test::result_bits;
+const std::string kValidation = std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml";
+
+/// The RSRM curve's first breakpoints (studies/catalog/rsrm_thrust.csv): 1, 2, 4, 6, 8, 10, 13, 16 s.
+/// Pitch starts: before the first (nothing to share), on one (10 s: the segment ends there in both
+/// flights), between, late, and out of order, so states kept for a later start serve earlier ones.
+const std::vector<double> kPitchStarts_s{13.7, 0.5, 8.7, 10.0, 18.7, 9.7, 45.0, 16.0, 8.7};
+
+void check_against_fly(const theo::FlightConfig& base) {
+  const theo::DesignParameter start = theo::find_design_parameter("pitch_start_s", base, "test");
+  const theo::DesignParameter rate = theo::find_design_parameter("pitch_rate_deg_s", base, "test");
+  theo::SharedRise rise(base);
+  theo::FlightConfig c = base;
+  for (std::size_t i = 0; i < kPitchStarts_s.size(); ++i) {
+    INFO("pitch start " << kPitchStarts_s[i] << " s");
+    start.apply(c, kPitchStarts_s[i]);
+    rate.apply(c, i % 2 ? -0.3 : -0.45);  // the rise is shared whatever follows it
+    const theo::FlightResult shared = rise.fly(c);
+    const theo::FlightResult alone = theo::fly(c);
+    REQUIRE(result_bits(shared) == result_bits(alone));
+  }
+  // The rise was flown and kept (not every case fell back to flying alone): a state at each
+  // breakpoint up to the first one at or after the latest start, 45 s: the 21st, at 47 s.
+  CHECK(rise.kept_states() == 21);
+}
+
+}  // namespace
+
+TEST_CASE("SharedRise: each pitch program flown on from the shared rise is fly()'s, bit for bit",
+          "[flight][shared_rise]") {
+  const theo::Study st = theo::load_study(kValidation);
+  SECTION("lift-off at ignition") {
+    REQUIRE(theo::fly(st.flight).liftoff_time_s == 0.0);
+    check_against_fly(st.flight);
+  }
+  SECTION("lift-off located inside the rise") {
+    // Thrust to weight 0.942 at ignition: the vehicle lifts off at 5.0 s, when the RSRM thrust has
+    // risen and propellant has burnt (a state event between the 4 s and 6 s breakpoints).
+    const theo::Study heavy = theo::load_study(kValidation, {"vehicle.payload_mass_kg=1400000.0"});
+    const double liftoff_s = theo::fly(heavy.flight).liftoff_time_s;
+    REQUIRE(liftoff_s > 4.0);
+    REQUIRE(liftoff_s < 6.0);
+    check_against_fly(heavy.flight);
+  }
+}
