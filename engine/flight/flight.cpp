@@ -114,7 +114,8 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
       });
 }
 
-void FlightRun::on_step(const ode::DenseStep<kStateSize>& d) {
+// Inline into the integrator as the lambdas they replace were (out of line: +0.9 % instructions).
+[[gnu::always_inline]] inline void FlightRun::on_step(const ode::DenseStep<kStateSize>& d) {
   if (history_) {
     while (s_.next_sample_t_s <= d.t_end) {
       if (s_.next_sample_t_s > d.t_begin) sample(s_.next_sample_t_s, d.at(s_.next_sample_t_s));
@@ -132,7 +133,8 @@ void FlightRun::on_step(const ode::DenseStep<kStateSize>& d) {
   track_extremes(d, y_end);
 }
 
-void FlightRun::witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g) {
+[[gnu::always_inline]] inline void FlightRun::witness(double t, const FlightStateVector& y,
+                                                      std::array<double, kWitnessCount>& g) {
   // Before lift-off the pad balance needs thrust and gravity; after it, every witness reads
   // kinematic quantities only (heating, altitude), so event location costs no forces.
   const bool lifted_off = s_.mode.lifted_off;
