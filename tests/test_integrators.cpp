@@ -507,3 +507,29 @@ TEST_CASE("integrators: the step controller's inverse root matches pow to a few 
   CHECK(theo::ode::step_factor(1e30, 3) == theo::ode::kMinStepFactor);
   CHECK(theo::ode::step_factor(1.0, 4) == Approx(theo::ode::kSafetyFactor).epsilon(1e-15));
 }
+
+TEST_CASE("integrators: a stage burning down takes few rejected steps (predictive step control)", "[integrators]") {
+  // v' = T/m, m' = -mdot from m0 = 1 to 0.001 m0 (T = 3, mdot = 1): v = (T/mdot) ln(m0/m) in closed
+  // form. The error constant of a step grows like m^-6 (the 5th derivative of 1/m) as the stage
+  // burns down, by more than the 1/0.9^5 = 1.69 the safety factor allows once a step burns 9 % of
+  // what is left, so a controller that takes it for constant proposes steps that fail: the plain
+  // factor was rejected on 18 of 40 attempts here (17 of 38 with RK4(3) forced steps).
+  // Gustafsson's predictive factor extrapolates the trend: 1 rejection.
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43);
+  INFO(name(m));
+  constexpr double kThrust = 3.0, kFlow = 1.0, kEnd = 0.999, kTol = 1e-6;
+  const auto stage = [&](double, const ode::Vec<2>& y, ode::Vec<2>& dydt) {
+    dydt[0] = kThrust / y[1];
+    dydt[1] = -kFlow;
+  };
+  const IntegratorOptions o = options(m, 0.0, kTol);
+  ode::StepperState<2> st;
+  const ode::Vec<2> y = run<2>(stage, ode::Vec<2>(0.0, 1.0), kEnd, o, kTol, &st);
+  INFO("accepted " << st.accepted_steps << ", rejected " << st.rejected_steps);
+  CHECK(y[1] == Approx(1.0 - kEnd).epsilon(1e-9));
+  // Global error <= steps x the local allowance atol + rtol |v| (v' does not depend on v: no
+  // amplification), |v| <= 21.
+  const double v_exact = kThrust / kFlow * std::log(1.0 / (1.0 - kEnd));
+  CHECK(std::abs(y[0] - v_exact) <= st.accepted_steps * kTol * (1.0 + v_exact));
+  CHECK(st.rejected_steps <= 2);
+}

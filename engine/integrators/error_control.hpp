@@ -73,15 +73,35 @@ double inverse_root(double x) {
 
 /// Factor by which the step that produced `enorm` (an error estimate of order `error_order` = q)
 /// may be scaled for the next one: kSafetyFactor enorm^(-1/(q+1)), clamped.
+/// Below (kSafetyFactor / kMaxStepFactor)^(q+1) >= 1.9e-4 (q <= 4) every step factor is clamped
+/// to the maximum; this also keeps zero and subnormal norms out of inverse_root's domain.
+inline constexpr double kSaturatedErrorNorm = 1e-4;
+
 inline double step_factor(double enorm, int error_order) {
-  // Below (kSafetyFactor / kMaxStepFactor)^(q+1) >= 1.9e-4 (q <= 4) every factor is clamped to
-  // the maximum; this also keeps zero and subnormal norms out of inverse_root's domain.
-  constexpr double kSaturatedErrorNorm = 1e-4;
   if (enorm < kSaturatedErrorNorm) return kMaxStepFactor;
   const double root = error_order == 3   ? inverse_root<4>(enorm)   // RK4(3)
                       : error_order == 4 ? inverse_root<5>(enorm)   // Dormand-Prince 5(4)
                                          : std::pow(enorm, -1.0 / (error_order + 1));
   return std::clamp(kSafetyFactor * root, kMinStepFactor, kMaxStepFactor);
+}
+
+/// Floor of the previous step's error norm in the predictive factor: a step far inside the
+/// tolerance says little about the error's trend (Hairer & Wanner's RADAU5 uses the same 1e-2).
+inline constexpr double kPredictiveErrorFloor = 1e-2;
+
+/// Gustafsson's predictive factor (ACM TOMS 20(4), 1994; the `PRED` option of Hairer & Wanner's
+/// RADAU5): after an accepted step h with error norm `enorm`, following an accepted step h_previous
+/// with `previous_enorm` (floored at kPredictiveErrorFloor), the error's trend per step is
+/// extrapolated: kSafetyFactor (h / h_previous) (previous_enorm / enorm^2)^(1/(q+1)), clamped like
+/// step_factor. The controller takes the smaller of this and step_factor: where the error
+/// constant grows step by step (a stage burning down: the derivatives of T/m grow like m^-(q+2)),
+/// the plain factor overshoots and every other step was rejected. For enorm >= kSaturatedErrorNorm
+/// (so the ratio below is >= 1e-8, inside inverse_root's domain).
+inline double predictive_step_factor(double h, double h_previous, double enorm, double previous_enorm,
+                                     int error_order) {
+  const double ratio = enorm * enorm / previous_enorm;
+  const double root = error_order == 4 ? inverse_root<5>(ratio) : std::pow(ratio, -1.0 / (error_order + 1));
+  return std::clamp(kSafetyFactor * (h / h_previous) * root, kMinStepFactor, kMaxStepFactor);
 }
 
 }  // namespace theo::ode

@@ -53,6 +53,10 @@ struct StepperState {
   long accepted_steps = 0;
   long rejected_steps = 0;
   long low_order_attempts = 0;  ///< forced steps tried with RK4(3) (accepted or, then, rejected)
+  /// The last accepted Dormand–Prince step [s] and its error norm (floored at
+  /// kPredictiveErrorFloor) since the last discontinuity, for predictive_step_factor (h 0: none).
+  double accepted_h = 0.0;
+  double accepted_error_norm = 0.0;
 };
 
 enum class SegmentEnd { ReachedEnd, StateEvent, NonFinite, StepFailure };
@@ -92,6 +96,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     f(t, y, k1);
     ++st.rhs_evaluations;
   }
+  if (!st.derivative_valid) st.accepted_h = 0.0;  // a discontinuity: the error's trend starts anew
   st.derivative_valid = false;
   std::array<double, K> g0{}, g1{};
   witness(t, y, g0);
@@ -150,7 +155,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
           ++st.rejected_steps;
           continue;
         }
-        const double factor = step_factor(enorm, a.error_order);
+        double factor = step_factor(enorm, a.error_order);
         if (enorm > 1.0) {
           h = hs * std::min(factor, 1.0);
           ++st.rejected_steps;
@@ -160,7 +165,15 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
           }
           continue;
         }
-        // Accepted. A step shortened to land on a stop or t_end says nothing against the longer one wanted.
+        // Accepted: the smaller of the plain and the predictive factor, once an accepted step before
+        // gives the error's trend (below kSaturatedErrorNorm the step is far inside the tolerance
+        // anyway). A step shortened to land on a stop or t_end says nothing against the longer one wanted.
+        if (st.accepted_h > 0.0 && enorm >= kSaturatedErrorNorm) {
+          factor = std::min(factor, predictive_step_factor(hs, st.accepted_h, enorm, st.accepted_error_norm,
+                                                           a.error_order));
+        }
+        st.accepted_h = hs;
+        st.accepted_error_norm = std::max(kPredictiveErrorFloor, enorm);
         h = clipped ? std::max(hs * factor, h_wanted) : hs * factor;
       }
     } else {
