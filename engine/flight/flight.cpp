@@ -19,19 +19,32 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-FlightRun::FlightRun(const FlightConfig& c, FlightHistory* history, bool with_pitch_program)
-    : c_(c), dyn_(c), history_(history),
-      pitch_events_(c.initial_state || !with_pitch_program ? std::vector<PitchEvent>{}
-                                                           : c.pitch.events(c.vehicle.final_burnout_s())),
-      breakpoints_s_(booster_breakpoints_s(c.vehicle)), events_(time_events()), ec_(error_control()) {}
-
-std::vector<double> FlightRun::booster_breakpoints_s(const Vehicle& veh) {
+namespace {
+/// The boosters' thrust-curve breakpoints inside their burn (VehicleRun::breakpoints_s).
+std::vector<double> booster_breakpoints_s(const Vehicle& veh) {
   if (!veh.boosters) return {};
   std::vector<double> t = veh.boosters->breakpoints_s();
   const double t_end = veh.boosters->burn_time_s();
   std::erase_if(t, [&](double x) { return !(x > 0 && x < t_end); });
   return t;
 }
+}  // namespace
+
+VehicleRun::VehicleRun(const FlightConfig& c) : dynamics(c), breakpoints_s(booster_breakpoints_s(c.vehicle)) {}
+
+FlightRun::FlightRun(const FlightConfig& c, FlightHistory* history, bool with_pitch_program)
+    : FlightRun(c, std::make_shared<const VehicleRun>(c), history, with_pitch_program) {}
+
+FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle)
+    : FlightRun(c, std::move(vehicle), nullptr, true) {}
+
+FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
+                     bool with_pitch_program)
+    : c_(c), vehicle_(std::move(vehicle)), dyn_(vehicle_->dynamics), breakpoints_s_(vehicle_->breakpoints_s),
+      history_(history),
+      pitch_events_(c.initial_state || !with_pitch_program ? std::vector<PitchEvent>{}
+                                                           : c.pitch.events(c.vehicle.final_burnout_s())),
+      events_(time_events()), ec_(error_control()) {}
 
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;

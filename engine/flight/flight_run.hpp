@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/flight/flight_config.hpp"
@@ -64,12 +65,26 @@ struct FlightRunState {
   int sampled_mode_version = -1;   ///< mode_version of the last sample
 };
 
+/// What a flight's vehicle fixes before it flies: the right-hand side's per-flight constants
+/// (the booster curve's segment lines: a tenth of a flight's set-up) and the integrator's stops.
+/// Immutable; flights that differ only in their pitch programs share one (SharedRise).
+struct VehicleRun {
+  explicit VehicleRun(const FlightConfig& c);
+  const FlightDynamics dynamics;
+  /// The boosters' thrust-curve breakpoints inside their burn, in mission time [s], ascending:
+  /// steps end exactly on them (f's time derivative jumps there) within one integration segment.
+  const std::vector<double> breakpoints_s;
+};
+
 /// Mutable state of one flight plus the callbacks the integrator needs.
 class FlightRun {
  public:
   /// `with_pitch_program = false` flies the configuration without its pitch events (vertical until
   /// burnout): the shared rise of flights that differ only in their pitch programs.
   FlightRun(const FlightConfig& c, FlightHistory* history, bool with_pitch_program = true);
+  /// A flight of `c` with the vehicle part of another flight whose configuration equals `c` in
+  /// everything but the pitch program (SharedRise; the dynamics never read the pitch program).
+  FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle);
 
   /// The whole flight: start, fly on to the end, finish.
   FlightResult run();
@@ -88,10 +103,11 @@ class FlightRun {
   /// Continues from `s`, a state of a flight whose configuration equals this one's in everything
   /// but the pitch events, all of which start after s.t_s (SharedRise).
   void resume(const FlightRunState& s) { s_ = s; }
-  /// The boosters' thrust-curve breakpoints inside their burn, in mission time [s], ascending.
-  const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
+  const std::shared_ptr<const VehicleRun>& vehicle() const { return vehicle_; }
 
  private:
+  FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
+            bool with_pitch_program);
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
   /// side, witnesses, extremes).
   const FlightPoint& point(double t, const FlightStateVector& y) {
@@ -130,7 +146,6 @@ class FlightRun {
     s_.stepper.derivative_valid = false;
     s_.extremes.break_continuity();
   }
-  static std::vector<double> booster_breakpoints_s(const Vehicle& veh);
   std::vector<TimeEvent> time_events() const;
   ode::ErrorControl<kStateSize, idx::fed_back> error_control() const;
   void sample(double t, const FlightStateVector& y);
@@ -149,13 +164,12 @@ class FlightRun {
   void apply(const TimeEvent& e, double pitch_now_rad);
 
   const FlightConfig& c_;
-  FlightDynamics dyn_;
+  const std::shared_ptr<const VehicleRun> vehicle_;
+  const FlightDynamics& dyn_;                ///< vehicle_->dynamics
+  const std::vector<double>& breakpoints_s_;  ///< vehicle_->breakpoints_s
   FlightHistory* history_;
   /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
   const std::vector<PitchEvent> pitch_events_;
-  /// Steps end exactly on these (f's time derivative jumps there), within one integration
-  /// segment: the right-hand side and the mode stay as they are.
-  const std::vector<double> breakpoints_s_;
   const std::vector<TimeEvent> events_;  ///< sorted by time, then kind, then index
   const ode::ErrorControl<kStateSize, idx::fed_back> ec_;  ///< the budget quadratures ride along uncontrolled
   FlightRunState s_;

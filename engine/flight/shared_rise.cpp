@@ -40,7 +40,7 @@ FlightResult SharedRise::fly(const FlightConfig& config) {
   const auto after = std::lower_bound(r.states.begin(), r.states.end(), first_pitch_s,
                                       [](const detail::FlightRunState& s, double t) { return s.t_s < t; });
   if (after == r.states.begin()) return theo::fly(config);  // no breakpoint before the first event
-  detail::FlightRun run(config, nullptr);
+  detail::FlightRun run(config, r.run.vehicle());
   run.resume(*(after - 1));
   run.fly_on();
   return run.finish();
