@@ -18,12 +18,15 @@ class AtmosphereModel {
 
   /// Air at geometric altitude `altitude_m` [m]. `hint` is a per-flight cursor (start it at 0).
   AtmosphereState at(double altitude_m, std::size_t& hint) const {
-    return std::visit([&](const auto& m) { return m.at(altitude_m, hint); }, model_);
+    // The standard atmosphere first, without the visit's dispatch (0.9 % of a sweep).
+    if (const auto* us76 = std::get_if<Us76Atmosphere>(&model_)) return us76->at(altitude_m, hint);
+    return std::get<TableAtmosphere>(model_).at(altitude_m, hint);
   }
   /// d(density)/d(altitude) at `altitude_m` [kg/m^4], of the same interpolant `at` uses (at a
   /// piece or table boundary: the piece above it; 0 where `at` is clamped).
   double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
-    return std::visit([&](const auto& m) { return m.density_gradient_kg_m4(altitude_m, hint); }, model_);
+    if (const auto* us76 = std::get_if<Us76Atmosphere>(&model_)) return us76->density_gradient_kg_m4(altitude_m, hint);
+    return std::get<TableAtmosphere>(model_).density_gradient_kg_m4(altitude_m, hint);
   }
 
  private:

@@ -150,6 +150,10 @@ double upper_temperature_k(double z_m) {
   return kTinf_K - (kTinf_K - kT10_K) * std::exp(-kLambda_1_m * xi_m);
 }
 
+}  // namespace
+
+namespace us76_detail {
+
 /// Everything derived from the tables once; the lookup only reads it.
 struct Model {
   struct Layer {
@@ -350,6 +354,12 @@ struct Model {
   }
 };
 
+}  // namespace us76_detail
+
+namespace {
+
+using us76_detail::Model;
+
 const Model& model() {
   static const Model m;  // thread-safe one-time initialisation
   return m;
@@ -357,8 +367,10 @@ const Model& model() {
 
 }  // namespace
 
+Us76Atmosphere::Us76Atmosphere() : model_(&model()) {}
+
 AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) const {
-  const Model& m = model();
+  const Model& m = *model_;
   if (!(altitude_m >= kBottom_m)) {
     if (altitude_m < kBottom_m) return m.bottom;
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -384,7 +396,7 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
 }
 
 double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
-  const Model& m = model();
+  const Model& m = *model_;
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
   if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * m.top_log_pressure_slope_1_m;

@@ -12,8 +12,14 @@
 
 namespace theo {
 
+namespace us76_detail {
+struct Model;
+}
+
 class Us76Atmosphere {
  public:
+  /// Holds the one tabulation (built on first use, thread-safe), so lookups need no guard.
+  Us76Atmosphere();
   /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (the
   /// tabulation is indexed by altitude bins).
   AtmosphereState at(double altitude_m, std::size_t& hint) const;
@@ -27,6 +33,9 @@ class Us76Atmosphere {
     std::size_t hint = 0;
     return at(altitude_m, hint);
   }
+
+ private:
+  const us76_detail::Model* model_;
 };
 
 }  // namespace theo
