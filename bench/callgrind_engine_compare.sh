@@ -4,8 +4,10 @@
 #   bench/callgrind_engine_compare.sh OLD_THEO NEW_THEO
 # Flies one slice of the Table 2.4 grid (stage-1 propellant 850 t, stage-2 500 t: 11 x 12 x 27 =
 # 3,564 cases, every pitch start, length and rate) on one thread through `theo sweep`, collecting
-# only inside theo::fly (the sweep's writing and set-up are excluded); old at 1e-8, new at 1e-8 and
-# at the study's rule (1e-7). Prints instructions per trajectory and the ratios.
+# only inside each case's flight (the sweep's writing and set-up are excluded): theo::fly, or, in an
+# engine whose sweeps share the vertical rise, theo::SharedRises::fly (which includes the shared
+# rise and the per-vehicle set-up); old at 1e-8, new at 1e-8 and at the study's rule (1e-7).
+# Prints instructions per trajectory and the ratios.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 old=${1:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
@@ -14,7 +16,9 @@ study=$table_2_4
 slice=(--set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' --set 'sweep.axes.stage2_propellant_kg={values=[500000.0]}')
 count() {  # label binary extra-args...
   local label=$1 theo=$2; shift 2
-  valgrind --tool=callgrind --callgrind-out-file="$out/$label.cg" --toggle-collect='theo::fly*' \
+  local flight='theo::fly*'
+  if nm -C "$theo" | grep 'theo::SharedRises::fly' >/dev/null; then  # (grep -q would cut nm's pipe) flight='theo::SharedRises::fly*'; fi
+  valgrind --tool=callgrind --callgrind-out-file="$out/$label.cg" --toggle-collect="$flight" \
     "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads 1 "${slice[@]}" "$@" \
     >"$out/$label.log" 2>"$out/$label.err"
   local cases instr
