@@ -17,7 +17,8 @@ slice=(--set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' --set 'sweep.
 count() {  # label binary extra-args...
   local label=$1 theo=$2; shift 2
   local flight='theo::fly*'
-  if nm -C "$theo" | grep 'theo::SharedRises::fly' >/dev/null; then  # (grep -q would cut nm's pipe) flight='theo::SharedRises::fly*'; fi
+  # (not grep -q: it would close nm's pipe early, and pipefail would count that as no match)
+  if nm -C "$theo" | grep 'theo::SharedRises::fly' >/dev/null; then flight='theo::SharedRises::fly*'; fi
   valgrind --tool=callgrind --callgrind-out-file="$out/$label.cg" --toggle-collect="$flight" \
     "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads 1 "${slice[@]}" "$@" \
     >"$out/$label.log" 2>"$out/$label.err"
