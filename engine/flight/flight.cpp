@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <bit>
-#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -16,10 +14,9 @@ namespace theo {
 namespace detail {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
 
-namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 /// The boosters' thrust-curve breakpoints inside their burn (VehicleRun::breakpoints_s).
 std::vector<double> booster_breakpoints_s(const Vehicle& veh) {
   if (!veh.boosters) return {};
@@ -28,6 +25,7 @@ std::vector<double> booster_breakpoints_s(const Vehicle& veh) {
   std::erase_if(t, [&](double x) { return !(x > 0 && x < t_end); });
   return t;
 }
+
 }  // namespace
 
 VehicleRun::VehicleRun(const FlightConfig& c) : dynamics(c), breakpoints_s(booster_breakpoints_s(c.vehicle)) {}

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -57,7 +58,7 @@ struct FlightRunState {
   bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
   /// Start of the current integration segment [s] and its full point, kept where the tracker
   /// evaluates that start afresh (after an event instant); NaN otherwise.
-  double segment_start_t_s = 0.0;
+  double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
   FlightPoint segment_start;
   double next_sample_t_s = 0.0;
   std::size_t next_breakpoint_row = 0;  ///< the first breakpoint the history has no row for yet
