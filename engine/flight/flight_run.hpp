@@ -67,7 +67,7 @@ struct FlightRunState {
 };
 
 /// What a flight's vehicle fixes before it flies: the right-hand side's per-flight constants
-/// (the booster curve's segment lines: a tenth of a flight's set-up) and the integrator's stops.
+/// (mostly the booster curve's segment lines: 60 % of a flight's set-up) and the integrator's stops.
 /// Immutable; flights that differ only in their pitch programs share one (SharedRise).
 struct VehicleRun {
   explicit VehicleRun(const FlightConfig& c);
@@ -77,7 +77,8 @@ struct VehicleRun {
   const std::vector<double> breakpoints_s;
 };
 
-/// Mutable state of one flight plus the callbacks the integrator needs.
+/// One flight: its immutable parts (configuration, vehicle part, time events), its state
+/// (FlightRunState) and the callbacks the integrator needs.
 class FlightRun {
  public:
   /// `with_pitch_program = false` flies the configuration without its pitch events (vertical until
