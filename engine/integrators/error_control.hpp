@@ -71,18 +71,23 @@ double inverse_root(double x) {
   return y;
 }
 
-/// Factor by which the step that produced `enorm` (an error estimate of order `error_order` = q)
-/// may be scaled for the next one: kSafetyFactor enorm^(-1/(q+1)), clamped.
+/// x^(-1/(q+1)) for an error estimate of order q: inverse_root for the orders the steppers have
+/// (RK4(3): q = 3, Dormand–Prince 5(4): q = 4), std::pow for any other.
+inline double inverse_order_root(double x, int error_order) {
+  return error_order == 3   ? inverse_root<4>(x)
+         : error_order == 4 ? inverse_root<5>(x)
+                            : std::pow(x, -1.0 / (error_order + 1));
+}
+
 /// Below (kSafetyFactor / kMaxStepFactor)^(q+1) >= 1.9e-4 (q <= 4) every step factor is clamped
 /// to the maximum; this also keeps zero and subnormal norms out of inverse_root's domain.
 inline constexpr double kSaturatedErrorNorm = 1e-4;
 
+/// Factor by which the step that produced `enorm` (an error estimate of order `error_order` = q)
+/// may be scaled for the next one: kSafetyFactor enorm^(-1/(q+1)), clamped.
 inline double step_factor(double enorm, int error_order) {
   if (enorm < kSaturatedErrorNorm) return kMaxStepFactor;
-  const double root = error_order == 3   ? inverse_root<4>(enorm)   // RK4(3)
-                      : error_order == 4 ? inverse_root<5>(enorm)   // Dormand-Prince 5(4)
-                                         : std::pow(enorm, -1.0 / (error_order + 1));
-  return std::clamp(kSafetyFactor * root, kMinStepFactor, kMaxStepFactor);
+  return std::clamp(kSafetyFactor * inverse_order_root(enorm, error_order), kMinStepFactor, kMaxStepFactor);
 }
 
 /// Floor of the previous step's error norm in the predictive factor: a step far inside the
@@ -99,8 +104,7 @@ inline constexpr double kPredictiveErrorFloor = 1e-2;
 /// (so the ratio below is >= 1e-8, inside inverse_root's domain).
 inline double predictive_step_factor(double h, double h_previous, double enorm, double previous_enorm,
                                      int error_order) {
-  const double ratio = enorm * enorm / previous_enorm;
-  const double root = error_order == 4 ? inverse_root<5>(ratio) : std::pow(ratio, -1.0 / (error_order + 1));
+  const double root = inverse_order_root(enorm * enorm / previous_enorm, error_order);
   return std::clamp(kSafetyFactor * (h / h_previous) * root, kMinStepFactor, kMaxStepFactor);
 }
 

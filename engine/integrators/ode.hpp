@@ -95,8 +95,8 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
   } else {
     f(t, y, k1);
     ++st.rhs_evaluations;
+    st.accepted_h = 0.0;  // a discontinuity: the error's trend starts anew
   }
-  if (!st.derivative_valid) st.accepted_h = 0.0;  // a discontinuity: the error's trend starts anew
   st.derivative_valid = false;
   std::array<double, K> g0{}, g1{};
   witness(t, y, g0);
