@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "engine/models/geodetic.hpp"
@@ -93,7 +94,9 @@ TEST_CASE("planet choices: sphere, point mass and non-rotating variants change o
   CHECK(c.gm_m3_s2 == kWgs84.gm_m3_s2);
   const Planet p(c, GravityModelKind::CentralJ2);
   const Eigen::Vector3d r(4.0e6, 3.0e6, 4.0e6);
-  // Point-mass field: -mu r / |r|^3 exactly.
-  CHECK((p.gravity(r) + c.gm_m3_s2 / std::pow(r.norm(), 3) * r).norm() < 1e-15);
+  // Point-mass field: -mu r / |r|^3, to rounding (a few ulps of |g|: the model forms mu / |r|^3
+  // from 1 / |r| by multiplications, which round differently from one division by |r|^3).
+  const Eigen::Vector3d point_mass = -c.gm_m3_s2 / std::pow(r.norm(), 3) * r;
+  CHECK((p.gravity(r) - point_mass).norm() < 4.0 * std::numeric_limits<double>::epsilon() * point_mass.norm());
   CHECK(p.altitude_m(r) == Approx(r.norm() - kA).epsilon(1e-14));
 }

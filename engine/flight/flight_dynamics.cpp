@@ -145,7 +145,7 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     p.lift_n = 0.0;
   }
 
-  p.gravity = c_.planet.gravity(p.r);
+  p.gravity = c_.planet.gravity(p.r, 1.0 / p.radius_m);
   if (mode.lifted_off) {
     p.acceleration = p.gravity + (thrust * p.body_axis + aero) * (1.0 / p.mass_kg);
   } else {

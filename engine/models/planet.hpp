@@ -57,17 +57,22 @@ class Planet {
   /// Gravitational acceleration at ECI position r [m], in ECI [m/s^2] (no centrifugal term:
   /// we integrate in the inertial frame). Inline, as surface_radius_m: once per evaluation.
   Eigen::Vector3d gravity(const Eigen::Vector3d& r) const {
-    const double r2 = r.squaredNorm();
-    const double rn = std::sqrt(r2);
+    return gravity(r, 1.0 / r.norm());
+  }
+  /// The same for a caller that has 1 / |r| [1/m] already (the right-hand side): multiplications
+  /// instead of a square root and three divisions.
+  Eigen::Vector3d gravity(const Eigen::Vector3d& r, double inv_r_1_m) const {
+    const double inv_r2 = inv_r_1_m * inv_r_1_m;
     if (gravity_ == GravityModelKind::ThesisInverseSquare) {
-      const double r0 = surface_radius_m(r.z() / rn);
-      const double g = thesis_g0_m_s2_ * (r0 * r0) / r2;  // Eq. 2.4 with r0 + h = |r|
-      return (-g / rn) * r;
+      const double r0 = surface_radius_m(r.z() * inv_r_1_m);
+      const double g = thesis_g0_m_s2_ * (r0 * r0) * inv_r2;  // Eq. 2.4 with r0 + h = |r|
+      return (-g * inv_r_1_m) * r;
     }
     // Point mass + J2 (Vallado, Fundamentals of Astrodynamics, Eq. 8-33 in ECI).
-    const double mu_r3 = c_.gm_m3_s2 / (r2 * rn);
-    const double k = j2_factor_m2_ / r2;
-    const double z2 = r.z() * r.z() / r2;
+    const double mu_r3 = c_.gm_m3_s2 * inv_r2 * inv_r_1_m;
+    const double k = j2_factor_m2_ * inv_r2;
+    const double sin_lat = r.z() * inv_r_1_m;
+    const double z2 = sin_lat * sin_lat;
     const double fxy = 1.0 + k * (1.0 - 5.0 * z2);
     const double fz = 1.0 + k * (3.0 - 5.0 * z2);
     return {-mu_r3 * fxy * r.x(), -mu_r3 * fxy * r.y(), -mu_r3 * fz * r.z()};
