@@ -285,6 +285,9 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   o.method = method == "adaptive" ? IntegratorMethod::DormandPrince45 : IntegratorMethod::FixedRk4;
   // Defaults from the struct; ranges from IntegratorOptions::validate (one place for each).
   o.relative_tolerance = s->number("relative_tolerance", o.relative_tolerance);
+  if (s->has("relative_tolerance_after_boosters")) {
+    o.relative_tolerance_after_boosters = s->number("relative_tolerance_after_boosters");
+  }
   o.position_tolerance_m = s->number("position_tolerance_m", o.position_tolerance_m);
   o.velocity_tolerance_m_s = s->number("velocity_tolerance_m_s", o.velocity_tolerance_m_s);
   o.mass_tolerance_kg = s->number("mass_tolerance_kg", o.mass_tolerance_kg);
@@ -474,7 +477,11 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   }
   fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));
   fc.vehicle = read_vehicle(vehicle_s, cat);
-  fc.integrator = read_integrator(root.optional_section("integrator"), fc.max_flight_time_s);
+  const std::optional<TomlSection> integrator_s = root.optional_section("integrator");
+  fc.integrator = read_integrator(integrator_s, fc.max_flight_time_s);
+  if (fc.integrator.relative_tolerance_after_boosters && !fc.vehicle.boosters) {
+    integrator_s->fail("relative_tolerance_after_boosters", "the vehicle has no boosters to separate");
+  }
   if (auto sh = root.optional_section("shroud")) {
     fc.shroud_jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
                                                   fc.shroud_jettison_heating_w_m2, is_positive, "> 0");

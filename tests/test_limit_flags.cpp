@@ -79,6 +79,19 @@ TEST_CASE("integrator options: absolute tolerances are settable and validated", 
   o = {};
   o.relative_tolerance = 1e-15;
   CHECK_THROWS_WITH(o.validate(), "relative_tolerance = 1e-15: must be in [1e-14, 1e-2]");
+  o = {};
+  o.relative_tolerance_after_boosters = std::nan("");
+  CHECK_THROWS_WITH(o.validate(), "relative_tolerance_after_boosters = nan: must be in [1e-14, 1e-2]");
+  CHECK_FALSE(theo::load_study(kValidation).flight.integrator.relative_tolerance_after_boosters);
+  CHECK(theo::load_study(kValidation, {"integrator.relative_tolerance_after_boosters=5e-7"})
+            .flight.integrator.relative_tolerance_after_boosters == 5e-7);
+  // A vehicle without boosters has no separation to loosen from: refused, not ignored.
+  const auto no_boosters = theo::test::run_theo("fly " + std::string(THEO_SOURCE_DIR) +
+                                                "/studies/configurations/config_e_two_stage_100t.toml"
+                                                " --set integrator.relative_tolerance_after_boosters=5e-7");
+  CHECK(no_boosters.exit_code == 2);
+  CHECK(no_boosters.output.find("config_e_two_stage_100t.toml: integrator.relative_tolerance_after_boosters = "
+                                "5e-07: the vehicle has no boosters to separate") != std::string::npos);
 
   const theo::Study st = theo::load_study(kValidation, {"integrator.position_tolerance_m=1e-6",
                                                          "integrator.velocity_tolerance_m_s=1e-9",

@@ -53,3 +53,22 @@ TEST_CASE("validation study: adaptive DP45 and fine fixed-step RK4 agree within 
   CHECK(adaptive.stage_separation_s == Approx(rk4.stage_separation_s).margin(1e-9));
   CHECK(adaptive.shroud_jettison_s == Approx(rk4.shroud_jettison_s).margin(1e-3));
 }
+
+TEST_CASE("validation study: a looser tolerance from booster separation on leaves the booster phase as it "
+          "was and burnout within the accuracy goal",
+          "[flight][convergence]") {
+  using M = theo::IntegratorMethod;
+  const auto plain = fly_with(M::DormandPrince45, 1e-7, 0.1);
+  static const theo::Study study =
+      theo::load_study(std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml",
+                       {"integrator.relative_tolerance=1e-7", "integrator.relative_tolerance_after_boosters=5e-7"});
+  const auto split = theo::fly(study.flight);
+  // Bit for bit the same flight until separation: its instant and the booster phase's maxima.
+  CHECK(split.booster_separation_s == plain.booster_separation_s);
+  CHECK(split.max_dynamic_pressure_pa == plain.max_dynamic_pressure_pa);
+  CHECK(split.max_dynamic_pressure_time_s == plain.max_dynamic_pressure_time_s);
+  CHECK(split.max_q_alpha_pa_rad == plain.max_q_alpha_pa_rad);
+  // Then fewer evaluations, and burnout within the goal of a converged reference.
+  CHECK(split.rhs_evaluations < plain.rhs_evaluations);
+  check_within_goal(split, fly_with(M::DormandPrince45, 1e-10, 0.1));
+}

@@ -42,7 +42,7 @@ FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> ve
       history_(history),
       pitch_events_(c.initial_state || !with_pitch_program ? std::vector<PitchEvent>{}
                                                            : c.pitch.events(c.vehicle.final_burnout_s())),
-      events_(time_events()), ec_(error_control()) {}
+      events_(time_events()), ec_(error_control(false)), ec_after_boosters_(error_control(true)) {}
 
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
@@ -72,10 +72,11 @@ std::vector<TimeEvent> FlightRun::time_events() const {
   return ev;
 }
 
-ode::ErrorControl<kStateSize, idx::fed_back> FlightRun::error_control() const {
+ode::ErrorControl<kStateSize, idx::fed_back> FlightRun::error_control(bool after_boosters) const {
   const IntegratorOptions& opt = c_.integrator;
   ode::ErrorControl<kStateSize, idx::fed_back> ec;
-  ec.rtol = opt.relative_tolerance;
+  ec.rtol = after_boosters ? opt.relative_tolerance_after_boosters.value_or(opt.relative_tolerance)
+                           : opt.relative_tolerance;
   ec.atol.segment<3>(idx::r).setConstant(opt.position_tolerance_m);
   ec.atol.segment<3>(idx::v).setConstant(opt.velocity_tolerance_m_s);
   ec.atol[idx::mass] = opt.mass_tolerance_kg;
@@ -316,7 +317,8 @@ bool FlightRun::fly_on(bool pause_at_breakpoint) {
     }
     s_.inside_segment = false;
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(
-        rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator, ec_, s_.stepper, breakpoints_s_);
+        rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator,
+        s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_, s_.stepper, breakpoints_s_);
     switch (seg.end) {
       case ode::SegmentEnd::NonFinite:
         s_.out.status = FlightStatus::NonFinite;

@@ -149,7 +149,8 @@ class FlightRun {
     s_.extremes.break_continuity();
   }
   std::vector<TimeEvent> time_events() const;
-  ode::ErrorControl<kStateSize, idx::fed_back> error_control() const;
+  /// The error weights before booster separation (`after_boosters` false) or from it on.
+  ode::ErrorControl<kStateSize, idx::fed_back> error_control(bool after_boosters) const;
   void sample(double t, const FlightStateVector& y);
   StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
   /// d/dt of limit_quantities at a full point (one filled by `evaluate`).
@@ -174,6 +175,8 @@ class FlightRun {
   const std::vector<PitchEvent> pitch_events_;
   const std::vector<TimeEvent> events_;  ///< sorted by time, then kind, then index
   const ode::ErrorControl<kStateSize, idx::fed_back> ec_;  ///< the budget quadratures ride along uncontrolled
+  /// From booster separation on (IntegratorOptions::relative_tolerance_after_boosters).
+  const ode::ErrorControl<kStateSize, idx::fed_back> ec_after_boosters_;
   FlightRunState s_;
   FlightPoint scratch_;  ///< off-cache kinematics-only evaluations (kinematic_point)
 };

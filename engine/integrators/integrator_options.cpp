@@ -7,6 +7,10 @@ std::optional<FieldViolation> IntegratorOptions::violation() const {
   if (!(relative_tolerance >= 1e-14 && relative_tolerance <= 1e-2)) {
     return FieldViolation{"relative_tolerance", relative_tolerance, "in [1e-14, 1e-2]"};
   }
+  if (relative_tolerance_after_boosters &&
+      !(*relative_tolerance_after_boosters >= 1e-14 && *relative_tolerance_after_boosters <= 1e-2)) {
+    return FieldViolation{"relative_tolerance_after_boosters", *relative_tolerance_after_boosters, "in [1e-14, 1e-2]"};
+  }
   if (!positive(position_tolerance_m)) return FieldViolation{"position_tolerance_m", position_tolerance_m, "> 0"};
   if (!positive(velocity_tolerance_m_s)) {
     return FieldViolation{"velocity_tolerance_m_s", velocity_tolerance_m_s, "> 0"};

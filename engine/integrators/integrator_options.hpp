@@ -20,6 +20,14 @@ enum class IntegratorMethod {
 struct IntegratorOptions {
   IntegratorMethod method = IntegratorMethod::DormandPrince45;
   double relative_tolerance = 1e-8;  ///< local error per step relative to |y| [-] (bench/: meets the accuracy goal)
+  /// If set, the relative tolerance from booster separation on [-] (a vehicle with boosters only).
+  /// Why a second one: the burnout error is made in the booster phase, where steps cross the
+  /// transonic drag table's knots (kinks the embedded error estimate sees only in part); after
+  /// separation the flight is smooth and the estimate honest, so a looser tolerance there costs
+  /// little accuracy (bench/README.md, "Engine speed side by side": 5x looser after separation left
+  /// the Table 2.4 samples' worst burnout error unchanged, 10x did not). Unset: relative_tolerance
+  /// throughout.
+  std::optional<double> relative_tolerance_after_boosters;
   double position_tolerance_m = 1e-3;   ///< absolute local error allowance, position [m]
   double velocity_tolerance_m_s = 1e-6; ///< absolute local error allowance, velocity [m/s]
   double mass_tolerance_kg = 1e-3;      ///< absolute local error allowance, mass [kg]
