@@ -6,13 +6,16 @@
 # 3,564 cases, every pitch start, length and rate) on one thread through `theo sweep`, collecting
 # only inside each case's flight (the sweep's writing and set-up are excluded): theo::fly, or, in an
 # engine whose sweeps share the vertical rise, theo::SharedRises::fly (which includes the shared
-# rise and the per-vehicle set-up); old at 1e-8, new at 1e-8 and at the study's rule (1e-7).
+# rise and the per-vehicle set-up); old at 1e-8 (from a copy of the study without the keys it
+# does not know: lib.sh old_engine_study), new at 1e-8 throughout and at the study's rule (1e-7,
+# 5e-7 after booster separation).
 # Prints instructions per trajectory and the ratios.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 old=${1:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
 new=${2:?usage: callgrind_engine_compare.sh OLD_THEO NEW_THEO}
 study=$table_2_4
+old_study=$(old_engine_study)
 slice=(--set 'sweep.axes.stage1_propellant_kg={values=[850000.0]}' --set 'sweep.axes.stage2_propellant_kg={values=[500000.0]}')
 count() {  # label binary extra-args...
   local label=$1 theo=$2; shift 2
@@ -29,8 +32,8 @@ count() {  # label binary extra-args...
   awk -v c="$cases" -v i="$instr" 'BEGIN { printf "%.0f", i / c }' >"$out/$label.ipt"
 }
 echo "old: $("$old" --version), new: $("$new" --version)"
-count old_1e-8 "$old" --set integrator.relative_tolerance=1e-8
-count new_1e-8 "$new" --set integrator.relative_tolerance=1e-8
+study=$old_study count old_1e-8 "$old" --set integrator.relative_tolerance=1e-8
+count new_1e-8 "$new" --set integrator.relative_tolerance=1e-8 --set integrator.relative_tolerance_after_boosters=1e-8
 count new_rule "$new"
 o=$(cat "$out/old_1e-8.ipt")
 for l in new_1e-8 new_rule; do

@@ -29,3 +29,14 @@ machine_line() {
   echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -r);" \
        "load $(cut -d' ' -f1-3 /proc/loadavg)"
 }
+
+# Prints the path of a copy of the Table 2.4 study for an engine older than its newest keys (the
+# issue's engine 9bab449): without `integrator.relative_tolerance_after_boosters` (which such an
+# engine would refuse as unknown), its `base` made absolute so the copy resolves from $out.
+old_engine_study() {
+  local dir
+  dir=$(cd "$(dirname "$table_2_4")" && pwd)
+  sed -e '/^relative_tolerance_after_boosters[ =]/d' -e "s#^base = \"\\(.*\\)\"#base = \"$dir/\\1\"#" \
+    "$table_2_4" >"$out/old_engine_study.toml"
+  echo "$out/old_engine_study.toml"
+}

@@ -4,12 +4,12 @@ namespace theo {
 
 std::optional<FieldViolation> IntegratorOptions::violation() const {
   const auto positive = [](double v) { return v > 0 && v < 1e300; };  // also rejects NaN and inf
-  if (!(relative_tolerance >= 1e-14 && relative_tolerance <= 1e-2)) {
-    return FieldViolation{"relative_tolerance", relative_tolerance, "in [1e-14, 1e-2]"};
-  }
-  if (relative_tolerance_after_boosters &&
-      !(*relative_tolerance_after_boosters >= 1e-14 && *relative_tolerance_after_boosters <= 1e-2)) {
-    return FieldViolation{"relative_tolerance_after_boosters", *relative_tolerance_after_boosters, "in [1e-14, 1e-2]"};
+  // Both relative tolerances share one range.
+  const auto relative = [](double v) { return v >= 1e-14 && v <= 1e-2; };
+  constexpr const char* kRelativeRange = "in [1e-14, 1e-2]";
+  if (!relative(relative_tolerance)) return FieldViolation{"relative_tolerance", relative_tolerance, kRelativeRange};
+  if (relative_tolerance_after_boosters && !relative(*relative_tolerance_after_boosters)) {
+    return FieldViolation{"relative_tolerance_after_boosters", *relative_tolerance_after_boosters, kRelativeRange};
   }
   if (!positive(position_tolerance_m)) return FieldViolation{"position_tolerance_m", position_tolerance_m, "> 0"};
   if (!positive(velocity_tolerance_m_s)) {
