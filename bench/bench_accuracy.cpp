@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
     if (!with_reference) continue;
     cfg.integrator.method = theo::IntegratorMethod::DormandPrince45;
     cfg.integrator.relative_tolerance = 1e-12;
+    cfg.integrator.relative_tolerance_after_boosters.reset();  // 1e-12 throughout
     cfg.integrator.max_step_s = 0.25;
     cfg.integrator.low_order_forced_steps = false;
     const theo::FlightResult ref = theo::fly(cfg);

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   theo::FlightConfig reference_cfg = study.flight;
   reference_cfg.integrator.method = theo::IntegratorMethod::DormandPrince45;
   reference_cfg.integrator.relative_tolerance = 1e-12;
+  reference_cfg.integrator.relative_tolerance_after_boosters.reset();  // 1e-12 throughout
   reference_cfg.integrator.max_step_s = 0.25;
   const theo::FlightResult ref = theo::fly(reference_cfg);
 
