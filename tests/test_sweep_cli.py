@@ -69,7 +69,10 @@ N_SMALL = len(PAYLOAD) * len(LENGTH) * len(RATE) * len(SECONDARY)
 BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7]}",
             "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
             "sweep.axes.stage1_propellant_kg={values=[700000.0,750000.0,800000.0,850000.0,"
-            "900000.0,950000.0,1000000.0]}"]
+            "900000.0,950000.0,1000000.0]}",
+            # Tighter than the study's (1e-7, 5e-7 after booster separation), so that this grid
+            # still runs for a few seconds on one thread: the interrupt tests below need it running.
+            "integrator.relative_tolerance=1e-8", "integrator.relative_tolerance_after_boosters=1e-8"]
 N_BIG = 2 * 4 * 27 * 7 * 13
 
 DEG = math.pi / 180.0
