@@ -5,6 +5,7 @@
 /// 0.005 deg.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 
 #include "engine/flight/flight.hpp"
 #include "engine/core/units.hpp"
@@ -14,12 +15,14 @@ namespace {
 
 constexpr double kGoalAltitude_m = 20.0, kGoalSpeed_m_s = 0.38, kGoalFpa_deg = 0.005;
 
-theo::FlightResult fly_with(theo::IntegratorMethod method, double rtol, double step_s) {
+theo::FlightResult fly_with(theo::IntegratorMethod method, double rtol, double step_s,
+                            std::optional<double> rtol_after_boosters = std::nullopt) {
   static const theo::Study study =
       theo::load_study(std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml");
   theo::FlightConfig cfg = study.flight;
   cfg.integrator.method = method;
   cfg.integrator.relative_tolerance = rtol;
+  cfg.integrator.relative_tolerance_after_boosters = rtol_after_boosters;
   cfg.integrator.fixed_step_s = step_s;
   return theo::fly(cfg);
 }
@@ -59,10 +62,7 @@ TEST_CASE("validation study: a looser tolerance from booster separation on leave
           "[flight][convergence]") {
   using M = theo::IntegratorMethod;
   const auto plain = fly_with(M::DormandPrince45, 1e-7, 0.1);
-  static const theo::Study study =
-      theo::load_study(std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml",
-                       {"integrator.relative_tolerance=1e-7", "integrator.relative_tolerance_after_boosters=5e-7"});
-  const auto split = theo::fly(study.flight);
+  const auto split = fly_with(M::DormandPrince45, 1e-7, 0.1, 5e-7);
   // Bit for bit the same flight until separation: its instant and the booster phase's maxima.
   CHECK(split.booster_separation_s == plain.booster_separation_s);
   CHECK(split.max_dynamic_pressure_pa == plain.max_dynamic_pressure_pa);

@@ -45,9 +45,9 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.v = y.segment<3>(idx::v);
   p.mass_kg = y[idx::mass];
   p.radius_m = p.r.norm();
-  const double inv_r = 1.0 / p.radius_m;
-  p.up = p.r * inv_r;
-  p.surface_radius_m = c_.planet.surface_radius_m(p.r.z() * inv_r);
+  p.inverse_radius_1_m = 1.0 / p.radius_m;
+  p.up = p.r * p.inverse_radius_1_m;
+  p.surface_radius_m = c_.planet.surface_radius_m(p.up.z());
   p.altitude_m = p.radius_m - p.surface_radius_m;
   p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
@@ -145,7 +145,7 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     p.lift_n = 0.0;
   }
 
-  p.gravity = c_.planet.gravity(p.r, 1.0 / p.radius_m);
+  p.gravity = c_.planet.gravity(p.r, p.inverse_radius_1_m);
   if (mode.lifted_off) {
     p.acceleration = p.gravity + (thrust * p.body_axis + aero) * (1.0 / p.mass_kg);
   } else {

@@ -75,6 +75,7 @@ struct FlightPoint {
   Eigen::Vector3d r = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();  ///< ECI [m], [m/s]
   double mass_kg = 0;
   double radius_m = 0;           ///< |r| [m]
+  double inverse_radius_1_m = 0; ///< 1 / |r| [1/m] (the unit radial and gravity both need it)
   Eigen::Vector3d up = Eigen::Vector3d::Zero();  ///< local vertical (geocentric radial) unit vector
   double surface_radius_m = 0;   ///< ellipsoid radius under the vehicle (thesis Eq. 2.3) [m]
   double altitude_m = 0;         ///< radius_m - surface_radius_m [m]
