@@ -304,8 +304,12 @@ def test_overwrite_rules(ref_path, rng):
         assert sum(1 for _ in f) == 1 + len(np.frombuffer(read_all(good)["filter/successful_index"], dtype="<i8"))
     expect(0, ["fly", VALIDATION, "-o", flight, "--csv", hist, "--overwrite"])
     # kill -9 of a sweep --overwrite run keeps the old results at the target.
-    other = ["sweep.axes.pitch_start_s={values=[12.7]}"] + SETS[1:]
-    proc = start(sweep_args(good, "--overwrite", sets=other))
+    # One thread and a tight tolerance keep this sweep running for over a second, past the latest
+    # kill below (at the study's tolerance and two threads it completes in ~0.5 s, and a kill after
+    # its completion has nothing to test).
+    other = (["sweep.axes.pitch_start_s={values=[12.7]}"] + SETS[1:] +
+             ["integrator.relative_tolerance=1e-9", "integrator.relative_tolerance_after_boosters=1e-9"])
+    proc = start(sweep_args(good, "--overwrite", sets=other, threads=1))
     killed = kill_after(proc, rng.uniform(0.3, 0.8))
     if killed:
         assert digest(good) == good_digest, "kill -9 of sweep --overwrite changed the old results"
