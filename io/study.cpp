@@ -45,6 +45,15 @@ void fail_on_violation(const TomlSection& s, const std::optional<FieldViolation>
   s.fail(key, std::string("must be ") + v->constraint);
 }
 
+/// Fails at the key a FlightConfig-level violation names by its path ("integrator.relative_tolerance_after_boosters"
+/// is that key of `root`'s [integrator] section, which exists: the value came from it).
+void fail_on_config_violation(const TomlSection& root, const std::optional<FieldViolation>& v) {
+  if (!v) return;
+  const std::string field = v->field;
+  const std::size_t dot = field.find('.');
+  root.section(field.substr(0, dot)).fail(field.substr(dot + 1), std::string("must be ") + v->constraint);
+}
+
 /// `key` of `s` (a design key: sweepable and optimizable), checked against the design-parameter
 /// registry's rule for its key path, the one statement of its bounds; `fallback` (the struct's
 /// default) when the study leaves it out.
@@ -479,9 +488,6 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   fc.vehicle = read_vehicle(vehicle_s, cat);
   const std::optional<TomlSection> integrator_s = root.optional_section("integrator");
   fc.integrator = read_integrator(integrator_s, fc.max_flight_time_s);
-  if (fc.integrator.relative_tolerance_after_boosters && !fc.vehicle.boosters) {
-    integrator_s->fail("relative_tolerance_after_boosters", "the vehicle has no boosters to separate");
-  }
   if (auto sh = root.optional_section("shroud")) {
     fc.shroud_jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
                                                   fc.shroud_jettison_heating_w_m2, is_positive, "> 0");
@@ -501,6 +507,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   }
   root.optional_section("sweep");     // read by the sweep engine (io/sweep_spec.hpp)
   root.optional_section("optimize");  // read by the optimizer (io/optimize_spec.hpp)
+  fail_on_config_violation(root, fc.violation());
   root.finish();
   return st;
 }

@@ -85,13 +85,20 @@ TEST_CASE("integrator options: absolute tolerances are settable and validated", 
   CHECK_FALSE(theo::load_study(kValidation).flight.integrator.relative_tolerance_after_boosters);
   CHECK(theo::load_study(kValidation, {"integrator.relative_tolerance_after_boosters=5e-7"})
             .flight.integrator.relative_tolerance_after_boosters == 5e-7);
-  // A vehicle without boosters has no separation to loosen from: refused, not ignored.
+  // A vehicle without boosters has no separation to loosen from: refused, not ignored, by the
+  // configuration itself (a programmatic caller is told too) and by the loader with the file and key.
+  theo::FlightConfig two_stage = theo::load_study(std::string(THEO_SOURCE_DIR) +
+                                                  "/studies/configurations/config_e_two_stage_100t.toml").flight;
+  CHECK_NOTHROW(two_stage.validate());
+  two_stage.integrator.relative_tolerance_after_boosters = 5e-7;
+  CHECK_THROWS_WITH(two_stage.validate(), "integrator.relative_tolerance_after_boosters = 5e-07: must be unset: "
+                                          "the vehicle has no boosters to separate");
   const auto no_boosters = theo::test::run_theo("fly " + std::string(THEO_SOURCE_DIR) +
                                                 "/studies/configurations/config_e_two_stage_100t.toml"
                                                 " --set integrator.relative_tolerance_after_boosters=5e-7");
   CHECK(no_boosters.exit_code == 2);
   CHECK(no_boosters.output.find("config_e_two_stage_100t.toml: integrator.relative_tolerance_after_boosters = "
-                                "5e-07: the vehicle has no boosters to separate") != std::string::npos);
+                                "5e-07: must be unset: the vehicle has no boosters to separate") != std::string::npos);
 
   const theo::Study st = theo::load_study(kValidation, {"integrator.position_tolerance_m=1e-6",
                                                          "integrator.velocity_tolerance_m_s=1e-9",

@@ -3,6 +3,7 @@
 /// one FlightConfig per case across threads without locks; each flight owns its mutable state.
 #include <optional>
 
+#include "engine/core/field_violation.hpp"
 #include "engine/models/aerodynamics.hpp"
 #include "engine/models/atmosphere.hpp"
 #include "engine/models/initial_state.hpp"
@@ -36,6 +37,14 @@ struct FlightConfig {
   double heating_k_factor = 2.0;
   /// The flight stops with status time_limit at this mission time [s].
   double max_flight_time_s = 3000.0;
+
+  /// The first rule across this configuration's parts that it breaks, with the field named by its
+  /// path from here ("integrator.relative_tolerance_after_boosters"); each part's own ranges are
+  /// that part's `violation()`. The one such rule: a tolerance from booster separation on needs a
+  /// vehicle with boosters (without, it would never apply, silently).
+  std::optional<FieldViolation> violation() const;
+  /// Throws ConfigError naming the field, its value and the rule (FieldViolation).
+  void validate() const;
 };
 
 }  // namespace theo
