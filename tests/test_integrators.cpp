@@ -425,14 +425,35 @@ TEST_CASE("integrators: stops inside a segment take the steps of separate segmen
   ode::StepperState<2> one;
   double t_one = 0.0;
   ode::Vec<2> y_one(1.0, 0.0);
-  REQUIRE(ode::integrate_segment<2, 0>(oscillator, w, rec, t_one, y_one, 10.0, o, control<2>(1e-6), one, stops).end ==
-          ode::SegmentEnd::ReachedEnd);
+  const auto next_stop = [&](double t, double t_limit) {
+    const auto it = std::upper_bound(stops.begin(), stops.end(), t);
+    return it != stops.end() && *it < t_limit ? *it : t_limit;
+  };
+  REQUIRE(ode::integrate_segment<2, 0>(oscillator, w, rec, t_one, y_one, 10.0, o, control<2>(1e-6), one, next_stop)
+              .end == ode::SegmentEnd::ReachedEnd);
   CHECK(t_one == t_separate);
   CHECK(y_one[0] == y_separate[0]);
   CHECK(y_one[1] == y_separate[1]);
   CHECK(one.accepted_steps == separate.accepted_steps);
   CHECK(one.rhs_evaluations == separate.rhs_evaluations);
   CHECK(one.accepted_steps >= 200);  // at least one step per 0.05 s: no stop was stepped over
+
+  // Paused after every step and resumed, the same segment takes the same steps, bit for bit.
+  ode::StepperState<2> paused;
+  double t_paused = 0.0;
+  ode::Vec<2> y_paused(1.0, 0.0);
+  int pauses = 0;
+  for (;;) {
+    const auto res = ode::integrate_segment<2, 0>(oscillator, w, rec, t_paused, y_paused, 10.0, o, control<2>(1e-6),
+                                                  paused, next_stop, true);
+    if (res.end != ode::SegmentEnd::Paused) break;
+    ++pauses;
+  }
+  CHECK(pauses == one.accepted_steps - 1);  // after every step but the last, which reaches t_end
+  CHECK(t_paused == t_one);
+  CHECK(y_paused[0] == y_one[0]);
+  CHECK(y_paused[1] == y_one[1]);
+  CHECK(paused.rhs_evaluations == one.rhs_evaluations);
 }
 
 TEST_CASE("integrators: a forced step far inside tolerance does not keep RK4(3) off longer forced steps", "[integrators]") {
@@ -532,4 +553,49 @@ TEST_CASE("integrators: a stage burning down takes few rejected steps (predictiv
   const double v_exact = kThrust / kFlow * std::log(1.0 / (1.0 - kEnd));
   CHECK(std::abs(y[0] - v_exact) <= st.accepted_steps * kTol * (1.0 + v_exact));
   CHECK(st.rejected_steps <= 2);
+}
+
+TEST_CASE("integrators: a state event inside a step whose right-hand side is projected gets its state from a step of its own",
+          "[integrators]") {
+  // y' = 1 + K s (1 - s) (2 s - 1) with s = (t - t0) / h over the step being taken: the bump
+  // integrates to zero over every step, so y = t at each step's end whatever the steps, but inside
+  // a step y leaves t by up to K h / 96 (a right-hand side that, like BoosterStepCurve, replaces a
+  // kink by a projection whose solution is exact at the step's ends only). The witness t - 0.5
+  // fires inside a step; the state there must be y = 0.5, not the dense output's.
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
+  const bool projected = GENERATE(true, false);
+  INFO(name(m) << (projected ? ", projected (begin_step answers false)" : ", declared exact inside"));
+  struct BumpRhs {
+    bool projected;
+    double t0 = 0.0, h = 1.0;
+    void operator()(double t, const ode::Vec<1>&, ode::Vec<1>& dy) const {
+      constexpr double kBump = 10.0;
+      const double s = (t - t0) / h;
+      dy[0] = 1.0 + kBump * s * (1.0 - s) * (2.0 * s - 1.0);
+    }
+    bool begin_step(double t0_s, double h_s) {
+      t0 = t0_s;
+      h = h_s;
+      return !projected;
+    }
+  } f{projected};
+  auto witness = [](double t, const ode::Vec<1>&, std::array<double, 1>& g) { g[0] = 0.5 - t; };
+  Recorder<1> rec;
+  ode::StepperState<1> st;
+  IntegratorOptions o = options(m, 0.3, 1e-10);
+  o.initial_step_s = 0.3;
+  o.max_step_s = 0.3;
+  double t = 0.0;
+  ode::Vec<1> y(0.0);
+  REQUIRE(ode::integrate_segment<1, 1>(f, witness, rec, t, y, 2.0, o, control<1>(1e-10), st).end ==
+          ode::SegmentEnd::StateEvent);
+  CHECK(t == Approx(0.5).epsilon(1e-9));
+  REQUIRE(rec.steps.back().t_end < rec.steps.back().t0 + rec.steps.back().h);  // inside the step
+  if (projected) {
+    CHECK(y[0] == Approx(t).epsilon(1e-12));  // the bump over [t0, t_event] integrates to zero too
+  } else if (m.method == IntegratorMethod::DormandPrince45) {
+    // The continuous extension, built from the stages, carries the bump's partial integral (RK4's
+    // cubic Hermite on the end values and slopes does not see it).
+    CHECK(std::abs(y[0] - t) > 1e-4);
+  }
 }

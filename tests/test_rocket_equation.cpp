@@ -3,6 +3,7 @@
 /// with a non-constant thrust curve, thrust factor k and burn-time scale s.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 
 #include "engine/integrators/ode.hpp"
 #include "engine/models/propulsion.hpp"
@@ -116,26 +117,36 @@ TEST_CASE("rocket equation: a booster set with a thrust curve, thrust factor and
   const double payload = 250000.0;
   const double m0 = payload + b.loaded_mass_kg();
   const double mf = m0 - 2 * prop_per_motor;
-  cursor = 0;
-  auto f = [&](double tt, const State& y, State& dy) {
-    const BoosterOutput out = curve.at(tt, 0.0, cursor);
-    dy[0] = out.thrust_n / y[1];
-    dy[1] = -out.mass_flow_kg_s;
-  };
+  // One segment over the whole burn, its steps crossing the curve's breakpoints: over each step
+  // the right-hand side reads the curves' projection (BoosterStepCurve), as fly() does.
+  struct BoosterRhs {
+    const BoosterCurve& curve;
+    std::size_t cursor = 0;
+    std::optional<BoosterStepCurve> step;
+    long projected_steps = 0;
+    void operator()(double tt, const State& y, State& dy) {
+      const BoosterOutput out = step ? step->at(tt, 0.0) : curve.at(tt, 0.0, cursor);
+      dy[0] = out.thrust_n / y[1];
+      dy[1] = -out.mass_flow_kg_s;
+    }
+    bool begin_step(double t0, double h) {
+      step = curve.over_step(t0, h, cursor);
+      projected_steps += step.has_value();
+      return !step;
+    }
+  } f{curve, 0, std::nullopt, 0};
   NoWitness w;
   auto on_step = [](const ode::DenseStep<2>&) {};
   ode::StepperState<2> st;
   double t = 0.0;
   State y(0.0, m0);
-  // Integrate breakpoint to breakpoint (the curve's kinks are time events, as in fly()).
-  for (double tb : b.breakpoints_s()) {
-    if (tb <= t) continue;
-    const auto res = ode::integrate_segment<2, 0>(f, w, on_step, t, y, tb, options(m), control(), st);
-    REQUIRE(res.end == ode::SegmentEnd::ReachedEnd);
-  }
+  REQUIRE(ode::integrate_segment<2, 0>(f, w, on_step, t, y, b.burn_time_s(), options(m), control(), st).end ==
+          ode::SegmentEnd::ReachedEnd);
+  CHECK(f.projected_steps >= 4);  // steps across each of the 4 breakpoints inside the burn
   REQUIRE(t == Approx(b.burn_time_s()).epsilon(1e-15));
-  // The integrated mass flow depletes exactly the propellant the closed form promises
-  // (quadrature of a linear function: exact to rounding in both methods).
+  // The integrated mass flow depletes exactly the propellant the closed form promises (quadrature
+  // of a linear function, or of the cubic with the curve's integral over a step across a
+  // breakpoint: exact to rounding in both methods).
   CHECK(y[1] == Approx(mf).epsilon(1e-12));
   // Isp is constant, so Tsiolkovsky holds whatever the thrust history (1e-9 relative as above).
   CHECK(y[0] == Approx(ve * std::log(m0 / mf)).epsilon(1e-9));

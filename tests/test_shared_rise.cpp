@@ -1,8 +1,9 @@
 /// SharedRise: flights that differ only in their pitch programs, flown on from the vertical rise's
-/// kept breakpoint states, give fly()'s results bit for bit (every recorded field, the counts of
+/// kept step-end states, give fly()'s results bit for bit (every recorded field, the counts of
 /// steps and right-hand sides included), whatever order their pitch starts come in, with a pitch
-/// start before the first breakpoint, on a breakpoint, between breakpoints and late in the booster
-/// burn, for a vehicle that lifts off at ignition and for one whose lift-off is a located event.
+/// start before the rise's first step ends, on a thrust-curve breakpoint, between them and late in
+/// the booster burn, for a vehicle that lifts off at ignition and for one whose lift-off is a
+/// located event.
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
@@ -19,8 +20,8 @@ using theo_test::result_bits;
 const std::string kValidation = std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml";
 
 /// The RSRM curve's first breakpoints (studies/catalog/rsrm_thrust.csv): 1, 2, 4, 6, 8, 10, 13, 16 s.
-/// Pitch starts: before the first (nothing to share), on one (10 s: the segment ends there in both
-/// flights), between, late, and out of order, so states kept for a later start serve earlier ones.
+/// Pitch starts: before the rise's first step ends (nothing to share), on a breakpoint (10 s, 16 s),
+/// between, late, and out of order, so states kept for a later start serve earlier ones.
 const std::vector<double> kPitchStarts_s{13.7, 0.5, 8.7, 10.0, 18.7, 9.7, 45.0, 16.0, 8.7};
 
 void check_against_fly(const theo::FlightConfig& base) {
@@ -36,9 +37,10 @@ void check_against_fly(const theo::FlightConfig& base) {
     const theo::FlightResult alone = theo::fly(c);
     REQUIRE(result_bits(shared) == result_bits(alone));
   }
-  // The rise was flown and kept (not every case fell back to flying alone): a state at each
-  // breakpoint up to the first one at or after the latest start, 45 s: the 21st, at 47 s.
-  CHECK(rise.kept_states() == 21);
+  // The rise was shared: every start but 0.5 s flew on from a kept state. A start at 0.5 s cannot:
+  // the rise's first step is the initial 0.5 s step, which a pitch start at 0.5 s ends (or within
+  // its reach, 0.5 s / kStretchToEventFraction, would have stretched).
+  CHECK(rise.resumed_flights() == kPitchStarts_s.size() - 1);
 }
 
 }  // namespace

@@ -17,18 +17,20 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The boosters' thrust-curve breakpoints inside their burn (VehicleRun::breakpoints_s).
-std::vector<double> booster_breakpoints_s(const Vehicle& veh) {
-  if (!veh.boosters) return {};
-  std::vector<double> t = veh.boosters->breakpoints_s();
-  const double t_end = veh.boosters->burn_time_s();
-  std::erase_if(t, [&](double x) { return !(x > 0 && x < t_end); });
-  return t;
-}
+/// A Mach-table knot is a step end when its kink's error over the step, J h^2 / 8 (J: the jump of
+/// the acceleration's rate there [m/s^3], h the step), reaches this many times the error the step
+/// may make in a velocity component (atol + rtol |v|). Chosen by measurement (bench/README.md,
+/// issue 10): landing on every knot costs a step each for nothing where q is small; at 3 the
+/// Table 2.4 samples' burnouts are as accurate as landing on all of them.
+constexpr double kKnotLandingFactor = 3.0;
+/// A knot predicted within this fraction of the step from its start is not landed on: the step
+/// before landed next to it (the prediction's error), and the kink left that close to the start
+/// costs (this fraction)^2 of its error over the whole step; landing again would creep up on it.
+constexpr double kKnotLeadFraction = 0.01;
+/// Speed [m/s] above which the vehicle counts as moving (as FlightDynamics' own threshold).
+constexpr double kMovingSpeed_m_s = 1e-9;
 
 }  // namespace
-
-VehicleRun::VehicleRun(const FlightConfig& c) : dynamics(c), breakpoints_s(booster_breakpoints_s(c.vehicle)) {}
 
 FlightRun::FlightRun(const FlightConfig& c, FlightHistory* history, bool with_pitch_program)
     : FlightRun(c, std::make_shared<const VehicleRun>(c), history, with_pitch_program) {}
@@ -38,8 +40,7 @@ FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> ve
 
 FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
                      bool with_pitch_program)
-    : c_(c), vehicle_(std::move(vehicle)), dyn_(vehicle_->dynamics), breakpoints_s_(vehicle_->breakpoints_s),
-      history_(history),
+    : c_(c), vehicle_(std::move(vehicle)), dyn_(vehicle_->dynamics), history_(history),
       pitch_events_(c.initial_state || !with_pitch_program ? std::vector<PitchEvent>{}
                                                            : c.pitch.events(c.vehicle.final_burnout_s())),
       events_(time_events()), ec_(error_control(false)), ec_after_boosters_(error_control(true)) {}
@@ -91,7 +92,10 @@ void FlightRun::sample(double t, const FlightStateVector& y) {
     return;
   }
   s_.sampled_mode_version = s_.mode_version;
-  const FlightPoint& p = point(t, y);
+  // Evaluated afresh with the boosters' curves themselves: a sample inside a step is not a stage
+  // of it, and reports the curves, not the step's projection of them.
+  FlightPoint p;
+  dyn_.evaluate(t, y, s_.mode, s_.cursors, p);
   history_->samples.push_back(make_sample(p, y, s_.mode, c_.planet));
 }
 
@@ -136,12 +140,6 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
   }
   const bool whole_step = d.t_end == d.t0 + d.h;
   const FlightStateVector& y_end = whole_step ? d.y1 : d.at(d.t_end);
-  if (history_) {  // a row at each breakpoint, as at every event instant
-    for (; s_.next_breakpoint_row < breakpoints_s_.size() && breakpoints_s_[s_.next_breakpoint_row] <= d.t_end;
-         ++s_.next_breakpoint_row) {
-      if (breakpoints_s_[s_.next_breakpoint_row] == d.t_end) sample(d.t_end, y_end);
-    }
-  }
   track_extremes(d, y_end);
 }
 
@@ -292,23 +290,72 @@ void FlightRun::apply_time_events() {
   sample(t, s_.y);
 }
 
-bool FlightRun::fly_on(bool pause_at_breakpoint) {
-  auto rhs = [this](double tt, const FlightStateVector& yy, FlightStateVector& dydt) {
-    dyn_.derivative(point(tt, yy), s_.mode, dydt);
+bool FlightRun::begin_step(double t0_s, double h_s) {
+  s_.step_boosters.reset();
+  if (s_.mode.boosters_attached) s_.step_boosters = dyn_.booster_curve()->over_step(t0_s, h_s, s_.cursors.booster);
+  return !s_.step_boosters;
+}
+
+double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) const {
+  // The point at t: the integrator's k1, cached (a step starts where the last one ended, or where
+  // the segment's first derivative was evaluated).
+  const FlightPoint& p = s_.cache;
+  if (!(s_.cache_valid && s_.cache_t_s == t) || !s_.mode.lifted_off) return t_limit;
+  const double sound_m_s = p.air.speed_of_sound_m_s;
+  if (!(sound_m_s > 0.0) || !(p.speed_rel_m_s > kMovingSpeed_m_s)) return t_limit;
+  // dM/dt from d|v_rel|/dt = (a - omega x v) . v_hat; the speed of sound's own change only moves
+  // the predicted crossing a little (a step landing next to a knot has next to no kink inside).
+  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, c_.planet.rotation_rate_rad_s());
+  const double mach_rate_1_s = a_rel.dot(p.v_rel_hat) / sound_m_s;
+  if (mach_rate_1_s == 0.0) return t_limit;
+  const double h_s = t_limit - t;
+  const double inverse_rate_s = 1.0 / mach_rate_1_s;
+  // The Mach numbers the step would pass at this rate; only the knots among them are looked at
+  // (most steps pass none, so what the significance test needs is formed at the first one).
+  const double mach_end = p.mach + mach_rate_1_s * h_s;
+  const double mach_low = std::min(p.mach, mach_end), mach_high = std::max(p.mach, mach_end);
+  double kink_scale = 0.0;  // |slope change| x this >= 1: the knot matters (0: not formed yet)
+  double stop = t_limit;
+  const auto scan = [&](const std::vector<MachKnot>& knots, double coefficient_scale) {
+    const auto below = [](const MachKnot& k, double mach) { return k.mach < mach; };
+    for (auto k = std::lower_bound(knots.begin(), knots.end(), mach_low, below);
+         k != knots.end() && k->mach <= mach_high; ++k) {
+      const double dt_s = (k->mach - p.mach) * inverse_rate_s;
+      if (!(dt_s > kKnotLeadFraction * h_s && t + dt_s < stop)) continue;
+      if (kink_scale == 0.0) {
+        // The kink J = |slope change x dM/dt| x q A / m [m/s^3] matters when J h^2 / 8 reaches
+        // kKnotLandingFactor (atol + rtol |v|).
+        const double allowed_m_s = c_.integrator.velocity_tolerance_m_s + rtol * p.v.norm();
+        kink_scale = std::abs(mach_rate_1_s) * p.dynamic_pressure_pa * p.reference_area_m2 / p.mass_kg * h_s * h_s /
+                     (8.0 * kKnotLandingFactor * allowed_m_s);
+      }
+      if (std::abs(k->slope_change) * coefficient_scale * kink_scale >= 1.0) stop = t + dt_s;
+    }
   };
+  const Aerodynamics& aero = c_.aerodynamics;
+  scan(aero.drag_knots(), 1.0);
+  // CL = CL_alpha(M) alpha [deg]: the kink scales with alpha, which the pitch events make.
+  if (s_.mode.attitude == Attitude::Pitching) scan(aero.lift_slope_knots(), std::abs(p.alpha_rad) * units::kDegPerRad);
+  return stop;
+}
+
+/// The right-hand side the integrator calls: dy/dt, and the step its stages belong to.
+struct FlightRun::Rhs {
+  FlightRun& run;
+  void operator()(double t, const FlightStateVector& y, FlightStateVector& dydt) {
+    run.dyn_.derivative(run.point(t, y), run.s_.mode, dydt);
+  }
+  bool begin_step(double t0_s, double h_s) { return run.begin_step(t0_s, h_s); }
+};
+
+bool FlightRun::fly_on(bool pause_after_step) {
+  Rhs rhs{*this};
   auto witness_fn = [this](double tt, const FlightStateVector& yy, std::array<double, kWitnessCount>& g) {
     witness(tt, yy, g);
   };
   auto on_step_fn = [this](const ode::DenseStep<kStateSize>& d) { on_step(d); };
   while (!s_.done) {
-    double t_target = events_[s_.next_event].t_s;
-    // A pause ends the segment at the next breakpoint: ode::integrate_segment takes the same steps
-    // as when it is a stop inside a longer segment (the derivative and step proposal carry on).
-    bool pauses = false;
-    if (pause_at_breakpoint) {
-      const auto b = std::upper_bound(breakpoints_s_.begin(), breakpoints_s_.end(), s_.t_s);
-      if (b != breakpoints_s_.end() && *b < t_target) t_target = *b, pauses = true;
-    }
+    const double t_target = events_[s_.next_event].t_s;
     if (!s_.inside_segment) {
       // The integrator evaluates the start point anyway (cached): keep it where the tracker will
       // need it after the first step (whose end point then holds the cache).
@@ -316,9 +363,11 @@ bool FlightRun::fly_on(bool pause_at_breakpoint) {
       if (!s_.extremes.continuous()) s_.segment_start = point(s_.t_s, s_.y);
     }
     s_.inside_segment = false;
+    const auto& ec = s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_;
+    const auto knot_stop = [this, &ec](double t, double t_limit) { return mach_knot_stop(t, t_limit, ec.rtol); };
     const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(
-        rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator,
-        s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_, s_.stepper, breakpoints_s_);
+        rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator, ec, s_.stepper, knot_stop,
+        pause_after_step);
     switch (seg.end) {
       case ode::SegmentEnd::NonFinite:
         s_.out.status = FlightStatus::NonFinite;
@@ -329,11 +378,8 @@ bool FlightRun::fly_on(bool pause_at_breakpoint) {
         s_.done = true;
         continue;
       case ode::SegmentEnd::StateEvent: apply_state_event(seg.event); continue;
+      case ode::SegmentEnd::Paused: s_.inside_segment = true; return true;
       case ode::SegmentEnd::ReachedEnd: break;
-    }
-    if (pauses) {
-      s_.inside_segment = true;
-      return true;
     }
     apply_time_events();
   }

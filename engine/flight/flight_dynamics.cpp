@@ -104,14 +104,15 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
 }
 
 void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,
-                              FlightCursors& cur, FlightPoint& p) const {
+                              FlightCursors& cur, FlightPoint& p, const BoosterStepCurve* step_boosters) const {
   evaluate_kinematics(t, y, mode, cur, p);
   const Vehicle& veh = c_.vehicle;
 
   // Propulsion.
   double thrust = 0, flow = 0;
   if (mode.boosters_attached) {
-    const BoosterOutput b = booster_curve_->at(t, p.air.pressure_pa, cur.booster);
+    const BoosterOutput b = step_boosters ? step_boosters->at(t, p.air.pressure_pa)
+                                          : booster_curve_->at(t, p.air.pressure_pa, cur.booster);
     thrust += b.thrust_n;
     flow += b.mass_flow_kg_s;
   }

@@ -121,9 +121,11 @@ class FlightDynamics {
   /// Precomputes the flight's constants (mass flows, areas, the booster curve's segment lines).
   explicit FlightDynamics(const FlightConfig& config);
 
-  /// All quantities at (t, y) in `mode`, written into `p` (no allocation, no copy).
+  /// All quantities at (t, y) in `mode`, written into `p` (no allocation, no copy). With
+  /// `step_boosters`, the boosters' thrust and mass flow come from it (an integration step's
+  /// projection of their curves, BoosterStepCurve) instead of the curves.
   void evaluate(double t, const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors,
-                FlightPoint& p) const;
+                FlightPoint& p, const BoosterStepCurve* step_boosters = nullptr) const;
   /// The part of `evaluate` that needs no forces: position, altitude, air data, q, heating,
   /// attitude and alpha (thrust, aerodynamic coefficients, forces, gravity and acceleration are
   /// left as they were). What the limit quantities need, at about half the cost.
@@ -138,6 +140,8 @@ class FlightDynamics {
   /// dy/dt at (t, y) in `mode`.
   void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
   const FlightConfig& config() const { return c_; }
+  /// The boosters' curves as this flight's right-hand side reads them (nullopt: no boosters).
+  const std::optional<BoosterCurve>& booster_curve() const { return booster_curve_; }
 
   /// Apparent weight on the pad minus thrust [N]: lift-off when it reaches zero.
   double pad_weight_minus_thrust_n(const FlightPoint& p) const;

@@ -2,7 +2,7 @@
 /// One flight in progress (internal to engine/flight: `fly` and SharedRise use it). Its immutable
 /// part (configuration, dynamics, time events, breakpoints) is built from the FlightConfig; all that
 /// changes as it flies is one FlightRunState (Drake's System and Context), which can be copied out
-/// at a thrust-curve breakpoint and into another flight of the same vehicle (SharedRise).
+/// after any step and into another flight of the same vehicle (SharedRise).
 #include <array>
 #include <bit>
 #include <cstddef>
@@ -21,7 +21,7 @@
 namespace theo::detail {
 
 /// Time events in the order they are applied when simultaneous. (Thrust-curve breakpoints are
-/// not events: nothing changes there; they are the integrator's stops, FlightRun::breakpoints_s_.)
+/// not events: nothing changes there, and steps cross them, BoosterStepCurve.)
 enum class TimeEventKind : int {
   BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd, PitchStart, TimeLimit,
 };
@@ -44,9 +44,12 @@ struct FlightRunState {
   FlightResult out;             ///< what is known so far (event times, lift-off, counts at the end)
   std::size_t next_event = 0;   ///< the first time event not applied yet
   bool done = false;            ///< the flight has ended (out.status says how)
-  /// The state is at a breakpoint inside an integration segment (SharedRise's pause), so the next
+  /// The state is at a step end inside an integration segment (SharedRise's pause), so the next
   /// segment continues it: no segment-start bookkeeping.
   bool inside_segment = false;
+  /// The boosters' curves over the step being attempted (FlightRun::begin_step), which the
+  /// right-hand side reads while the step's stages are evaluated; nullopt where it reads the curves.
+  std::optional<BoosterStepCurve> step_boosters;
   FlightMode mode;
   FlightCursors cursors;
   FlightPoint cache;            ///< the point at (cache_t_s, cache_y) when cache_valid
@@ -61,20 +64,16 @@ struct FlightRunState {
   double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
   FlightPoint segment_start;
   double next_sample_t_s = 0.0;
-  std::size_t next_breakpoint_row = 0;  ///< the first breakpoint the history has no row for yet
   int mode_version = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version = -1;   ///< mode_version of the last sample
 };
 
 /// What a flight's vehicle fixes before it flies: the right-hand side's per-flight constants
-/// (mostly the booster curve's segment lines: 60 % of a flight's set-up) and the integrator's stops.
-/// Immutable; flights that differ only in their pitch programs share one (SharedRise).
+/// (mostly the booster curve's segment lines: 60 % of a flight's set-up). Immutable; flights that
+/// differ only in their pitch programs share one (SharedRise).
 struct VehicleRun {
-  explicit VehicleRun(const FlightConfig& c);
+  explicit VehicleRun(const FlightConfig& c) : dynamics(c) {}
   const FlightDynamics dynamics;
-  /// The boosters' thrust-curve breakpoints inside their burn, in mission time [s], ascending:
-  /// steps end exactly on them (f's time derivative jumps there) within one integration segment.
-  const std::vector<double> breakpoints_s;
 };
 
 /// One flight: its immutable parts (configuration, vehicle part, time events), its state
@@ -92,12 +91,12 @@ class FlightRun {
   FlightResult run();
   /// The state at t = 0 (on the pad, lift-off at ignition where thrust already exceeds weight).
   void start();
-  /// Flies on from the current state. With `pause_at_breakpoint`, returns true at the next
-  /// thrust-curve breakpoint it lands on, the state then inside that integration segment
+  /// Flies on from the current state. With `pause_after_step`, returns true after the next
+  /// accepted step that ends inside an integration segment, the state then that step's end
   /// (flying on from there takes the steps it would have taken without the pause, bit for bit:
-  /// ode::integrate_segment's stops); otherwise, and when the flight ends first, returns false
+  /// ode::integrate_segment's pause); otherwise, and when the flight ends first, returns false
   /// at the end.
-  bool fly_on(bool pause_at_breakpoint = false);
+  bool fly_on(bool pause_after_step = false);
   /// The burnout record of the ended flight.
   FlightResult finish();
 
@@ -110,11 +109,12 @@ class FlightRun {
  private:
   FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
             bool with_pitch_program);
+  struct Rhs;  ///< the right-hand side the integrator calls (flight.cpp)
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
   /// side, witnesses, extremes).
   const FlightPoint& point(double t, const FlightStateVector& y) {
     if (!cached(t, y)) {
-      dyn_.evaluate(t, y, s_.mode, s_.cursors, s_.cache);
+      dyn_.evaluate(t, y, s_.mode, s_.cursors, s_.cache, s_.step_boosters ? &*s_.step_boosters : nullptr);
       s_.cache_t_s = t;
       s_.cache_y = y.head<idx::fed_back>();
       s_.cache_valid = true;
@@ -148,6 +148,14 @@ class FlightRun {
     s_.stepper.derivative_valid = false;
     s_.extremes.break_continuity();
   }
+  /// The integrator's step [t0, t0 + h] is about to be evaluated (ode::begin_step): while the
+  /// boosters burn, a step across a breakpoint of their curves reads their projection over it
+  /// (BoosterStepCurve). Returns whether the right-hand side over the step is the flight's own.
+  bool begin_step(double t0_s, double h_s);
+  /// The integrator's stops (ode::integrate_segment): the first Mach-table knot in (t, t_limit) whose
+  /// kink matters to a step of t_limit - t at relative tolerance `rtol`, predicted from the Mach
+  /// number's rate at t; t_limit for none.
+  double mach_knot_stop(double t, double t_limit, double rtol) const;
   std::vector<TimeEvent> time_events() const;
   /// The error weights before booster separation (`after_boosters` false) or from it on.
   ode::ErrorControl<kStateSize, idx::fed_back> error_control(bool after_boosters) const;
@@ -169,7 +177,6 @@ class FlightRun {
   const FlightConfig& c_;
   const std::shared_ptr<const VehicleRun> vehicle_;
   const FlightDynamics& dyn_;                ///< vehicle_->dynamics
-  const std::vector<double>& breakpoints_s_;  ///< vehicle_->breakpoints_s
   FlightHistory* history_;
   /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
   const std::vector<PitchEvent> pitch_events_;

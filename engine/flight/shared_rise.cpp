@@ -9,39 +9,43 @@
 namespace theo {
 
 /// The rise's own configuration, its flight without a pitch program (paused at its last kept
-/// breakpoint) and the states kept, in time order.
+/// step end) and the states kept, in time order.
 struct SharedRise::Rise {
   explicit Rise(const FlightConfig& c) : config(c), run(config, nullptr, false) { run.start(); }
   const FlightConfig config;
   detail::FlightRun run;  ///< refers to `config`
   std::vector<detail::FlightRunState> states;
-  bool ended = false;  ///< the rise flew to its end (no breakpoint left before it)
+  bool ended = false;  ///< the rise flew to its end
+  std::size_t resumed = 0;  ///< flights flown on from a kept state
 };
 
 SharedRise::SharedRise(const FlightConfig& config) : rise_(std::make_unique<Rise>(config)) {}
 SharedRise::~SharedRise() = default;
 
-std::size_t SharedRise::kept_states() const { return rise_->states.size(); }
+std::size_t SharedRise::resumed_flights() const { return rise_->resumed; }
 
 FlightResult SharedRise::fly(const FlightConfig& config) {
   // A flight from a state in the air has no pitch program, so no rise to share.
   if (config.initial_state) return theo::fly(config);
   const double first_pitch_s = config.pitch.primary.start_s;  // events are in time order, primary first
   Rise& r = *rise_;
-  // Keep states until one at or after the first pitch event (or the rise's end): then the last
-  // one before it is known.
-  while (!r.ended && (r.states.empty() || r.states.back().t_s < first_pitch_s)) {
+  // Keep states until one whose steps the first pitch event would have changed (or the rise's
+  // end): then the last one it would not have is known. A flight with its first event at t takes
+  // the rise's steps as long as each one's reach (ode::StepperState::step_reach_s, which grows
+  // with the steps) stays below t: no step of it would have landed or been stretched on t.
+  const auto unaffected = [&](const detail::FlightRunState& s) { return s.stepper.step_reach_s < first_pitch_s; };
+  while (!r.ended && (r.states.empty() || unaffected(r.states.back()))) {
     if (r.run.fly_on(true)) {
       r.states.push_back(r.run.state());
     } else {
       r.ended = true;
     }
   }
-  const auto after = std::lower_bound(r.states.begin(), r.states.end(), first_pitch_s,
-                                      [](const detail::FlightRunState& s, double t) { return s.t_s < t; });
-  if (after == r.states.begin()) return theo::fly(config);  // no breakpoint before the first event
+  const auto after = std::partition_point(r.states.begin(), r.states.end(), unaffected);
+  if (after == r.states.begin()) return theo::fly(config);  // no step of the rise before the first event
   detail::FlightRun run(config, r.run.vehicle());
   run.resume(*(after - 1));
+  ++r.resumed;
   run.fly_on();
   return run.finish();
 }

@@ -1,11 +1,11 @@
 #pragma once
 /// Flights that differ only in their pitch programs rise vertically alike until the first of their
 /// pitch events begins (the thesis's sweeps vary pitch start, length and rate per vehicle). A
-/// SharedRise flies that vertical rise once, keeping the flight's whole state at each thrust-curve
-/// breakpoint (where the integrator lands anyway), and flies each pitch program on from the last
-/// breakpoint before its first event. The result is fly()'s, bit for bit: the integrator takes
-/// the same steps across a breakpoint whether or not the flight pauses there, and before the first
-/// pitch event nothing a flight does depends on its pitch program.
+/// SharedRise flies that vertical rise once, keeping the flight's whole state after each step, and
+/// flies each pitch program on from the last kept state whose steps its first event would not have
+/// changed. The result is fly()'s, bit for bit: the integrator takes the same steps whether or not
+/// the flight pauses after them, and before the first pitch event nothing a flight does depends on
+/// its pitch program.
 #include <memory>
 
 #include "engine/flight/flight_config.hpp"
@@ -26,8 +26,8 @@ class SharedRise {
   /// on as far as this flight's first pitch event needs. Not thread-safe: one per task.
   FlightResult fly(const FlightConfig& config);
 
-  /// Breakpoint states kept so far (for cost accounting and tests).
-  std::size_t kept_states() const;
+  /// Flights flown on from a kept state of the rise so far, not alone (for tests).
+  std::size_t resumed_flights() const;
 
  private:
   struct Rise;

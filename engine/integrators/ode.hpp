@@ -5,8 +5,8 @@
 ///    step forced short by a time event, the cheaper RK4(3) when it meets the same error test
 ///    (`IntegratorOptions::low_order_forced_steps`, classical_rk4.hpp),
 ///  - fixed-step classical RK4 with cubic Hermite dense output.
-/// A segment is integrated from t0 to a known time event t_end, landing on every stop on the way
-/// (a kink of f in time) as on t_end: hit exactly, never stepped over;
+/// A segment is integrated from t0 to a known time event t_end, landing on every stop the caller
+/// names on the way (a kink of f) as on t_end: hit exactly, never stepped over;
 /// state events are sign changes of witness functions g_k(t, y) from > 0 to <= 0, located on the
 /// dense output by Illinois regula falsi, so no discontinuity is smeared across a step.
 /// Header-only so the right-hand side inlines; everything here is per-task state.
@@ -15,7 +15,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <span>
 
 #include "engine/integrators/classical_rk4.hpp"
 #include "engine/integrators/dense_step.hpp"
@@ -53,13 +52,44 @@ struct StepperState {
   long accepted_steps = 0;
   long rejected_steps = 0;
   long low_order_attempts = 0;  ///< forced steps tried with RK4(3) (accepted or, then, rejected)
+  /// The latest time at which a time event would have changed one of the step attempts so far
+  /// (landed on, or the attempt stretched onto it): the largest attempt start plus the step it
+  /// wanted over kStretchToEventFraction [s]. A flight whose first event comes later took the
+  /// same steps (SharedRise).
+  double step_reach_s = 0.0;
   /// The last accepted Dormand–Prince step [s] and its error norm (floored at
   /// kPredictiveErrorFloor) since the last discontinuity, for predictive_step_factor (h 0: none).
   double accepted_h = 0.0;
   double accepted_error_norm = 0.0;
 };
 
-enum class SegmentEnd { ReachedEnd, StateEvent, NonFinite, StepFailure };
+enum class SegmentEnd {
+  ReachedEnd,
+  StateEvent,
+  NonFinite,
+  StepFailure,
+  /// After an accepted step, when asked to pause (`pause_after_each_step`): the state is the step's
+  /// end, and integrating on from it to the same t_end takes the steps the segment would have taken.
+  Paused,
+};
+
+/// The default `stops` of integrate_segment: none.
+struct NoStops {
+  double operator()(double, double t_limit) const { return t_limit; }
+};
+
+/// Tells a right-hand side with a `begin_step(t0, h)` member which step [t0, t0 + h] its next
+/// evaluations belong to, and returns what it answers: true where f over the step is f itself,
+/// false where f replaced a kink inside the step by a smooth projection (BoosterStepCurve), whose
+/// solution is exact at the step's ends only. A plain right-hand side: true.
+template <class Rhs>
+bool begin_step(Rhs& f, double t0, double h) {
+  if constexpr (requires { f.begin_step(t0, h); }) {
+    return f.begin_step(t0, h);
+  } else {
+    return true;
+  }
+}
 
 template <int K>
 struct SegmentResult {
@@ -70,20 +100,20 @@ struct SegmentResult {
 /// Integrates dy/dt = f(t, y) from (t, y) to t_end or to the first state event.
 /// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g.
 /// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
-/// `stops` (ascending): times at which a step must end although f is continuous there (a
-/// thrust-curve breakpoint: f's time derivative jumps). Each one in (t, t_end) is landed on
-/// exactly, as t_end is, and the segment runs on (first-same-as-last derivative, step
-/// proposal): the same steps as ending the segment there and starting the next with
-/// `derivative_valid`, without the caller's per-segment work.
+/// `stops(t, t_limit)`: at each step's start, the first time in (t, t_limit) at which the step must
+/// end although f is continuous there (a kink of f: its derivative jumps), or t_limit for none;
+/// t_limit is as far as the step could reach. A stop is landed on exactly, as t_end is, and the
+/// segment runs on (first-same-as-last derivative, step proposal). A right-hand side with a
+/// `begin_step` member is told each step before its evaluations (ode::begin_step).
+/// With `pause_after_each_step`, returns Paused after each accepted step short of t_end.
 /// On return, t and y hold the end point (the event instant for StateEvent).
-template <int N, int K, class Rhs, class Witness, class OnStep, int F>
+template <int N, int K, class Rhs, class Witness, class OnStep, int F, class Stops = NoStops>
 SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, double& t,
                                    Vec<N>& y, double t_end, const IntegratorOptions& opt,
                                    const ErrorControl<N, F>& ec, StepperState<N>& st,
-                                   std::span<const double> stops = {}) {
+                                   Stops&& stops = Stops{}, bool pause_after_each_step = false) {
   SegmentResult<K> result;
   if (!(t_end > t)) return result;
-  auto next_stop = std::upper_bound(stops.begin(), stops.end(), t);
   DenseStep<N> d;
   d.r3.setZero();  // used by the Dormand–Prince form only
   d.r4.setZero();
@@ -111,15 +141,19 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     // Land exactly on the next stop or t_end (known time events), never step over them. An
     // adaptive step that would end within its controller's safety margin short of one is
     // stretched onto it (kStretchToEventFraction): the sliver left otherwise would cost a whole step.
-    while (next_stop != stops.end() && *next_stop <= t) ++next_stop;
-    const double t_land = (next_stop != stops.end() && *next_stop < t_end) ? *next_stop : t_end;
     const double h_wanted = std::min(h, opt.max_step_s);
+    const double reach_s = t + (adaptive ? h_wanted / kStretchToEventFraction : h_wanted);
+    st.step_reach_s = std::max(st.step_reach_s, reach_s);  // every attempt's, a rejected one's too
+    const double reach = std::min(t_end, reach_s);
+    const double t_stop = stops(t, reach);
+    const double t_land = t_stop < reach ? t_stop : t_end;
     const double remaining = t_land - t;
     const bool stretched = adaptive && h_wanted >= kStretchToEventFraction * remaining &&
                            remaining <= opt.max_step_s;
     const bool clipped = stretched || h_wanted >= remaining * (1.0 - 1e-12);
     const double t_new = clipped ? t_land : t + h_wanted;
     const double hs = t_new - t;
+    const bool exact_inside = begin_step(f, t, hs);
 
     if (adaptive) {
       // A forced step RK4(3) is expected to manage: try it first (4 evaluations instead of 6); if
@@ -238,7 +272,22 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     }
     if (fired >= 0) {
       d.t_end = t_event;
-      const Vec<N> y_event = (t_event == t_new) ? ynew : d.at(t_event);
+      Vec<N> y_event = (t_event == t_new) ? ynew : d.at(t_event);
+      if (t_event < t_new && !exact_inside) {
+        // The dense output follows f's projection over the step, exact at its ends only: the
+        // event's state comes from a step of its own (a shorter step of the same smooth kind as
+        // the accepted one).
+        begin_step(f, t, t_event - t);
+        StepAttempt<N> to_event;
+        DenseStep<N> unused;
+        if (adaptive) {
+          dormand_prince45_step(f, t, y, k1, t_event - t, ec, to_event, unused);
+        } else {
+          classical_rk4_step<N, F>(f, t, y, k1, t_event - t, nullptr, to_event, unused);
+        }
+        st.rhs_evaluations += to_event.evaluations;
+        y_event = to_event.y1;
+      }
       on_step(d);
       t = t_event;
       y = y_event;
@@ -253,6 +302,13 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     k1 = f_new;
     g0 = g1;
     if (!adaptive) h = opt.fixed_step_s;
+    if (pause_after_each_step && t < t_end) {
+      if (adaptive) st.next_h = h;
+      st.derivative = k1;
+      st.derivative_valid = true;
+      result.end = SegmentEnd::Paused;
+      return result;
+    }
   }
   if (adaptive) st.next_h = h;
   st.derivative = k1;

@@ -66,13 +66,30 @@ double LiftTable2D::at(double mach, double alpha_deg) const {
   return (1 - wi) * ((1 - wj) * c00 + wj * c01) + wi * ((1 - wj) * c10 + wj * c11);
 }
 
-Aerodynamics::Aerodynamics(Table1D cd_vs_mach) : cd_(std::move(cd_vs_mach)) {}
+namespace {
+
+/// Interior nodes of a clamped linear table and the jumps of its slope there.
+std::vector<MachKnot> knots_of(const Table1D& t) {
+  std::vector<MachKnot> out;
+  const auto x = t.x(), y = t.y();
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+    const double left = (y[i] - y[i - 1]) / (x[i] - x[i - 1]), right = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+    if (right != left) out.push_back({x[i], right - left});
+  }
+  return out;
+}
+
+}  // namespace
+
+Aerodynamics::Aerodynamics(Table1D cd_vs_mach) : cd_(std::move(cd_vs_mach)), drag_knots_(knots_of(cd_)) {}
 
 Aerodynamics::Aerodynamics(Table1D cd_vs_mach, Table1D cl_alpha_per_deg_vs_mach)
     : cd_(std::move(cd_vs_mach)), lift_(LiftModelKind::ClAlpha),
-      cl_alpha_per_deg_(std::move(cl_alpha_per_deg_vs_mach)) {}
+      cl_alpha_per_deg_(std::move(cl_alpha_per_deg_vs_mach)), drag_knots_(knots_of(cd_)),
+      lift_slope_knots_(knots_of(cl_alpha_per_deg_)) {}
 
 Aerodynamics::Aerodynamics(Table1D cd_vs_mach, LiftTable2D cl_table)
-    : cd_(std::move(cd_vs_mach)), lift_(LiftModelKind::Table), cl_table_(std::move(cl_table)) {}
+    : cd_(std::move(cd_vs_mach)), lift_(LiftModelKind::Table), cl_table_(std::move(cl_table)),
+      drag_knots_(knots_of(cd_)) {}
 
 }  // namespace theo

@@ -28,6 +28,13 @@ class LiftTable2D {
 
 enum class LiftModelKind { None, ClAlpha, Table };
 
+/// A Mach number at which a coefficient table's slope changes: along a flight the force there has
+/// a kink in time, which the integrator lands on where it matters (FlightRun's Mach-knot stops).
+struct MachKnot {
+  double mach = 0.0;          ///< the table's node [-]
+  double slope_change = 0.0;  ///< jump of the coefficient's slope across it [1/Mach] (CL_alpha: [1/deg/Mach])
+};
+
 /// Per-flight cursors into the aero tables.
 struct AeroCursor {
   std::size_t drag = 0;
@@ -57,12 +64,18 @@ class Aerodynamics {
     return 0.0;
   }
   LiftModelKind lift_model() const { return lift_; }
+  /// The drag table's interior nodes with their slope changes, ascending in Mach.
+  const std::vector<MachKnot>& drag_knots() const { return drag_knots_; }
+  /// The CL_alpha table's (LiftModelKind::ClAlpha; empty otherwise: a CL(Mach, alpha) table's kinks
+  /// depend on alpha and are not landed on).
+  const std::vector<MachKnot>& lift_slope_knots() const { return lift_slope_knots_; }
 
  private:
   Table1D cd_;
   LiftModelKind lift_ = LiftModelKind::None;
   Table1D cl_alpha_per_deg_;
   LiftTable2D cl_table_;
+  std::vector<MachKnot> drag_knots_, lift_slope_knots_;
 };
 
 }  // namespace theo

@@ -56,10 +56,58 @@ BoosterCurve::BoosterCurve(const BoosterSet& set) {
   exit_area_m2_ = set.count * m.nozzle_exit_area_m2;
 }
 
-std::vector<double> BoosterSet::breakpoints_s() const {
-  std::vector<double> t;
-  for (double x : motor.vacuum_thrust_n.x()) t.push_back(x * burn_time_scale);
-  return t;
+std::optional<BoosterStepCurve> BoosterCurve::over_step(double t0_s, double h_s, std::size_t& cursor) const {
+  const double t1_s = t0_s + h_s;
+  at(t0_s, 0.0, cursor);  // moves the cursor to t0's segment
+  const std::size_t first = cursor + 1;  // the first breakpoint after t0
+  if (first >= segments_.size() || !(segments_[first].start_s < t1_s)) return std::nullopt;
+  std::size_t last = first;  // the segment t1 lies in (steps end at burnout, the curves' last node)
+  while (last + 1 < segments_.size() && segments_[last + 1].start_s <= t1_s) ++last;
+  const auto line = [&](const Segment& seg, double t_s, double f[2]) {
+    const double dt = t_s - seg.start_s;
+    f[0] = seg.vacuum_thrust_n + dt * seg.vacuum_thrust_slope_n_s;
+    f[1] = seg.mass_flow_kg_s + dt * seg.mass_flow_slope_kg_s2;
+  };
+  double f0[2], f1[2];
+  line(segments_[cursor], t0_s, f0);
+  line(segments_[last], t1_s, f1);
+  // g = curve - its chord over the step is piecewise linear in s = (t - t0) / h, zero at both
+  // ends: the sum of g_k hat_k over the breakpoints s_k inside (hat_k: 1 at s_k, 0 at its
+  // neighbours s_k-, s_k+, the step's ends included). Exactly, int hat_k ds = (s_k+ - s_k-) / 2 =: w_k
+  // and int hat_k s ds = w_k (s_k- + s_k + s_k+) / 3. The cubic adds s (1 - s) (c0 + c1 u),
+  // u = 2 s - 1, to the chord; under the weight s (1 - s), 1 and u are orthogonal, with integrals
+  // of s (1 - s) and s (1 - s) u^2 over [0, 1] of 1/6 and 1/30, so c0 = 6 int g ds and
+  // c1 = 30 int g u ds give the cubic the curve's integrals against 1 and s.
+  const double inv_h = 1.0 / h_s;
+  double g_integral[2] = {0.0, 0.0}, gu_integral[2] = {0.0, 0.0};
+  double s_before = 0.0;
+  for (std::size_t k = first; k < segments_.size() && segments_[k].start_s < t1_s; ++k) {
+    const Segment& seg = segments_[k];
+    const double s_k = (seg.start_s - t0_s) * inv_h;
+    const double s_after = k + 1 < segments_.size() && segments_[k + 1].start_s < t1_s
+                               ? (segments_[k + 1].start_s - t0_s) * inv_h : 1.0;
+    const double w = 0.5 * (s_after - s_before);
+    const double hat_u = 2.0 * w * (s_before + s_k + s_after) / 3.0 - w;  // int hat_k (2 s - 1) ds
+    const double value[2] = {seg.vacuum_thrust_n, seg.mass_flow_kg_s};
+    for (int q = 0; q < 2; ++q) {
+      const double g = value[q] - ((1.0 - s_k) * f0[q] + s_k * f1[q]);
+      g_integral[q] += g * w;
+      gu_integral[q] += g * hat_u;
+    }
+    s_before = s_k;
+  }
+  BoosterStepCurve c;
+  c.t0_s_ = t0_s;
+  c.h_s_ = h_s;
+  c.exit_area_m2_ = exit_area_m2_;
+  double* coefficients[2] = {c.thrust_n_, c.flow_kg_s_};
+  for (int q = 0; q < 2; ++q) {
+    coefficients[q][0] = f0[q];
+    coefficients[q][1] = f1[q];
+    coefficients[q][2] = 6.0 * g_integral[q];
+    coefficients[q][3] = 30.0 * gu_integral[q];
+  }
+  return c;
 }
 
 }  // namespace theo

@@ -2,6 +2,7 @@
 /// Rocket propulsion models: liquid engine clusters and solid strap-on boosters. Immutable,
 /// thread-safe; the only mutable thing is a caller-owned table cursor.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,8 +72,42 @@ struct BoosterSet {
   double propellant_mass_per_motor_kg() const;
   /// Loaded mass of all motors [kg].
   double loaded_mass_kg() const { return count * (motor.inert_mass_kg + propellant_mass_per_motor_kg()); }
-  /// Breakpoints of the thrust (and mass-flow) curve in mission time [s], for exact stepping.
-  std::vector<double> breakpoints_s() const;
+};
+
+/// A booster set's vacuum thrust and mass flow over one integration step [t0, t0 + h] as cubics in
+/// s = (t - t0) / h: equal to the curves at both ends, and with the curves' integrals against 1 and
+/// s over the step (the curves' projection onto cubics with pinned ends; on a step inside one
+/// segment of the curves, the segment's line itself).
+///
+/// Why: the curves are piecewise linear in time (59 breakpoints for the RSRM), and a kink inside an
+/// integration step is an error its embedded estimate sees only in part, so steps had to end on
+/// every breakpoint (two thirds of a Table 2.4 flight's steps). Over a step the right-hand side
+/// sees these cubics instead: smooth, so the estimate is honest, and integrated exactly by
+/// Dormand–Prince 5(4) and classical RK4 and their embedded solutions, so the step uses exactly
+/// the curves' propellant and impulse and their first moment. What the step does not reproduce is
+/// the curves' higher moments against T/m's variation over the step: ~1e-5 of the step's
+/// velocity gain in the RSRM's tail-off at 5.6 s steps (bench/README.md, issue 10). Inside the
+/// step the state follows the cubics, not the curves (the mass within the integral of |T - P| /
+/// (Isp g0) of the curve's): exact at the ends only, which the integrator knows (ode.hpp,
+/// `begin_step`). The ends are the curves' values, so the right-hand side is continuous from step
+/// to step (first-same-as-last holds).
+class BoosterStepCurve {
+ public:
+  /// Thrust (ambient-pressure corrected, >= 0) and mass flow of all motors at t in [t0, t0 + h].
+  BoosterOutput at(double t_s, double ambient_pressure_pa) const {
+    const double s = (t_s - t0_s_) / h_s_, s1 = 1.0 - s, u = 2.0 * s - 1.0;
+    const double thrust = s1 * thrust_n_[0] + s * thrust_n_[1] + s * s1 * (thrust_n_[2] + u * thrust_n_[3]) -
+                          ambient_pressure_pa * exit_area_m2_;
+    return {thrust > 0.0 ? thrust : 0.0, s1 * flow_kg_s_[0] + s * flow_kg_s_[1] + s * s1 * (flow_kg_s_[2] + u * flow_kg_s_[3])};
+  }
+
+ private:
+  friend class BoosterCurve;
+  double t0_s_ = 0.0, h_s_ = 1.0;
+  /// Vacuum thrust [N] at s = 0 and 1, then the cubic's s (1 - s) (c0 + c1 (2 s - 1)) coefficients.
+  double thrust_n_[4] = {};
+  double flow_kg_s_[4] = {};  ///< mass flow [kg/s], the same form
+  double exit_area_m2_ = 0.0;
 };
 
 /// A booster set's thrust and mass flow as straight lines in mission time, one per thrust-curve
@@ -84,6 +119,10 @@ class BoosterCurve {
   explicit BoosterCurve(const BoosterSet& set);
   /// Thrust and mass flow of all motors at mission time t [s] and ambient pressure [Pa]: zero
   /// before ignition and after burnout. `cursor` is the caller's segment index (start it at 0).
+  /// The curves over the step [t0, t0 + h] inside the burn (BoosterStepCurve); nullopt when no
+  /// breakpoint lies strictly inside it (the step sees the curves themselves, `at`). `cursor` as for `at`.
+  std::optional<BoosterStepCurve> over_step(double t0_s, double h_s, std::size_t& cursor) const;
+
   BoosterOutput at(double t_s, double ambient_pressure_pa, std::size_t& cursor) const {
     BoosterOutput out;
     if (!(t_s >= 0.0) || t_s > end_s_) return out;
