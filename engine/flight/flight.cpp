@@ -27,8 +27,6 @@ constexpr double kKnotLandingFactor = 3.0;
 /// before landed next to it (the prediction's error), and the kink left that close to the start
 /// costs (this fraction)^2 of its error over the whole step; landing again would creep up on it.
 constexpr double kKnotLeadFraction = 0.01;
-/// Speed [m/s] above which the vehicle counts as moving (as FlightDynamics' own threshold).
-constexpr double kMovingSpeed_m_s = 1e-9;
 
 }  // namespace
 

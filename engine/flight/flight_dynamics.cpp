@@ -9,9 +9,6 @@
 namespace theo {
 
 namespace {
-/// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction);
-/// the same for v_rel's horizontal part (the pitch plane follows it).
-constexpr double kMovingSpeed_m_s = 1e-9;
 /// sin|alpha| [-] above which the lift direction (the normal of v_rel towards the body axis) and
 /// the rate of |alpha| are defined.
 constexpr double kMinimumAlphaSine = 1e-12;

@@ -37,6 +37,10 @@ inline constexpr int fed_back = 7;
 
 enum class Attitude : std::int8_t { Vertical, Pitching, GravityTurn };
 
+/// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction);
+/// the same for v_rel's horizontal part (the pitch plane follows it).
+inline constexpr double kMovingSpeed_m_s = 1e-9;
+
 /// The discrete phase of one flight, changed only at located events.
 struct FlightMode {
   bool lifted_off = false;
