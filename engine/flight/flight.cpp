@@ -346,7 +346,7 @@ struct FlightRun::Rhs {
   bool begin_step(double t0_s, double h_s) { return run.begin_step(t0_s, h_s); }
 };
 
-bool FlightRun::fly_on(bool pause_after_step) {
+bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
   Rhs rhs{*this};
   auto witness_fn = [this](double tt, const FlightStateVector& yy, std::array<double, kWitnessCount>& g) {
     witness(tt, yy, g);
@@ -378,6 +378,12 @@ bool FlightRun::fly_on(bool pause_after_step) {
       case ode::SegmentEnd::StateEvent: apply_state_event(seg.event); continue;
       case ode::SegmentEnd::Paused: s_.inside_segment = true; return true;
       case ode::SegmentEnd::ReachedEnd: break;
+    }
+    if (s_.t_s >= pause_before_events_at_s) {
+      // Flying on integrates the empty segment to this instant and applies its events, with no
+      // segment-start bookkeeping before them (as when they are applied now).
+      s_.inside_segment = true;
+      return true;
     }
     apply_time_events();
   }

@@ -94,9 +94,11 @@ class FlightRun {
   /// Flies on from the current state. With `pause_after_step`, returns true after the next
   /// accepted step that ends inside an integration segment, the state then that step's end
   /// (flying on from there takes the steps it would have taken without the pause, bit for bit:
-  /// ode::integrate_segment's pause); otherwise, and when the flight ends first, returns false
-  /// at the end.
-  bool fly_on(bool pause_after_step = false);
+  /// ode::integrate_segment's pause). It also returns true on reaching time events at or after
+  /// `pause_before_events_at_s` [s], before applying them (flying on applies them). Otherwise, and
+  /// when the flight ends first, returns false at the end.
+  bool fly_on(bool pause_after_step = false,
+              double pause_before_events_at_s = std::numeric_limits<double>::infinity());
   /// The burnout record of the ended flight.
   FlightResult finish();
 

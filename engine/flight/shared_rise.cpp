@@ -15,6 +15,9 @@ struct SharedRise::Rise {
   const FlightConfig config;
   detail::FlightRun run;  ///< refers to `config`
   std::vector<detail::FlightRunState> states;
+  /// States at a first pitch event's instant, before its events: every flight whose first event
+  /// is then flies alike up to it (at most kMaxPitchStartStates, in the order they were reached).
+  std::vector<detail::FlightRunState> at_first_event;
   bool ended = false;  ///< the rise flew to its end
   std::size_t resumed = 0;  ///< flights flown on from a kept state
 };
@@ -24,11 +27,25 @@ SharedRise::~SharedRise() = default;
 
 std::size_t SharedRise::resumed_flights() const { return rise_->resumed; }
 
+namespace {
+/// States kept at first-pitch-event instants per rise (a Table 2.4 vehicle's flights have 11).
+constexpr std::size_t kMaxPitchStartStates = 32;
+}  // namespace
+
 FlightResult SharedRise::fly(const FlightConfig& config) {
   // A flight from a state in the air has no pitch program, so no rise to share.
   if (config.initial_state) return theo::fly(config);
   const double first_pitch_s = config.pitch.primary.start_s;  // events are in time order, primary first
   Rise& r = *rise_;
+  const auto kept = std::find_if(r.at_first_event.begin(), r.at_first_event.end(),
+                                 [&](const detail::FlightRunState& s) { return s.t_s == first_pitch_s; });
+  if (kept != r.at_first_event.end()) {
+    detail::FlightRun run(config, r.run.vehicle());
+    run.resume(*kept);
+    ++r.resumed;
+    run.fly_on();
+    return run.finish();
+  }
   // Keep states until one whose steps the first pitch event would have changed (or the rise's
   // end): then the last one it would not have is known. A flight with its first event at t takes
   // the rise's steps as long as each one's reach (ode::StepperState::step_reach_s, which grows
@@ -46,6 +63,11 @@ FlightResult SharedRise::fly(const FlightConfig& config) {
   detail::FlightRun run(config, r.run.vehicle());
   run.resume(*(after - 1));
   ++r.resumed;
+  // On to the first event's instant; the state there serves every later flight with that instant.
+  if (run.fly_on(false, first_pitch_s) && run.state().t_s == first_pitch_s &&
+      r.at_first_event.size() < kMaxPitchStartStates) {
+    r.at_first_event.push_back(run.state());
+  }
   run.fly_on();
   return run.finish();
 }
