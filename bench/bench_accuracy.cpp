@@ -2,7 +2,7 @@
 /// Usage: bench_accuracy STUDY.toml [CASES] [SEED] [--set key=value ...] [--no-reference]
 /// Draws CASES distinct case indices (default 200) of the study's [sweep] grid with a seeded
 /// generator (default seed 1), flies each with the study's integrator settings and against the
-/// converged reference (Dormand-Prince, rtol 1e-12, max step 0.25 s, the bench_fly reference),
+/// converged reference (IntegratorOptions::converged_reference: Dormand-Prince, rtol 1e-12, max step 0.25 s),
 /// and prints the worst burnout errors in units of the accuracy goal (20 m, 0.38 m/s, 0.005 deg:
 /// 1 % of the thesis's success band) with the case that has them, the status agreement, and RHS
 /// evaluations and accepted steps per trajectory; worst errors over all burnouts and over those
@@ -98,11 +98,7 @@ int main(int argc, char** argv) {
     steps += r.steps;
     if (r.status == theo::FlightStatus::Burnout) ++burnouts;
     if (!with_reference) continue;
-    cfg.integrator.method = theo::IntegratorMethod::DormandPrince45;
-    cfg.integrator.relative_tolerance = 1e-12;
-    cfg.integrator.relative_tolerance_after_boosters.reset();  // 1e-12 throughout
-    cfg.integrator.max_step_s = 0.25;
-    cfg.integrator.low_order_forced_steps = false;
+    cfg.integrator = cfg.integrator.converged_reference();
     const theo::FlightResult ref = theo::fly(cfg);
     if (ref.status != r.status) {
       ++status_mismatch;

@@ -1,8 +1,8 @@
 /// Single-trajectory throughput on one core (issue: trajectory engine, benchmark).
 /// Usage: bench_fly [STUDY.toml] [seconds-per-setting]
 /// Flies the study repeatedly with each integrator setting, in the same run: the converged
-/// reference (DP45, rtol 1e-12, max step 0.25 s), adaptive DP45 at several tolerances, and
-/// fixed-step RK4 at 0.1 s (thesis §5.2). Prints trajectories/s, RHS evaluations per trajectory
+/// reference (IntegratorOptions::converged_reference: DP45, rtol 1e-12, max step 0.25 s), adaptive
+/// DP45 at several tolerances, and fixed-step RK4 at 0.1 s (thesis §5.2). Prints trajectories/s, RHS evaluations per trajectory
 /// and the burnout error against the reference in units of the accuracy goal
 /// (20 m, 0.38 m/s, 0.005 deg: 1 % of the thesis's success band at 400 km).
 #include <chrono>
@@ -30,10 +30,7 @@ int main(int argc, char** argv) {
   const theo::Study study = theo::load_study(study_file);
 
   theo::FlightConfig reference_cfg = study.flight;
-  reference_cfg.integrator.method = theo::IntegratorMethod::DormandPrince45;
-  reference_cfg.integrator.relative_tolerance = 1e-12;
-  reference_cfg.integrator.relative_tolerance_after_boosters.reset();  // 1e-12 throughout
-  reference_cfg.integrator.max_step_s = 0.25;
+  reference_cfg.integrator = reference_cfg.integrator.converged_reference();
   const theo::FlightResult ref = theo::fly(reference_cfg);
 
   std::vector<Setting> settings;

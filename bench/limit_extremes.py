@@ -21,6 +21,8 @@ SEED = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 CASES = int(sys.argv[3]) if len(sys.argv) > 3 else 40
 STUDY = "studies/sweeps/table_2_4_validation.toml"
 GRID_CASES = 694980  # 11 x 12 x 27 x 15 x 13, the study file's axes
+# IntegratorOptions::converged_reference (engine/integrators/integrator_options.hpp) as study keys: the
+# CLI has no flag for it, so this mirrors its constants.
 REFERENCE = ["--set", "integrator.relative_tolerance=1e-12",
              "--set", "integrator.relative_tolerance_after_boosters=1e-12", "--set", "integrator.max_step_s=0.25",
              "--set", "integrator.low_order_forced_steps=false"]

@@ -100,6 +100,21 @@ TEST_CASE("integrator options: absolute tolerances are settable and validated", 
   CHECK(no_boosters.output.find("config_e_two_stage_100t.toml: integrator.relative_tolerance_after_boosters = "
                                 "5e-07: must be unset: the vehicle has no boosters to separate") != std::string::npos);
 
+  // The benchmarks' converged reference: Dormand-Prince on every step at 1e-12 throughout, 0.25 s
+  // steps at most, the absolute tolerances kept.
+  theo::IntegratorOptions loose;
+  loose.method = theo::IntegratorMethod::FixedRk4;
+  loose.relative_tolerance_after_boosters = 5e-7;
+  loose.velocity_tolerance_m_s = 1e-9;
+  const theo::IntegratorOptions ref = loose.converged_reference();
+  CHECK(ref.method == theo::IntegratorMethod::DormandPrince45);
+  CHECK(ref.relative_tolerance == 1e-12);
+  CHECK_FALSE(ref.relative_tolerance_after_boosters);
+  CHECK(ref.max_step_s == 0.25);
+  CHECK_FALSE(ref.low_order_forced_steps);
+  CHECK(ref.velocity_tolerance_m_s == 1e-9);
+  CHECK_NOTHROW(ref.validate());
+
   const theo::Study st = theo::load_study(kValidation, {"integrator.position_tolerance_m=1e-6",
                                                          "integrator.velocity_tolerance_m_s=1e-9",
                                                          "integrator.mass_tolerance_kg=1e-5"});

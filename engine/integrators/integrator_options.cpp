@@ -25,4 +25,14 @@ std::optional<FieldViolation> IntegratorOptions::violation() const {
 
 void IntegratorOptions::validate() const { throw_if_violated(violation()); }
 
+IntegratorOptions IntegratorOptions::converged_reference() const {
+  IntegratorOptions o = *this;
+  o.method = IntegratorMethod::DormandPrince45;
+  o.relative_tolerance = kReferenceRelativeTolerance;
+  o.relative_tolerance_after_boosters.reset();
+  o.max_step_s = kReferenceMaxStep_s;
+  o.low_order_forced_steps = false;
+  return o;
+}
+
 }  // namespace theo

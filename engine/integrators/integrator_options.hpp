@@ -45,6 +45,14 @@ struct IntegratorOptions {
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;
+
+  /// The converged reference the accuracy benchmarks compare against (bench/README.md, issue 10):
+  /// Dormand–Prince on every step at relative tolerance kReferenceRelativeTolerance throughout (none
+  /// looser after booster separation), steps of at most kReferenceMaxStep_s; the absolute tolerances
+  /// and step limits as in these options.
+  IntegratorOptions converged_reference() const;
+  static constexpr double kReferenceRelativeTolerance = 1e-12;
+  static constexpr double kReferenceMaxStep_s = 0.25;
 };
 
 }  // namespace theo
