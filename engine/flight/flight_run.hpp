@@ -1,6 +1,6 @@
 #pragma once
 /// One flight in progress (internal to engine/flight: `fly` and SharedRise use it). Its immutable
-/// part (configuration, dynamics, time events, breakpoints) is built from the FlightConfig; all that
+/// part (configuration, dynamics, time events) is built from the FlightConfig; all that
 /// changes as it flies is one FlightRunState (Drake's System and Context), which can be copied out
 /// after any step and into another flight of the same vehicle (SharedRise).
 #include <array>

@@ -37,34 +37,34 @@ FlightResult SharedRise::fly(const FlightConfig& config) {
   if (config.initial_state) return theo::fly(config);
   const double first_pitch_s = config.pitch.primary.start_s;  // events are in time order, primary first
   Rise& r = *rise_;
+  // The state to fly on from: one kept at this first-event instant, or else the rise's last one
+  // whose steps the first event would not have changed, to be kept at the instant on the way.
   const auto kept = std::find_if(r.at_first_event.begin(), r.at_first_event.end(),
                                  [&](const detail::FlightRunState& s) { return s.t_s == first_pitch_s; });
-  if (kept != r.at_first_event.end()) {
-    detail::FlightRun run(config, r.run.vehicle());
-    run.resume(*kept);
-    ++r.resumed;
-    run.fly_on();
-    return run.finish();
-  }
-  // Keep states until one whose steps the first pitch event would have changed (or the rise's
-  // end): then the last one it would not have is known. A flight with its first event at t takes
-  // the rise's steps as long as each one's reach (ode::StepperState::step_reach_s, which grows
-  // with the steps) stays below t: no step of it would have landed or been stretched on t.
-  const auto unaffected = [&](const detail::FlightRunState& s) { return s.stepper.step_reach_s < first_pitch_s; };
-  while (!r.ended && (r.states.empty() || unaffected(r.states.back()))) {
-    if (r.run.fly_on(true)) {
-      r.states.push_back(r.run.state());
-    } else {
-      r.ended = true;
+  const bool at_first_event = kept != r.at_first_event.end();
+  const detail::FlightRunState* from = at_first_event ? &*kept : nullptr;
+  if (!at_first_event) {
+    // Keep states until one whose steps the first pitch event would have changed (or the rise's
+    // end): then the last one it would not have is known. A flight with its first event at t takes
+    // the rise's steps as long as each one's reach (ode::StepperState::step_reach_s, which grows
+    // with the steps) stays below t: no step of it would have landed or been stretched on t.
+    const auto unaffected = [&](const detail::FlightRunState& s) { return s.stepper.step_reach_s < first_pitch_s; };
+    while (!r.ended && (r.states.empty() || unaffected(r.states.back()))) {
+      if (r.run.fly_on(true)) {
+        r.states.push_back(r.run.state());
+      } else {
+        r.ended = true;
+      }
     }
+    const auto after = std::partition_point(r.states.begin(), r.states.end(), unaffected);
+    if (after == r.states.begin()) return theo::fly(config);  // no step of the rise before the first event
+    from = &*(after - 1);
   }
-  const auto after = std::partition_point(r.states.begin(), r.states.end(), unaffected);
-  if (after == r.states.begin()) return theo::fly(config);  // no step of the rise before the first event
   detail::FlightRun run(config, r.run.vehicle());
-  run.resume(*(after - 1));
+  run.resume(*from);
   ++r.resumed;
   // On to the first event's instant; the state there serves every later flight with that instant.
-  if (run.fly_on(false, first_pitch_s) && run.state().t_s == first_pitch_s &&
+  if (!at_first_event && run.fly_on(false, first_pitch_s) && run.state().t_s == first_pitch_s &&
       r.at_first_event.size() < kMaxPitchStartStates) {
     r.at_first_event.push_back(run.state());
   }

@@ -4,9 +4,9 @@
 /// SharedRise flies that vertical rise once, keeping the flight's whole state after each step, and
 /// flies each pitch program on from the last kept state whose steps its first event would not have
 /// changed; the first flight with a given first-event instant keeps its state there, before the
-/// event, and later flights with that instant fly on from it. The result is fly()'s, bit for bit: the integrator takes the same steps whether or not
-/// the flight pauses after them, and before the first pitch event nothing a flight does depends on
-/// its pitch program.
+/// event, and later flights with that instant fly on from it. The result is fly()'s, bit for bit:
+/// the integrator takes the same steps whether or not the flight pauses after them, and before the
+/// first pitch event nothing a flight does depends on its pitch program.
 #include <memory>
 
 #include "engine/flight/flight_config.hpp"

@@ -303,11 +303,8 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     g0 = g1;
     if (!adaptive) h = opt.fixed_step_s;
     if (pause_after_each_step && t < t_end) {
-      if (adaptive) st.next_h = h;
-      st.derivative = k1;
-      st.derivative_valid = true;
-      result.end = SegmentEnd::Paused;
-      return result;
+      result.end = SegmentEnd::Paused;  // carries the step proposal and derivative on, as at t_end
+      break;
     }
   }
   if (adaptive) st.next_h = h;

@@ -68,12 +68,14 @@ double LiftTable2D::at(double mach, double alpha_deg) const {
 
 namespace {
 
-/// Interior nodes of a clamped linear table and the jumps of its slope there.
+/// Interior nodes of a clamped linear table and the jumps of its slope there (the table's own
+/// interval slopes, read at the intervals' midpoints: the one after the node minus the one before).
 std::vector<MachKnot> knots_of(const Table1D& t) {
   std::vector<MachKnot> out;
-  const auto x = t.x(), y = t.y();
+  const auto x = t.x();
+  std::size_t hint = 0;
   for (std::size_t i = 1; i + 1 < x.size(); ++i) {
-    const double left = (y[i] - y[i - 1]) / (x[i] - x[i - 1]), right = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+    const double left = t.slope(0.5 * (x[i - 1] + x[i]), hint), right = t.slope(0.5 * (x[i] + x[i + 1]), hint);
     if (right != left) out.push_back({x[i], right - left});
   }
   return out;

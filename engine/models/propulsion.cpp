@@ -58,19 +58,14 @@ BoosterCurve::BoosterCurve(const BoosterSet& set) {
 
 std::optional<BoosterStepCurve> BoosterCurve::over_step(double t0_s, double h_s, std::size_t& cursor) const {
   const double t1_s = t0_s + h_s;
-  at(t0_s, 0.0, cursor);  // moves the cursor to t0's segment
-  const std::size_t first = cursor + 1;  // the first breakpoint after t0
+  const std::size_t first = segment_index(t0_s, cursor) + 1;  // the first breakpoint after t0
   if (first >= segments_.size() || !(segments_[first].start_s < t1_s)) return std::nullopt;
   std::size_t last = first;  // the segment t1 lies in (steps end at burnout, the curves' last node)
-  while (last + 1 < segments_.size() && segments_[last + 1].start_s <= t1_s) ++last;
-  const auto line = [&](const Segment& seg, double t_s, double f[2]) {
-    const double dt = t_s - seg.start_s;
-    f[0] = seg.vacuum_thrust_n + dt * seg.vacuum_thrust_slope_n_s;
-    f[1] = seg.mass_flow_kg_s + dt * seg.mass_flow_slope_kg_s2;
-  };
-  double f0[2], f1[2];
-  line(segments_[cursor], t0_s, f0);
-  line(segments_[last], t1_s, f1);
+  segment_index(t1_s, last);
+  const Segment& start = segments_[cursor];
+  const Segment& end = segments_[last];
+  const double f0[2] = {start.vacuum_thrust_at(t0_s), start.mass_flow_at(t0_s)};
+  const double f1[2] = {end.vacuum_thrust_at(t1_s), end.mass_flow_at(t1_s)};
   // g = curve - its chord over the step is piecewise linear in s = (t - t0) / h, zero at both
   // ends: the sum of g_k hat_k over the breakpoints s_k inside (hat_k: 1 at s_k, 0 at its
   // neighbours s_k-, s_k+, the step's ends included). Exactly, int hat_k ds = (s_k+ - s_k-) / 2 =: w_k

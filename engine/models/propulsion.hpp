@@ -10,6 +10,13 @@
 
 namespace theo {
 
+/// Thrust at ambient pressure p_a [Pa] of a nozzle (or nozzles) of exit area A_e [m^2] giving
+/// `vacuum_thrust_n` [N] in vacuum: T_vac - p_a A_e (thesis Eq. 4.6), never below zero.
+inline double ambient_thrust_n(double vacuum_thrust_n, double ambient_pressure_pa, double exit_area_m2) {
+  const double thrust = vacuum_thrust_n - ambient_pressure_pa * exit_area_m2;
+  return thrust > 0.0 ? thrust : 0.0;
+}
+
 /// One liquid engine as catalogued (vacuum values).
 struct LiquidEngineSpec {
   std::string name;
@@ -29,8 +36,7 @@ struct LiquidCluster {
   /// pressure and mass flow but not the exit area, so the throttle multiplies the vacuum thrust
   /// only (writing throttle*(T_vac - p_a*A_e) would shrink the back-pressure loss with throttle).
   double thrust_n(double ambient_pressure_pa) const {
-    const double per_engine = throttle * engine.vacuum_thrust_n - ambient_pressure_pa * engine.nozzle_exit_area_m2;
-    return engine_count * (per_engine > 0.0 ? per_engine : 0.0);
+    return engine_count * ambient_thrust_n(throttle * engine.vacuum_thrust_n, ambient_pressure_pa, engine.nozzle_exit_area_m2);
   }
   /// Total vacuum thrust [N].
   double vacuum_thrust_n() const { return engine_count * throttle * engine.vacuum_thrust_n; }
@@ -96,9 +102,9 @@ class BoosterStepCurve {
   /// Thrust (ambient-pressure corrected, >= 0) and mass flow of all motors at t in [t0, t0 + h].
   BoosterOutput at(double t_s, double ambient_pressure_pa) const {
     const double s = (t_s - t0_s_) / h_s_, s1 = 1.0 - s, u = 2.0 * s - 1.0;
-    const double thrust = s1 * thrust_n_[0] + s * thrust_n_[1] + s * s1 * (thrust_n_[2] + u * thrust_n_[3]) -
-                          ambient_pressure_pa * exit_area_m2_;
-    return {thrust > 0.0 ? thrust : 0.0, s1 * flow_kg_s_[0] + s * flow_kg_s_[1] + s * s1 * (flow_kg_s_[2] + u * flow_kg_s_[3])};
+    return {ambient_thrust_n(s1 * thrust_n_[0] + s * thrust_n_[1] + s * s1 * (thrust_n_[2] + u * thrust_n_[3]),
+                             ambient_pressure_pa, exit_area_m2_),
+            s1 * flow_kg_s_[0] + s * flow_kg_s_[1] + s * s1 * (flow_kg_s_[2] + u * flow_kg_s_[3])};
   }
 
  private:
@@ -119,24 +125,14 @@ class BoosterCurve {
   explicit BoosterCurve(const BoosterSet& set);
   /// Thrust and mass flow of all motors at mission time t [s] and ambient pressure [Pa]: zero
   /// before ignition and after burnout. `cursor` is the caller's segment index (start it at 0).
+  BoosterOutput at(double t_s, double ambient_pressure_pa, std::size_t& cursor) const {
+    if (!(t_s >= 0.0) || t_s > end_s_) return {};
+    const Segment& s = segments_[segment_index(t_s, cursor)];
+    return {ambient_thrust_n(s.vacuum_thrust_at(t_s), ambient_pressure_pa, exit_area_m2_), s.mass_flow_at(t_s)};
+  }
   /// The curves over the step [t0, t0 + h] inside the burn (BoosterStepCurve); nullopt when no
   /// breakpoint lies strictly inside it (the step sees the curves themselves, `at`). `cursor` as for `at`.
   std::optional<BoosterStepCurve> over_step(double t0_s, double h_s, std::size_t& cursor) const;
-
-  BoosterOutput at(double t_s, double ambient_pressure_pa, std::size_t& cursor) const {
-    BoosterOutput out;
-    if (!(t_s >= 0.0) || t_s > end_s_) return out;
-    std::size_t i = cursor < segments_.size() ? cursor : segments_.size() - 1;
-    while (i + 1 < segments_.size() && t_s >= segments_[i + 1].start_s) ++i;
-    while (i > 0 && t_s < segments_[i].start_s) --i;
-    cursor = i;
-    const Segment& s = segments_[i];
-    const double dt = t_s - s.start_s;
-    const double thrust = s.vacuum_thrust_n + dt * s.vacuum_thrust_slope_n_s - ambient_pressure_pa * exit_area_m2_;
-    out.thrust_n = thrust > 0.0 ? thrust : 0.0;
-    out.mass_flow_kg_s = s.mass_flow_kg_s + dt * s.mass_flow_slope_kg_s2;
-    return out;
-  }
 
  private:
   struct Segment {
@@ -145,7 +141,18 @@ class BoosterCurve {
     double vacuum_thrust_slope_n_s;  ///< its rate of change [N/s]
     double mass_flow_kg_s;           ///< all motors' mass flow at the start [kg/s]
     double mass_flow_slope_kg_s2;    ///< its rate of change [kg/s^2]
+    /// The segment's lines at mission time t [s]: vacuum thrust [N], mass flow [kg/s].
+    double vacuum_thrust_at(double t_s) const { return vacuum_thrust_n + (t_s - start_s) * vacuum_thrust_slope_n_s; }
+    double mass_flow_at(double t_s) const { return mass_flow_kg_s + (t_s - start_s) * mass_flow_slope_kg_s2; }
   };
+  /// The segment t [s] lies in (the last one at or before it), walked from `cursor`, which it updates.
+  std::size_t segment_index(double t_s, std::size_t& cursor) const {
+    std::size_t i = cursor < segments_.size() ? cursor : segments_.size() - 1;
+    while (i + 1 < segments_.size() && t_s >= segments_[i + 1].start_s) ++i;
+    while (i > 0 && t_s < segments_[i].start_s) --i;
+    cursor = i;
+    return i;
+  }
   std::vector<Segment> segments_;
   double end_s_ = 0.0;        ///< burnout [s]
   double exit_area_m2_ = 0.0; ///< all motors' nozzle exit area [m^2]
