@@ -1,5 +1,6 @@
-/// The closed-form rates of the limit quantities (FlightDynamics::kinematic_rates) and the
-/// atmosphere's density gradient they use, against central differences.
+/// The closed-form rates of the limit quantities (FlightDynamics::kinematic_rates), the Mach
+/// number's rate (FlightDynamics::mach_rate_1_s) and the atmosphere's density and sound-speed
+/// gradients they use, against central differences.
 ///
 /// A rate at (t, y) is the derivative of Q(t, y) along the state's motion, dQ/dt = dQ/dt|_y +
 /// grad_y Q . f(t, y); on the straight line s -> (t + s, y + s f) it is the slope at s = 0, so
@@ -22,14 +23,14 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// The quantities the rates are of, at one point of evaluate_kinematics.
 struct Quantities {
-  double q, speed, abs_alpha, heating;
+  double q, speed, abs_alpha, heating, mach;
 };
 
 Quantities quantities(const FlightDynamics& dyn, double t, const FlightStateVector& y, const FlightMode& mode) {
   FlightCursors cur;
   FlightPoint p;
   dyn.evaluate_kinematics(t, y, mode, cur, p);
-  return {p.dynamic_pressure_pa, p.speed_rel_m_s, std::abs(p.alpha_rad), p.heating_w_m2};
+  return {p.dynamic_pressure_pa, p.speed_rel_m_s, std::abs(p.alpha_rad), p.heating_w_m2, p.mach};
 }
 
 /// A rate against its central difference: within 1e-5 of the rate plus `floor` (for a zero rate).
@@ -102,6 +103,9 @@ TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differ
     check_rate(rates.speed_rel_m_s2, diff(&Quantities::speed), 1e-9, "dV/dt [m/s^2]");
     check_rate(rates.abs_alpha_rad_s, diff(&Quantities::abs_alpha), 1e-12, "d|alpha|/dt [rad/s]");
     check_rate(rates.heating_w_m2_s, diff(&Quantities::heating), 1e-6, "d(kqV)/dt [W/m^2/s]");
+    // The Mach number's rate includes the speed of sound's change with altitude (in the
+    // troposphere and the stratosphere's warming layers it is 5-15 % of dM/dt in a climb).
+    check_rate(dyn.mach_rate_1_s(p, cur), diff(&Quantities::mach), 1e-12, "dM/dt [1/s]");
     if (c.attitude == Attitude::GravityTurn) CHECK(rates.abs_alpha_rad_s == 0.0);
     else CHECK(std::abs(rates.abs_alpha_rad_s) > 1e-5);  // the pitch law moves the body off v_rel
   }
@@ -133,5 +137,50 @@ TEST_CASE("density gradient: US76 tabulation and table atmosphere against centra
     CHECK(atm.density_gradient_kg_m4(500.0, hint) == Approx(-1e-4).epsilon(1e-12));
     CHECK(atm.density_gradient_kg_m4(2000.0, hint) == Approx(-1.5e-4).epsilon(1e-12));
     CHECK(atm.density_gradient_kg_m4(3500.0, hint) == 0.0);
+  }
+}
+
+TEST_CASE("sound-speed gradient: US76 closed form in the lower layers, central differences, tables",
+          "[atmosphere]") {
+  const Us76Atmosphere atm;
+  SECTION("US76: c / (2 T) L (r0 / (r0 + z))^2 in the layers of constant molecular weight") {
+    // Below 86 km T is linear in geopotential height H = r0 z / (r0 + z) with the layer's lapse
+    // rate L (US76 Table 4), so dT/dz = L (r0 / (r0 + z))^2, and c ~ sqrt(T) gives dc/dz = c L' / 2T.
+    constexpr double r0_m = 6356766.0;  // US76's effective Earth radius for geopotential height
+    struct Layer {
+      double z_m, lapse_k_m;
+    };
+    for (const Layer l : {Layer{5000.0, -6.5e-3}, Layer{15000.0, 0.0}, Layer{25000.0, 1.0e-3},
+                          Layer{40000.0, 2.8e-3}, Layer{49000.0, 0.0}, Layer{60000.0, -2.8e-3},
+                          Layer{78000.0, -2.0e-3}}) {
+      INFO("altitude " << l.z_m << " m");
+      std::size_t hint = 0;
+      const AtmosphereState air = Us76Atmosphere::exact(l.z_m);
+      const double geopotential_factor = std::pow(r0_m / (r0_m + l.z_m), 2);
+      const double expected = air.speed_of_sound_m_s / (2.0 * air.temperature_k) * l.lapse_k_m * geopotential_factor;
+      // The tabulation's cubic pieces carry T to 1e-8 (test_atmosphere_us76): its slope to ~1e-6.
+      CHECK(atm.sound_speed_gradient_1_s(l.z_m, hint) == Approx(expected).epsilon(1e-5).margin(1e-9));
+    }
+  }
+  SECTION("US76: central differences above 86 km, 0 above the top and below the bottom") {
+    for (double h : {92300.0, 105370.0, 115630.0, 151700.0, 302300.0}) {
+      INFO("altitude " << h << " m");
+      std::size_t hint = 0;
+      constexpr double dh = 0.5;
+      const double difference = (atm.at(h + dh).speed_of_sound_m_s - atm.at(h - dh).speed_of_sound_m_s) / (2 * dh);
+      CHECK(atm.sound_speed_gradient_1_s(h, hint) == Approx(difference).epsilon(1e-5).margin(1e-10));
+    }
+    std::size_t hint = 0;
+    CHECK(atm.sound_speed_gradient_1_s(-6000.0, hint) == 0.0);
+    CHECK(atm.sound_speed_gradient_1_s(1.2e6, hint) == 0.0);
+  }
+  SECTION("table atmosphere: c / (2 T) times the temperature interpolant's slope") {
+    const TableAtmosphere table({0.0, 1000.0, 3000.0}, {1.2, 1.1, 0.8}, {101325.0, 90000.0, 70000.0},
+                                {288.0, 281.5, 268.5}, "test table");
+    std::size_t hint = 0;
+    const double t_k = 288.0 - 6.5e-3 * 500.0;
+    const double c_m_s = table.at(500.0, hint).speed_of_sound_m_s;
+    CHECK(table.sound_speed_gradient_1_s(500.0, hint) == Approx(c_m_s / (2.0 * t_k) * -6.5e-3).epsilon(1e-12));
+    CHECK(table.sound_speed_gradient_1_s(3500.0, hint) == 0.0);
   }
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "engine/core/first_positive_root.hpp"
 #include "engine/flight/flight_run.hpp"
 #include "engine/flight/target_check.hpp"
 #include "engine/models/orbit_elements.hpp"
@@ -294,46 +295,57 @@ bool FlightRun::begin_step(double t0_s, double h_s) {
   return !s_.step_boosters;
 }
 
-double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) const {
-  // The point at t: the integrator's k1, cached (a step starts where the last one ended, or where
-  // the segment's first derivative was evaluated).
-  const FlightPoint& p = s_.cache;
-  if (!(s_.cache_valid && s_.cache_t_s == t) || !s_.mode.lifted_off) return t_limit;
-  const double sound_m_s = p.air.speed_of_sound_m_s;
-  if (!(sound_m_s > 0.0) || !(p.speed_rel_m_s > kMovingSpeed_m_s)) return t_limit;
-  // dM/dt from d|v_rel|/dt = (a - omega x v) . v_hat; the speed of sound's own change only moves
-  // the predicted crossing a little (a step landing next to a knot has next to no kink inside).
-  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, c_.planet.rotation_rate_rad_s());
-  const double mach_rate_1_s = a_rel.dot(p.v_rel_hat) / sound_m_s;
-  if (mach_rate_1_s == 0.0) return t_limit;
+double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
+  if (!s_.mode.lifted_off) return t_limit;
+  MachTrack& track = s_.mach_track;
+  if (t != track.t_s) {
+    // A new step start: the point there is the integrator's k1, cached (a step starts where the
+    // last one ended, or where the segment's first derivative was evaluated).
+    const FlightPoint& p = s_.cache;
+    if (!(s_.cache_valid && s_.cache_t_s == t)) return t_limit;
+    if (!(p.air.speed_of_sound_m_s > 0.0) || !(p.speed_rel_m_s > kMovingSpeed_m_s)) return t_limit;
+    track.previous_t_s = track.t_s, track.previous_mach = track.mach;
+    track.t_s = t, track.mach = p.mach;
+    track.rate_1_s = dyn_.mach_rate_1_s(p, s_.cursors);
+    // The parabola M + rate tau + curvature tau^2 through the step start before: the Mach number
+    // of a climbing, accelerating flight bends up, and a prediction from the rate alone ends the
+    // steps past the knots they aim at, which fails their error tests.
+    const double since_s = t - track.previous_t_s;  // NaN after an event
+    track.curvature_1_s2 =
+        since_s > 0.0 ? (track.previous_mach - p.mach + track.rate_1_s * since_s) / (since_s * since_s) : 0.0;
+    track.kink_m_s3 = std::abs(track.rate_1_s) * p.dynamic_pressure_pa * p.reference_area_m2 / p.mass_kg;
+    track.speed_m_s = p.v.norm();
+    track.abs_alpha_deg = std::abs(p.alpha_rad) * units::kDegPerRad;
+  }
+  const double rate = track.rate_1_s, curvature = track.curvature_1_s2, mach = track.mach;
+  if (rate == 0.0 && curvature == 0.0) return t_limit;
   const double h_s = t_limit - t;
-  const double inverse_rate_s = 1.0 / mach_rate_1_s;
-  // The Mach numbers the step would pass at this rate; only the knots among them are looked at
-  // (most steps pass none, so what the significance test needs is formed at the first one).
-  const double mach_end = p.mach + mach_rate_1_s * h_s;
-  const double mach_low = std::min(p.mach, mach_end), mach_high = std::max(p.mach, mach_end);
-  double kink_scale = 0.0;  // |slope change| x this >= 1: the knot matters (0: not formed yet)
+  // The Mach numbers the step would pass (the parabola's ends and its vertex inside the step); only
+  // the knots among them are looked at (most steps pass none).
+  const auto mach_at = [&](double tau_s) { return mach + tau_s * (rate + tau_s * curvature); };
+  double mach_low = std::min(mach, mach_at(h_s)), mach_high = std::max(mach, mach_at(h_s));
+  const double vertex_s = curvature != 0.0 ? -rate / (2.0 * curvature) : kNaN;
+  if (vertex_s > 0.0 && vertex_s < h_s) {
+    mach_low = std::min(mach_low, mach_at(vertex_s)), mach_high = std::max(mach_high, mach_at(vertex_s));
+  }
+  // The kink J = |slope change| x kink_m_s3 matters when J h^2 / 8 reaches
+  // kKnotLandingFactor (atol + rtol |v|).
+  const double allowed_m_s = c_.integrator.velocity_tolerance_m_s + rtol * track.speed_m_s;
+  const double kink_scale = track.kink_m_s3 * h_s * h_s / (8.0 * kKnotLandingFactor * allowed_m_s);
   double stop = t_limit;
   const auto scan = [&](const std::vector<MachKnot>& knots, double coefficient_scale) {
-    const auto below = [](const MachKnot& k, double mach) { return k.mach < mach; };
+    const auto below = [](const MachKnot& k, double m) { return k.mach < m; };
     for (auto k = std::lower_bound(knots.begin(), knots.end(), mach_low, below);
          k != knots.end() && k->mach <= mach_high; ++k) {
-      const double dt_s = (k->mach - p.mach) * inverse_rate_s;
+      const double dt_s = first_positive_root(curvature, rate, mach - k->mach);
       if (!(dt_s > kKnotLeadFraction * h_s && t + dt_s < stop)) continue;
-      if (kink_scale == 0.0) {
-        // The kink J = |slope change x dM/dt| x q A / m [m/s^3] matters when J h^2 / 8 reaches
-        // kKnotLandingFactor (atol + rtol |v|).
-        const double allowed_m_s = c_.integrator.velocity_tolerance_m_s + rtol * p.v.norm();
-        kink_scale = std::abs(mach_rate_1_s) * p.dynamic_pressure_pa * p.reference_area_m2 / p.mass_kg * h_s * h_s /
-                     (8.0 * kKnotLandingFactor * allowed_m_s);
-      }
       if (std::abs(k->slope_change) * coefficient_scale * kink_scale >= 1.0) stop = t + dt_s;
     }
   };
   const Aerodynamics& aero = c_.aerodynamics;
   scan(aero.drag_knots(), 1.0);
   // CL = CL_alpha(M) alpha [deg]: the kink scales with alpha, which the pitch events make.
-  if (s_.mode.attitude == Attitude::Pitching) scan(aero.lift_slope_knots(), std::abs(p.alpha_rad) * units::kDegPerRad);
+  if (s_.mode.attitude == Attitude::Pitching) scan(aero.lift_slope_knots(), track.abs_alpha_deg);
   return stop;
 }
 

@@ -162,18 +162,27 @@ EIGEN_STRONG_INLINE Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit
 
 }  // namespace
 
+double FlightDynamics::altitude_rate_m_s(const FlightPoint& p) const {
+  const double radial_speed_m_s = p.up.dot(p.v);
+  const double sin_lat = p.up.z();
+  const double sin_lat_rate_1_s = (p.v.z() - sin_lat * radial_speed_m_s) / p.radius_m;
+  return radial_speed_m_s - c_.planet.surface_radius_slope_m(sin_lat, p.surface_radius_m) * sin_lat_rate_1_s;
+}
+
+double FlightDynamics::mach_rate_1_s(const FlightPoint& p, FlightCursors& cur) const {
+  const double sound_m_s = p.air.speed_of_sound_m_s;
+  const double sound_rate_m_s2 =
+      c_.atmosphere.sound_speed_gradient_1_s(p.altitude_m, cur.atmosphere) * altitude_rate_m_s(p);
+  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, omega_rad_s_);
+  return (a_rel.dot(p.v_rel_hat) - p.mach * sound_rate_m_s2) / sound_m_s;
+}
+
 KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const FlightMode& mode,
                                                FlightCursors& cur) const {
   KinematicRates out;
   const double r_norm = p.radius_m;
-  const double radial_speed_m_s = p.up.dot(p.v);
-  // Altitude above the ellipsoid along the radius, |r| - r0(sin phi): both terms move.
-  const double sin_lat = p.up.z();
-  const double sin_lat_rate_1_s = (p.v.z() - sin_lat * radial_speed_m_s) / r_norm;
-  const double altitude_rate_m_s =
-      radial_speed_m_s - c_.planet.surface_radius_slope_m(sin_lat, p.surface_radius_m) * sin_lat_rate_1_s;
   const double density_rate =
-      c_.atmosphere.density_gradient_kg_m4(p.altitude_m, cur.atmosphere) * altitude_rate_m_s;
+      c_.atmosphere.density_gradient_kg_m4(p.altitude_m, cur.atmosphere) * altitude_rate_m_s(p);
 
   // v_rel = v - omega x r, so dv_rel/dt = a - omega x v (the same form one derivative up).
   const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, omega_rad_s_);

@@ -141,11 +141,17 @@ class FlightDynamics {
   /// and the pitch law's body-axis rate. A fraction of the `evaluate_kinematics` that a
   /// difference of the whole point would cost.
   KinematicRates kinematic_rates(const FlightPoint& p, const FlightMode& mode, FlightCursors& cursors) const;
+  /// dM/dt at `p` (filled by `evaluate`) [1/s]: (d|v_rel|/dt - M dc/dt) / c, the speed of sound's
+  /// change dc/dt from the atmosphere's gradient and the altitude rate.
+  double mach_rate_1_s(const FlightPoint& p, FlightCursors& cursors) const;
   /// dy/dt at (t, y) in `mode`.
   void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
   const FlightConfig& config() const { return c_; }
   /// The boosters' curves as this flight's right-hand side reads them (nullopt: no boosters).
   const std::optional<BoosterCurve>& booster_curve() const { return booster_curve_; }
+
+  /// d(altitude above the ellipsoid)/dt at `p` [m/s]: |r| - r0(sin phi), both terms moving.
+  double altitude_rate_m_s(const FlightPoint& p) const;
 
   /// Apparent weight on the pad minus thrust [N]: lift-off when it reaches zero.
   double pad_weight_minus_thrust_n(const FlightPoint& p) const;

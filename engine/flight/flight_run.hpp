@@ -36,6 +36,22 @@ enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeili
 /// The quantities whose maxima the flight reports, in StepMaxima order.
 enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
 
+/// What the Mach-knot stops (FlightRun::mach_knot_stop) know at the current step start, kept for a
+/// retried step, which starts there too (the cached point is a stage's by then), and the Mach
+/// number at the step start before it in the same integration segment, from which they take the
+/// Mach number's curvature. NaN where not known (an event changed the acceleration since).
+struct MachTrack {
+  double t_s = std::numeric_limits<double>::quiet_NaN();  ///< the step start [s] described below
+  double mach = 0.0;               ///< M there [-]
+  double rate_1_s = 0.0;           ///< dM/dt there [1/s]
+  double curvature_1_s2 = 0.0;     ///< half d2M/dt2 from the step start before [1/s^2] (0: unknown)
+  double kink_m_s3 = 0.0;          ///< |dM/dt| q A / m there: the kink J [m/s^3] of a unit slope change [1/Mach]
+  double speed_m_s = 0.0;          ///< |v| there [m/s] (the velocity tolerance's scale)
+  double abs_alpha_deg = 0.0;      ///< |alpha| there [deg] (a CL_alpha kink's scale)
+  double previous_t_s = std::numeric_limits<double>::quiet_NaN();  ///< the step start before [s]
+  double previous_mach = std::numeric_limits<double>::quiet_NaN();  ///< M there [-]
+};
+
 /// Everything of one flight that changes as it flies. Two flights of one configuration in equal
 /// states fly on identically, bit for bit: nothing else they hold changes.
 struct FlightRunState {
@@ -59,6 +75,7 @@ struct FlightRunState {
   ode::StepperState<kStateSize> stepper;
   StepMaxima<kExtremeCount> extremes;
   bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
+  MachTrack mach_track;
   /// Start of the current integration segment [s] and its full point, kept where the tracker
   /// evaluates that start afresh (after an event instant); NaN otherwise.
   double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
@@ -149,6 +166,7 @@ class FlightRun {
     s_.cache_valid = false;
     s_.stepper.derivative_valid = false;
     s_.extremes.break_continuity();
+    s_.mach_track = MachTrack{};
   }
   /// The integrator's step [t0, t0 + h] is about to be evaluated (ode::begin_step): while the
   /// boosters burn, a step across a breakpoint of their curves reads their projection over it
@@ -156,8 +174,8 @@ class FlightRun {
   bool begin_step(double t0_s, double h_s);
   /// The integrator's stops (ode::integrate_segment): the first Mach-table knot in (t, t_limit) whose
   /// kink matters to a step of t_limit - t at relative tolerance `rtol`, predicted from the Mach
-  /// number's rate at t; t_limit for none.
-  double mach_knot_stop(double t, double t_limit, double rtol) const;
+  /// number's rate at t and its curvature since the last step start (MachTrack); t_limit for none.
+  double mach_knot_stop(double t, double t_limit, double rtol);
   std::vector<TimeEvent> time_events() const;
   /// The error weights before booster separation (`after_boosters` false) or from it on.
   ode::ErrorControl<kStateSize, idx::fed_back> error_control(bool after_boosters) const;

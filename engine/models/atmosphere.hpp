@@ -28,6 +28,11 @@ class AtmosphereModel {
     if (const auto* us76 = std::get_if<Us76Atmosphere>(&model_)) return us76->density_gradient_kg_m4(altitude_m, hint);
     return std::get<TableAtmosphere>(model_).density_gradient_kg_m4(altitude_m, hint);
   }
+  /// d(speed of sound)/d(altitude) at `altitude_m` [1/s], of the same interpolant `at` uses.
+  double sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const {
+    if (const auto* us76 = std::get_if<Us76Atmosphere>(&model_)) return us76->sound_speed_gradient_1_s(altitude_m, hint);
+    return std::get<TableAtmosphere>(model_).sound_speed_gradient_1_s(altitude_m, hint);
+  }
 
  private:
   std::variant<Us76Atmosphere, TableAtmosphere> model_;

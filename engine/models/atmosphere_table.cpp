@@ -41,4 +41,9 @@ AtmosphereState TableAtmosphere::at(double altitude_m, std::size_t& hint) const 
           us76::speed_of_sound_m_s(temperature_k)};
 }
 
+double TableAtmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const {
+  const double temperature_k = temperature_.at(altitude_m, hint);
+  return us76::speed_of_sound_m_s(temperature_k) / (2.0 * temperature_k) * temperature_.slope(altitude_m, hint);
+}
+
 }  // namespace theo

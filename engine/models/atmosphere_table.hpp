@@ -24,6 +24,8 @@ class TableAtmosphere {
   double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
     return density_.slope(altitude_m, hint);
   }
+  /// d(speed of sound)/d(altitude) of the interpolant [1/s]: c / (2 T) dT/dz (0 outside: clamped).
+  double sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const;
 
  private:
   Table1D density_;

@@ -41,6 +41,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "engine/models/us76_constants.hpp"
@@ -395,16 +396,38 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
   return {f[0], f[2], f[3], us76::speed_of_sound_m_s(f[1])};
 }
 
+namespace {
+
+/// The quantity order of `at`'s pieces: T, sound-speed T, P, rho.
+constexpr std::size_t kSoundTemperature = 1;
+constexpr std::size_t kDensity = 3;
+
+/// Value and altitude derivative [per m] of quantity q of the piece holding `altitude_m` (inside
+/// [kBottom_m, kTop_m]).
+std::pair<double, double> piece_value_and_gradient(const Model& m, double altitude_m, std::size_t q) {
+  const std::size_t i = m.locate(altitude_m);
+  const Model::Piece& p = m.pieces[i];
+  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
+  const double value = p.c[0][q] + t * (p.c[1][q] + t * (p.c[2][q] + t * p.c[3][q]));
+  return {value, (p.c[1][q] + t * (2.0 * p.c[2][q] + 3.0 * t * p.c[3][q])) * p.inv_width_1_m};
+}
+
+}  // namespace
+
 double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
   const Model& m = *model_;
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
   if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * m.top_log_pressure_slope_1_m;
-  const std::size_t i = m.locate(altitude_m);
-  const Model::Piece& p = m.pieces[i];
-  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
-  constexpr std::size_t kDensity = 3;  // the quantity order of `at`: T, sound-speed T, P, rho
-  return (p.c[1][kDensity] + t * (2.0 * p.c[2][kDensity] + 3.0 * t * p.c[3][kDensity])) * p.inv_width_1_m;
+  return piece_value_and_gradient(m, altitude_m, kDensity).second;
+}
+
+double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& /*hint*/) const {
+  if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  if (altitude_m > kTop_m) return 0.0;  // T = T_inf
+  // c = sqrt(gamma R T_s / M0), so dc/dz = c / (2 T_s) dT_s/dz.
+  const auto [sound_temperature_k, gradient_k_m] = piece_value_and_gradient(*model_, altitude_m, kSoundTemperature);
+  return us76::speed_of_sound_m_s(sound_temperature_k) / (2.0 * sound_temperature_k) * gradient_k_m;
 }
 
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {

@@ -26,6 +26,9 @@ class Us76Atmosphere {
   /// d(density)/d(altitude) of the tabulation [kg/m^4]: the derivative of the density's cubic
   /// piece (0 below the bottom, where `at` clamps; the exponential's slope above 1000 km).
   double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const;
+  /// d(speed of sound)/d(altitude) of the tabulation [1/s]: c / (2 T) times the derivative of the
+  /// sound-speed temperature's cubic piece (0 where T is constant or `at` clamps).
+  double sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const;
   /// The standard's formulas evaluated directly (exp/log per call): the tabulation's reference.
   static AtmosphereState exact(double altitude_m);
   /// Same, without a cursor.
