@@ -5,8 +5,8 @@
 # ../old 9bab449 && cmake -S ../old -B ../old/build -DCMAKE_BUILD_TYPE=Release && cmake --build
 # ../old/build --target theo). Both fly this tree's studies/sweeps/table_2_4_validation.toml:
 #   old   at relative_tolerance 1e-8 (its default, which met the accuracy goal then),
-#   new   at 1e-8 throughout (the engine alone: same tolerance) and at the study's rule (1e-7, and
-#         5e-7 after booster separation; the old engine flies a copy without that key: lib.sh),
+#   new   at 1e-8 throughout (the engine alone: same tolerance) and at the study's rule (its [integrator]:
+#         1e-7, and 1e-6 after booster separation; the old engine flies a copy without that key: lib.sh),
 # at 1 and 2 threads; then checks the new engine's /cases bit for bit between 1 and 2 threads.
 # STAGE1_VALUES restricts the stage-1 propellant axis (a TOML array) to a stated fraction of the grid.
 set -euo pipefail
@@ -40,7 +40,7 @@ for threads in 1 2; do
 done
 for threads in 1 2; do
   echo "$threads thread(s): new/old at 1e-8 $(ratio "old_1e-8_t$threads" "new_1e-8_t$threads")x," \
-       "new at the rule (1e-7, 5e-7 after separation)/old $(ratio "old_1e-8_t$threads" "new_rule_t$threads")x"
+       "new at the study's rule/old $(ratio "old_1e-8_t$threads" "new_rule_t$threads")x"
 done
 if h5diff -q "$out/new_rule_t1.h5" "$out/new_rule_t2.h5" /cases /cases; then
   echo "new engine /cases: bitwise identical at 1 and 2 threads"

@@ -7,8 +7,8 @@
 # only inside each case's flight (the sweep's writing and set-up are excluded): theo::fly, or, in an
 # engine whose sweeps share the vertical rise, theo::SharedRises::fly (which includes the shared
 # rise and the per-vehicle set-up); old at 1e-8 (from a copy of the study without the keys it
-# does not know: lib.sh old_engine_study), new at 1e-8 throughout and at the study's rule (1e-7,
-# 5e-7 after booster separation).
+# does not know: lib.sh old_engine_study), new at 1e-8 throughout and at the study's rule (its
+# [integrator] tolerances: 1e-7, and 1e-6 after booster separation).
 # Prints instructions per trajectory and the ratios.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"

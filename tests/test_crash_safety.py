@@ -44,6 +44,11 @@ SETS = ["sweep.axes.pitch_start_s={values=[8.7]}",
         "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
         "sweep.axes.stage1_propellant_kg={values=[700000.0,800000.0,850000.0,900000.0,1000000.0]}"]
 N = 1 * 4 * 27 * 5 * 13
+# The same slice at pitch start 12.7 s and a tight tolerance, for the tests that must catch a sweep
+# while it runs: on one thread it flies for over a second (at the study's tolerance it completes in
+# ~0.4 s, and a kill or signal after its completion has nothing to test).
+SLOW_SETS = (["sweep.axes.pitch_start_s={values=[12.7]}"] + SETS[1:] +
+             ["integrator.relative_tolerance=1e-9", "integrator.relative_tolerance_after_boosters=1e-9"])
 
 
 def path(name):
@@ -112,8 +117,8 @@ def kill_after(proc, delay):
         return True
 
 
-def resume_until_done(out, what):
-    r = theo(*sweep_args(out, "--resume"))
+def resume_until_done(out, what, sets=SETS):
+    r = theo(*sweep_args(out, "--resume", sets=sets))
     assert r.returncode == 0, f"{what}: --resume exit {r.returncode}\n{r.stdout}\n{r.stderr}"
     return r
 
@@ -243,22 +248,29 @@ def test_filter_crash_safe(ref_path, rng):
     print(f"(c) kill -9 during filter {outcomes}; damaged chunk: exit 2, file unchanged; {time.time() - t0:.1f} s")
 
 
-def test_second_writer(ref, rng):
+def test_second_writer(rng):
     t0 = time.time()
+    # A sweep that runs long enough for three refusals while it flies (SLOW_SETS), against its own
+    # reference.
+    slow_ref_path = path("slow_reference.h5")
+    r = theo(*sweep_args(slow_ref_path, sets=SLOW_SETS))
+    assert r.returncode == 0, r.stderr
+    ref = read_all(slow_ref_path)
     out = path("running.h5")
-    proc = start(sweep_args(out, threads=1))
+    proc = start(sweep_args(out, sets=SLOW_SETS, threads=1))
     lock = out + ".lock"
     end = time.time() + 30
     while not (os.path.exists(out) and os.path.exists(lock)) and time.time() < end:
         time.sleep(0.01)
     time.sleep(0.2)
     assert proc.poll() is None, "the sweep ended before the second writer could try"
-    for args in [sweep_args(out, "--resume"), sweep_args(out, "--overwrite"), ["filter", out]]:
+    for args in [sweep_args(out, "--resume", sets=SLOW_SETS), sweep_args(out, "--overwrite", sets=SLOW_SETS),
+                 ["filter", out]]:
         expect(2, args, "is being written by pid " + str(proc.pid), "theo sweep")
     assert proc.poll() is None, "the running sweep died"
     kill_after(proc, rng.uniform(0.0, 0.5))
     if proc.returncode != 0:
-        resume_until_done(out, "second-writer test")
+        resume_until_done(out, "second-writer test", sets=SLOW_SETS)
     same_results(out, ref, "sweep that a second writer tried to join")
     assert leftovers(TMP) == [], leftovers(TMP)
     print(f"(d) second writer (--resume, --overwrite, filter) refused naming pid {proc.pid}; {time.time() - t0:.1f} s")
@@ -303,18 +315,14 @@ def test_overwrite_rules(ref_path, rng):
     with open(table) as f:
         assert sum(1 for _ in f) == 1 + len(np.frombuffer(read_all(good)["filter/successful_index"], dtype="<i8"))
     expect(0, ["fly", VALIDATION, "-o", flight, "--csv", hist, "--overwrite"])
-    # kill -9 of a sweep --overwrite run keeps the old results at the target.
-    # One thread and a tight tolerance keep this sweep running for over a second, past the latest
-    # kill below (at the study's tolerance and two threads it completes in ~0.5 s, and a kill after
-    # its completion has nothing to test).
-    other = (["sweep.axes.pitch_start_s={values=[12.7]}"] + SETS[1:] +
-             ["integrator.relative_tolerance=1e-9", "integrator.relative_tolerance_after_boosters=1e-9"])
-    proc = start(sweep_args(good, "--overwrite", sets=other, threads=1))
+    # kill -9 of a sweep --overwrite run keeps the old results at the target (SLOW_SETS: still running
+    # at the latest kill below).
+    proc = start(sweep_args(good, "--overwrite", sets=SLOW_SETS, threads=1))
     killed = kill_after(proc, rng.uniform(0.3, 0.8))
     if killed:
         assert digest(good) == good_digest, "kill -9 of sweep --overwrite changed the old results"
         assert os.path.exists(path("good.theo-partial.h5")), os.listdir(TMP)
-        r = theo(*sweep_args(good, "--resume", sets=other))
+        r = theo(*sweep_args(good, "--resume", sets=SLOW_SETS))
         assert r.returncode == 0, r.stderr
     assert not os.path.exists(path("good.theo-partial.h5"))
     with h5py.File(good, "r") as f:
@@ -443,13 +451,17 @@ def test_short_column_and_hint(ref_path):
     assert not os.path.exists(path("cut.csv"))
     # The resume hint after SIGINT carries the --set overrides it needs, and works as printed.
     out = path("hint.h5")
-    proc = start(sweep_args(out, threads=1), text=True)
-    time.sleep(0.6)
+    proc = start(sweep_args(out, sets=SLOW_SETS, threads=1), text=True)
+    end = time.time() + 30
+    while not os.path.exists(out + ".lock") and time.time() < end:
+        time.sleep(0.01)
+    time.sleep(0.3)  # flying (SLOW_SETS: for over a second)
+    assert proc.poll() is None, "the sweep ended before the interrupt"
     proc.send_signal(signal.SIGINT)
     o, e = proc.communicate(timeout=60)
     assert proc.returncode == 130, (proc.returncode, o, e)
     hint = o.split("Continue with:\n")[1].strip()
-    for s in SETS:
+    for s in SLOW_SETS:
         assert s in hint, f"resume hint lacks --set {s}: {hint}"
     r = subprocess.run(hint.replace("theo ", THEO + " ", 1), shell=True, capture_output=True, text=True)
     assert r.returncode == 0, f"the printed resume command failed: {hint}\n{r.stderr}"
@@ -474,7 +486,7 @@ def main():
         test_kill_during_sweep(ref, rng)
         test_kill_at_end_of_sweep(ref, rng)
         test_filter_crash_safe(ref_path, rng)
-        test_second_writer(ref, rng)
+        test_second_writer(rng)
         test_disk_full(ref, ref_path)
     finally:
         shutil.rmtree(TMP, ignore_errors=True)
