@@ -404,7 +404,8 @@ constexpr std::size_t kDensity = 3;
 
 /// Value and altitude derivative [per m] of quantity q of the piece holding `altitude_m` (inside
 /// [kBottom_m, kTop_m]).
-std::pair<double, double> piece_value_and_gradient(const Model& m, double altitude_m, std::size_t q) {
+[[gnu::always_inline]] inline std::pair<double, double> piece_value_and_gradient(const Model& m, double altitude_m,
+                                                                             std::size_t q) {
   const std::size_t i = m.locate(altitude_m);
   const Model::Piece& p = m.pieces[i];
   const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
