@@ -31,10 +31,12 @@ BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7]}",
             "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
             "sweep.axes.stage1_propellant_kg={values=[700000.0,750000.0,800000.0,850000.0,"
             "900000.0,950000.0,1000000.0]}",
-            # A tighter tolerance than the study's (1e-7, 5e-7 after booster separation) keeps these
-            # 19,656 cases running for several seconds, so that the kills and signals below land
-            # inside the sweep, not after it.
-            "integrator.relative_tolerance=1e-9", "integrator.relative_tolerance_after_boosters=1e-9"]
+            # Tolerances far tighter than the study's keep these 19,656 cases running for several
+            # seconds (2 ranks of 1 thread: ~3.6 s; at 1e-9 with the default absolute floors, which
+            # then set the steps, 1.7 s was too short under load), so that the kills and signals below
+            # land inside the sweep, not after it.
+            "integrator.relative_tolerance=1e-10", "integrator.relative_tolerance_after_boosters=1e-10",
+            "integrator.velocity_tolerance_m_s=1e-8", "integrator.position_tolerance_m=1e-5"]
 N_BIG = 2 * 4 * 27 * 7 * 13
 CHUNK_ROWS = 4096
 TMP = tempfile.mkdtemp(prefix="theo_sweep_mpi_")
