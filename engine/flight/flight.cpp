@@ -297,6 +297,12 @@ bool FlightRun::begin_step(double t0_s, double h_s) {
 
 double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
   if (!s_.mode.lifted_off) return t_limit;
+  const Aerodynamics& aero = c_.aerodynamics;
+  // CL = CL_alpha(M) alpha [deg]: its kinks scale with alpha, which the pitch events make. Without
+  // knots to land on (a constant or knot-free table) the Mach rate is not needed at all; the track
+  // is reset at every mode change, so skipping it here changes no later prediction.
+  const bool lift_knots = s_.mode.attitude == Attitude::Pitching && !aero.lift_slope_knots().empty();
+  if (aero.drag_knots().empty() && !lift_knots) return t_limit;
   MachTrack& track = s_.mach_track;
   if (t != track.t_s) {
     // A new step start: the point there is the integrator's k1, cached (a step starts where the
@@ -342,10 +348,8 @@ double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
       if (std::abs(k->slope_change) * coefficient_scale * kink_scale >= 1.0) stop = t + dt_s;
     }
   };
-  const Aerodynamics& aero = c_.aerodynamics;
   scan(aero.drag_knots(), 1.0);
-  // CL = CL_alpha(M) alpha [deg]: the kink scales with alpha, which the pitch events make.
-  if (s_.mode.attitude == Attitude::Pitching) scan(aero.lift_slope_knots(), track.abs_alpha_deg);
+  if (lift_knots) scan(aero.lift_slope_knots(), track.abs_alpha_deg);
   return stop;
 }
 
