@@ -24,11 +24,17 @@ inline constexpr double kAtanOverX[] = {
     -0.06662951813629191,  0.07692045330902225,  -0.09090896809064027, 0.11111110744919658,
     -0.14285714279250245,  0.19999999999940893,  -0.3333333333333312,  1.0,
 };
+/// x P(x^2) = x + x u Q(u) with u = x^2, Q by Estrin's scheme (pairs, then pairs of pairs, with
+/// u^2, u^4, u^8): four levels of dependent multiply-adds after u instead of Horner's eleven, since
+/// the angle of attack lies on the right-hand side's chain of dependent operations into the lift.
+/// Adding the correction x u Q to x last rounds once at full precision (tested to 2 ulp).
 inline double atan_reduced(double x) {
-  const double u = x * x;
-  double p = kAtanOverX[0];
-  for (int i = 1; i < 12; ++i) p = p * u + kAtanOverX[i];
-  return x * p;
+  const double u = x * x, u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
+  const auto c = [](int power) { return kAtanOverX[11 - power]; };  // coefficient of u^power in P
+  const double q12 = c(1) + c(2) * u, q34 = c(3) + c(4) * u, q56 = c(5) + c(6) * u;
+  const double q78 = c(7) + c(8) * u, q9a = c(9) + c(10) * u;
+  const double q = ((q12 + q34 * u2) + (q56 + q78 * u2) * u4) + (q9a + c(11) * u2) * u8;
+  return x + (x * u) * q;
 }
 }  // namespace angle_detail
 

@@ -461,7 +461,7 @@ FlightResult FlightRun::finish() {
   out.q_alpha_ok = out.q_alpha_margin_pa_rad >= 0;
 
   // Target (thesis §2.5.1): altitude, circular speed at the target altitude, zero inertial FPA.
-  const double r_target = c_.planet.surface_radius_m(p.r.z() / p.r.norm()) + c_.target.altitude_m;
+  const double r_target = c_.planet.surface_radius_m(p.r, p.r.norm()) + c_.target.altitude_m;
   out.target_altitude_m = c_.target.altitude_m;
   out.target_speed_m_s = circular_speed_m_s(gm, r_target);
   out.altitude_miss_m = out.altitude_m - out.target_altitude_m;

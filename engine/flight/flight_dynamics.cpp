@@ -41,10 +41,11 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.r = y.segment<3>(idx::r);
   p.v = y.segment<3>(idx::v);
   p.mass_kg = y[idx::mass];
+  p.inverse_mass_1_kg = 1.0 / p.mass_kg;
   p.radius_m = p.r.norm();
   p.inverse_radius_1_m = 1.0 / p.radius_m;
   p.up = p.r * p.inverse_radius_1_m;
-  p.surface_radius_m = c_.planet.surface_radius_m(p.up.z());
+  p.surface_radius_m = c_.planet.surface_radius_m(p.r, p.radius_m);
   p.altitude_m = p.radius_m - p.surface_radius_m;
   p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
   p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
@@ -56,7 +57,9 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   // Attitude: body axis from the pitch law.
   const bool moving = p.speed_rel_m_s > kMovingSpeed_m_s;
   const Eigen::Vector3d& up = p.up;
-  if (moving) p.v_rel_hat = p.v_rel * (1.0 / p.speed_rel_m_s);
+  const double inverse_speed_1_m_s = moving ? 1.0 / p.speed_rel_m_s : 0.0;
+  if (moving) p.v_rel_hat = p.v_rel * inverse_speed_1_m_s;
+  double v_up_m_s = 0.0;  // v_rel . up, while pitching
   switch (mode.attitude) {
     case Attitude::Vertical:
       p.body_axis = up;
@@ -67,8 +70,9 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
     case Attitude::Pitching: {
       const double turned_rad = mode.pitch_rate_rad_s * (t - mode.pitch_start_s);  // delta - delta_0
       Eigen::Vector3d& h = p.pitch_horizontal;
-      const Eigen::Vector3d v_h = p.v_rel - p.v_rel.dot(up) * up;
-      const double v_hn = v_h.norm();
+      v_up_m_s = p.v_rel.dot(up);
+      const Eigen::Vector3d v_h = p.v_rel - v_up_m_s * up;
+      const double v_hn = mode.pitch_in_launch_plane ? 0.0 : v_h.norm();
       if (mode.pitch_in_launch_plane || v_hn < kMovingSpeed_m_s) {  // no horizontal direction yet
         const LocalFrame f = local_frame(p.r);  // the launch azimuth's horizontal
         h = cos_azimuth_ * f.north + sin_azimuth_ * f.east;
@@ -89,14 +93,34 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   // Angle of attack: total angle between body axis and relative velocity, signed by which of the
   // two is higher above the horizon (the thesis's alpha = delta - gamma within the pitch plane).
   // In the gravity turn the body axis is the velocity direction itself: alpha is exactly zero.
+  p.lift_direction.setZero();
   if (mode.attitude == Attitude::GravityTurn || !moving) {
     p.alpha_rad = 0.0;
     p.alpha_sine = 0.0;
+  } else if (p.pitch_horizontal_speed_m_s > 0.0) {
+    // Pitching in v_rel's own vertical plane: v_rel = v_up up + |v_h| h and b = cos(delta) h +
+    // sin(delta) up, so V sin(alpha) = sin(delta) |v_h| - cos(delta) v_up and V cos(alpha) =
+    // cos(delta) |v_h| + sin(delta) v_up, and the lift normal is (|v_h| up - v_up h) / V: the same
+    // angle as the general form below without its square root and dot products, which lie on
+    // the chain of dependent operations into the lift.
+    const double v_h_m_s = p.pitch_horizontal_speed_m_s;
+    const double sine_speed = p.pitch_sin * v_h_m_s - p.pitch_cos * v_up_m_s;    // V sin(alpha)
+    const double cosine_speed = p.pitch_cos * v_h_m_s + p.pitch_sin * v_up_m_s;  // V cos(alpha)
+    p.alpha_sine = std::abs(sine_speed) * inverse_speed_1_m_s;
+    const double angle = angle_from_sine_cosine(std::abs(sine_speed), cosine_speed);
+    p.alpha_rad = sine_speed >= 0.0 ? angle : -angle;
+    if (p.alpha_sine > kMinimumAlphaSine) {
+      p.lift_direction = (v_h_m_s * up - v_up_m_s * p.pitch_horizontal) * inverse_speed_1_m_s;
+    }
   } else {
     const double cos_a = p.body_axis.dot(p.v_rel_hat);
-    p.alpha_sine = (p.body_axis - cos_a * p.v_rel_hat).norm();
-    const double sign = (p.body_axis.dot(up) >= p.v_rel_hat.dot(up)) ? 1.0 : -1.0;
-    p.alpha_rad = sign * angle_from_sine_cosine(p.alpha_sine, cos_a);
+    const Eigen::Vector3d normal = p.body_axis - cos_a * p.v_rel_hat;  // length sin|alpha|
+    p.alpha_sine = normal.norm();
+    const bool body_above = p.body_axis.dot(up) >= p.v_rel_hat.dot(up);
+    const double angle = angle_from_sine_cosine(p.alpha_sine, cos_a);
+    p.alpha_rad = body_above ? angle : -angle;
+    // Positive lift is toward increasing flight-path angle: toward the body axis when it is above.
+    if (p.alpha_sine > kMinimumAlphaSine) p.lift_direction = normal * ((body_above ? 1.0 : -1.0) / p.alpha_sine);
   }
 }
 
@@ -131,13 +155,9 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
   p.drag_n = p.drag_coefficient * qa;
   Eigen::Vector3d aero = -p.drag_n * p.v_rel_hat;
   if (c_.aerodynamics.lift_model() != LiftModelKind::None && p.alpha_sine > kMinimumAlphaSine) {
-    const double sign = p.alpha_rad < 0 ? -1.0 : 1.0;  // alpha's sign (alpha != 0 here)
     p.lift_coefficient = c_.aerodynamics.lift_coefficient(p.mach, p.alpha_rad, cur.aero);
     p.lift_n = p.lift_coefficient * qa;
-    // Positive CL lifts toward increasing flight-path angle: the upward normal of v_rel in the
-    // plane of v_rel and the body axis (whose length is sin|alpha|, as evaluate_kinematics found).
-    const Eigen::Vector3d normal = p.body_axis - p.body_axis.dot(p.v_rel_hat) * p.v_rel_hat;
-    aero += (p.lift_n * sign / p.alpha_sine) * normal;
+    aero += p.lift_n * p.lift_direction;  // positive CL lifts toward increasing flight-path angle
   } else {
     p.lift_coefficient = 0.0;
     p.lift_n = 0.0;
@@ -145,7 +165,7 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
 
   p.gravity = c_.planet.gravity(p.r, p.inverse_radius_1_m);
   if (mode.lifted_off) {
-    p.acceleration = p.gravity + (thrust * p.body_axis + aero) * (1.0 / p.mass_kg);
+    p.acceleration = p.gravity + (thrust * p.body_axis + aero) * p.inverse_mass_1_kg;
   } else {
     // On the pad: carried round by the Earth (v = omega x r), the pad reacting the rest.
     p.acceleration = centripetal_acceleration(p.r, omega_rad_s_);
@@ -241,7 +261,7 @@ void FlightDynamics::derivative(const FlightPoint& p, const FlightMode& mode,
     dydt.tail<5>().setZero();
     return;
   }
-  const double inv_m = 1.0 / p.mass_kg;
+  const double inv_m = p.inverse_mass_1_kg;
   const double t_over_m = p.thrust_n * inv_m;
   dydt[idx::dv_prop] = t_over_m;
   dydt[idx::dv_steer] = t_over_m * (1.0 - p.body_axis.dot(p.v_rel_hat));

@@ -78,6 +78,7 @@ struct FlightPoint {
   double t_s = 0;
   Eigen::Vector3d r = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();  ///< ECI [m], [m/s]
   double mass_kg = 0;
+  double inverse_mass_1_kg = 0;  ///< 1 / mass [1/kg] (the acceleration and the velocity budget's rates)
   double radius_m = 0;           ///< |r| [m]
   double inverse_radius_1_m = 0; ///< 1 / |r| [1/m] (the unit radial and gravity both need it)
   Eigen::Vector3d up = Eigen::Vector3d::Zero();  ///< local vertical (geocentric radial) unit vector
@@ -101,6 +102,10 @@ struct FlightPoint {
   double pitch_horizontal_speed_m_s = 0;
   double alpha_rad = 0;          ///< signed angle of attack (body axis above velocity: > 0)
   double alpha_sine = 0;         ///< sin|alpha| [-] (0 where alpha is 0 by construction)
+  /// Unit normal of v_rel in the plane of v_rel and the body axis, on the side of increasing
+  /// flight-path angle: the direction of positive lift [-] (zero where alpha_sine is not above
+  /// the threshold at which the plane is defined).
+  Eigen::Vector3d lift_direction = Eigen::Vector3d::Zero();
   double reference_area_m2 = 0;
   double drag_coefficient = 0, lift_coefficient = 0;
   double drag_n = 0, lift_n = 0;

@@ -26,13 +26,14 @@
 /// A NaN altitude returns NaN in every field.
 ///
 /// Lookups (issue 10) do not evaluate these formulas: at construction the model is sampled into
-/// cubic Hermite pieces in geometric altitude for T, the sound-speed temperature (T_M below 86 km,
-/// T above), P and rho, with exact values and slopes at the piece ends (so each is C1 inside a
+/// cubic Hermite pieces in geometric altitude for T, the speed of sound (from T_M below 86 km, T
+/// above: tabulated itself rather than its temperature, so a lookup takes no square root on the
+/// right-hand side's longest dependency chain, altitude to Mach number to drag), P and rho, with exact values and slopes at the piece ends (so each is C1 inside a
 /// layer), a piece boundary at every point where the formulas have a kink or a step (layer bases,
 /// the M/M0 nodes, 86 km, every Table I node), and pieces no wider than 1/25 of the local
 /// logarithmic scale of P, T and rho (Hermite error bound (width/scale)^4/384 = 1e-9; measured
 /// worst 7e-9 near 110 km, where the elliptical T law curves most). A lookup is a
-/// bin lookup and four cubics plus one square root, without exp or log;
+/// bin lookup and four cubics, without exp, log or a square root;
 /// tests/test_atmosphere_us76.cpp checks it against the formulas (`Us76Atmosphere::exact`).
 #include "engine/models/atmosphere_us76.hpp"
 
@@ -173,7 +174,7 @@ struct Model {
     double molar_mass_step_kg_kmol;   ///< M_i+1 - M_i [kg/kmol]
   };
   /// One tabulated piece [base, base + width]: f = c0 + t (c1 + t (c2 + t c3)), t = (Z - base)/width,
-  /// for f = T [K], sound-speed temperature [K], P [Pa], rho [kg/m^3] (the columns of `c`).
+  /// for f = T [K], speed of sound [m/s], P [Pa], rho [kg/m^3] (the columns of `c`).
   struct Piece {
     double inv_width_1_m;
     std::array<std::array<double, 4>, 4> c;  ///< c[k][q]: coefficient of t^k of quantity q
@@ -230,14 +231,10 @@ struct Model {
             us76::speed_of_sound_m_s(temperature_K)};
   }
 
-  /// T, sound-speed temperature, P, rho at Z from `exact`.
+  /// T, speed of sound, P, rho at Z from `exact`.
   std::array<double, 4> sample(double z_m) const {
     const AtmosphereState s = exact(z_m);
-    // The sound-speed temperature differs from T only where M/M0 < 1 (80-86 km: T_M there).
-    const double a = s.speed_of_sound_m_s;
-    const double sound_K = (z_m > kMolarRatioStart_m && z_m < kUpperBase_m)
-                               ? a * a / us76::kSoundSpeedSquaredPerKelvin_m2_s2_K : s.temperature_k;
-    return {s.temperature_k, sound_K, s.pressure_pa, s.density_kg_m3};
+    return {s.temperature_k, s.speed_of_sound_m_s, s.pressure_pa, s.density_kg_m3};
   }
 
   /// One-sided limits of `sample` and of its slope d/dZ at a piece end `z_m`, from inside the
@@ -351,7 +348,7 @@ struct Model {
     top_molar_mass_kg_kmol = molar_mass.back();
     tabulate();
     const Piece& first = pieces.front();  // clamp to the tabulated -5 km state: no step there
-    bottom = {first.c[0][0], first.c[0][2], first.c[0][3], us76::speed_of_sound_m_s(first.c[0][1])};
+    bottom = {first.c[0][0], first.c[0][2], first.c[0][3], first.c[0][1]};
   }
 };
 
@@ -393,13 +390,13 @@ AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) con
   for (int k = 2; k >= 0; --k) {
     for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[k][q] + t * f[q];
   }
-  return {f[0], f[2], f[3], us76::speed_of_sound_m_s(f[1])};
+  return {f[0], f[2], f[3], f[1]};
 }
 
 namespace {
 
-/// The quantity order of `at`'s pieces: T, sound-speed T, P, rho.
-constexpr std::size_t kSoundTemperature = 1;
+/// The quantity order of `at`'s pieces: T, speed of sound, P, rho.
+constexpr std::size_t kSoundSpeed = 1;
 constexpr std::size_t kDensity = 3;
 
 /// Value and altitude derivative [per m] of quantity q of the piece holding `altitude_m` (inside
@@ -426,9 +423,7 @@ double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hi
 double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& /*hint*/) const {
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   if (altitude_m > kTop_m) return 0.0;  // T = T_inf
-  // c = sqrt(gamma R T_s / M0), so dc/dz = c / (2 T_s) dT_s/dz.
-  const auto [sound_temperature_k, gradient_k_m] = piece_value_and_gradient(*model_, altitude_m, kSoundTemperature);
-  return us76::speed_of_sound_m_s(sound_temperature_k) / (2.0 * sound_temperature_k) * gradient_k_m;
+  return piece_value_and_gradient(*model_, altitude_m, kSoundSpeed).second;
 }
 
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {

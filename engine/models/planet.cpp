@@ -58,7 +58,7 @@ double Planet::somigliana_gravity_m_s2(double geodetic_latitude_rad) {
 
 double Planet::altitude_m(const Eigen::Vector3d& r) const {
   const double rn = r.norm();
-  return rn - surface_radius_m(r.z() / rn);
+  return rn - surface_radius_m(r, rn);
 }
 
 }  // namespace theo

@@ -84,6 +84,15 @@ class Planet {
     const double s2 = sin_geocentric_latitude * sin_geocentric_latitude;
     return 1.0 / std::sqrt((1.0 - s2) * inv_a2_ + s2 * inv_b2_);
   }
+  /// The same under the ECI (or Earth-fixed) position r [m] whose length radius_m [m] the caller
+  /// has: r0 = |r| / sqrt((x^2 + y^2)/a^2 + z^2/b^2), Eq. 2.3 with sin^2 = z^2/|r|^2 multiplied
+  /// through. The square root reads r's components, not |r|, so it runs beside |r|'s instead of
+  /// after it and 1/|r| (the right-hand side's longest chain of dependent operations runs through
+  /// the altitude into the atmosphere and the drag table).
+  double surface_radius_m(const Eigen::Vector3d& r, double radius_m) const {
+    const double q = (r.x() * r.x() + r.y() * r.y()) * inv_a2_ + r.z() * r.z() * inv_b2_;
+    return radius_m / std::sqrt(q);
+  }
   /// d r0 / d(sin geocentric latitude) [m], given r0_m = surface_radius_m(s) [m] (a caller that
   /// has it need not compute it again): r0 = w^(-1/2) with w = (1 - s^2)/a^2 + s^2/b^2, so
   /// dr0/ds = -r0^3 s (1/b^2 - 1/a^2). Zero on a sphere; what an altitude rate needs besides d|r|/dt.
