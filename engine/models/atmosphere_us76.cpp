@@ -60,9 +60,9 @@ constexpr double kHydrostatic_K_m = kGravity_m_s2 * kMolarMass0_kg_kmol / kGasCo
 /// M0 / R* [kg K/J]: rho = P (M0/R*) / T_M.
 constexpr double kM0OverR_kg_K_J = kMolarMass0_kg_kmol / kGasConstant_J_kmol_K;
 
-constexpr double kBottom_m = -5000.0;     ///< the standard's lowest altitude [m]
+constexpr double kBottom_m = us76_detail::Tabulation::kBottom_m;
+constexpr double kTop_m = us76_detail::Tabulation::kTop_m;
 constexpr double kUpperBase_m = 86000.0;  ///< start of the upper atmosphere [m] (H = 84.852 km')
-constexpr double kTop_m = 1.0e6;          ///< the standard's highest altitude [m]
 constexpr double kTinf_K = 1000.0;        ///< exospheric temperature T_inf [K]
 
 // ---- Lower atmosphere: Table 4 of the standard. ----
@@ -173,17 +173,8 @@ struct Model {
     double molar_mass_kg_kmol;        ///< M_i [kg/kmol]
     double molar_mass_step_kg_kmol;   ///< M_i+1 - M_i [kg/kmol]
   };
-  /// One tabulated piece [base, base + width]: f = c0 + t (c1 + t (c2 + t c3)), t = (Z - base)/width,
-  /// for f = T [K], speed of sound [m/s], P [Pa], rho [kg/m^3] (the columns of `c`).
-  struct Piece {
-    double inv_width_1_m;
-    std::array<std::array<double, 4>, 4> c;  ///< c[k][q]: coefficient of t^k of quantity q
-  };
   std::array<Layer, kLayerDefs.size()> layers{};
-  std::vector<double> piece_base_m;  ///< piece lower ends, increasing; the last entry is the top (1000 km)
-  std::vector<Piece> pieces;
-  static constexpr double kInvBin_1_m = 1.0e-2;     ///< 1 / (100 m bins of the piece index)
-  std::vector<std::uint16_t> first_piece_of_bin;  ///< piece holding each bin's lower end
+  Tabulation table;  ///< the lookup's pieces
   std::array<Interval, kUpperIntervals> intervals{};
   std::array<std::uint8_t, kKmBins> interval_of_km{};  ///< bin [86+k, 87+k) km -> interval
   AtmosphereState bottom{};                            ///< state at -5 km
@@ -274,7 +265,7 @@ struct Model {
         std::array<double, 4> f0{}, s0{}, f1{}, s1{};
         end_limits(z0, 1.0, f0, s0);
         end_limits(z1, -1.0, f1, s1);
-        Piece p{1.0 / w, {}};
+        Tabulation::Piece p{1.0 / w, {}};
         for (std::size_t q = 0; q < 4; ++q) {
           const double m0 = s0[q] * w, m1 = s1[q] * w;
           p.c[0][q] = f0[q];
@@ -282,27 +273,18 @@ struct Model {
           p.c[2][q] = 3.0 * (f1[q] - f0[q]) - 2.0 * m0 - m1;
           p.c[3][q] = 2.0 * (f0[q] - f1[q]) + m0 + m1;
         }
-        piece_base_m.push_back(z0);
-        pieces.push_back(p);
+        table.piece_base_m.push_back(z0);
+        table.pieces.push_back(p);
       }
     }
-    piece_base_m.push_back(kTop_m);
-    const auto bins = static_cast<std::size_t>((kTop_m - kBottom_m) * kInvBin_1_m) + 1;
+    table.piece_base_m.push_back(kTop_m);
+    const auto bins = static_cast<std::size_t>((kTop_m - kBottom_m) * Tabulation::kInvBin_1_m) + 1;
     std::size_t i = 0;
     for (std::size_t k = 0; k < bins; ++k) {
-      const double z = kBottom_m + static_cast<double>(k) / kInvBin_1_m;
-      while (i + 1 < pieces.size() && z >= piece_base_m[i + 1]) ++i;
-      first_piece_of_bin.push_back(static_cast<std::uint16_t>(i));
+      const double z = kBottom_m + static_cast<double>(k) / Tabulation::kInvBin_1_m;
+      while (i + 1 < table.pieces.size() && z >= table.piece_base_m[i + 1]) ++i;
+      table.first_piece_of_bin.push_back(static_cast<std::uint16_t>(i));
     }
-  }
-
-  /// Index of the piece holding Z in [-5 km, 1000 km]: the first piece of Z's 100 m bin, then
-  /// at most a few steps up (O(1): a trajectory's stages jump kilometres within one step).
-  std::size_t locate(double z_m) const {
-    const auto bin = std::min(static_cast<std::size_t>((z_m - kBottom_m) * kInvBin_1_m), first_piece_of_bin.size() - 1);
-    std::size_t i = first_piece_of_bin[bin];
-    while (i + 1 < pieces.size() && z_m >= piece_base_m[i + 1]) ++i;
-    return i;
   }
 
   Model() {
@@ -347,7 +329,7 @@ struct Model {
     top_log_pressure_slope_1_m = log_p_slope.back();
     top_molar_mass_kg_kmol = molar_mass.back();
     tabulate();
-    const Piece& first = pieces.front();  // clamp to the tabulated -5 km state: no step there
+    const Tabulation::Piece& first = table.pieces.front();  // clamp to the tabulated -5 km state: no step there
     bottom = {first.c[0][0], first.c[0][2], first.c[0][3], first.c[0][1]};
   }
 };
@@ -357,6 +339,7 @@ struct Model {
 namespace {
 
 using us76_detail::Model;
+using us76_detail::Tabulation;
 
 const Model& model() {
   static const Model m;  // thread-safe one-time initialisation
@@ -365,65 +348,32 @@ const Model& model() {
 
 }  // namespace
 
-Us76Atmosphere::Us76Atmosphere() : model_(&model()) {}
+Us76Atmosphere::Us76Atmosphere() : model_(&model()), table_(&model_->table) {}
 
-AtmosphereState Us76Atmosphere::at(double altitude_m, std::size_t& /*hint*/) const {
+AtmosphereState Us76Atmosphere::outside_table(double altitude_m) const {
   const Model& m = *model_;
-  if (!(altitude_m >= kBottom_m)) {
-    if (altitude_m < kBottom_m) return m.bottom;
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    return {nan, nan, nan, nan};
-  }
+  if (altitude_m < kBottom_m) return m.bottom;
   if (altitude_m > kTop_m) {
     const double p_Pa =
         std::exp(m.top_log_pressure + m.top_log_pressure_slope_1_m * (altitude_m - kTop_m));
     return {kTinf_K, p_Pa, p_Pa * m.top_molar_mass_kg_kmol / (kGasConstant_J_kmol_K * kTinf_K),
             us76::speed_of_sound_m_s(kTinf_K)};
   }
-  const std::size_t i = m.locate(altitude_m);
-  const Model::Piece& p = m.pieces[i];
-  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
-  std::array<double, 4> f;
-  // Horner in lockstep over the four quantities (contiguous per power: the compiler pairs them
-  // into SIMD lanes).
-  for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[3][q];
-  for (int k = 2; k >= 0; --k) {
-    for (std::size_t q = 0; q < 4; ++q) f[q] = p.c[k][q] + t * f[q];
-  }
-  return {f[0], f[2], f[3], f[1]};
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  return {nan, nan, nan, nan};
 }
-
-namespace {
-
-/// The quantity order of `at`'s pieces: T, speed of sound, P, rho.
-constexpr std::size_t kSoundSpeed = 1;
-constexpr std::size_t kDensity = 3;
-
-/// Value and altitude derivative [per m] of quantity q of the piece holding `altitude_m` (inside
-/// [kBottom_m, kTop_m]).
-[[gnu::always_inline]] inline std::pair<double, double> piece_value_and_gradient(const Model& m, double altitude_m,
-                                                                             std::size_t q) {
-  const std::size_t i = m.locate(altitude_m);
-  const Model::Piece& p = m.pieces[i];
-  const double t = (altitude_m - m.piece_base_m[i]) * p.inv_width_1_m;
-  const double value = p.c[0][q] + t * (p.c[1][q] + t * (p.c[2][q] + t * p.c[3][q]));
-  return {value, (p.c[1][q] + t * (2.0 * p.c[2][q] + 3.0 * t * p.c[3][q])) * p.inv_width_1_m};
-}
-
-}  // namespace
 
 double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
-  const Model& m = *model_;
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
-  if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * m.top_log_pressure_slope_1_m;
-  return piece_value_and_gradient(m, altitude_m, kDensity).second;
+  if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * model_->top_log_pressure_slope_1_m;
+  return table_->value_and_gradient(altitude_m, Tabulation::kDensity)[1];
 }
 
 double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& /*hint*/) const {
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   if (altitude_m > kTop_m) return 0.0;  // T = T_inf
-  return piece_value_and_gradient(*model_, altitude_m, kSoundSpeed).second;
+  return table_->value_and_gradient(altitude_m, Tabulation::kSoundSpeed)[1];
 }
 
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {

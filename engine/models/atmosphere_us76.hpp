@@ -9,12 +9,13 @@
 #include <cstddef>
 
 #include "engine/models/atmosphere_state.hpp"
+#include "engine/models/us76_tabulation.hpp"
 
 namespace theo {
 
 namespace us76_detail {
 struct Model;
-}
+}  // namespace us76_detail
 
 class Us76Atmosphere {
  public:
@@ -22,12 +23,18 @@ class Us76Atmosphere {
   Us76Atmosphere();
   /// Air at geometric altitude `altitude_m` [m] above the ellipsoid. `hint` is unused (the
   /// tabulation is indexed by altitude bins).
-  AtmosphereState at(double altitude_m, std::size_t& hint) const;
+  AtmosphereState at(double altitude_m, std::size_t& /*hint*/) const {
+    using us76_detail::Tabulation;
+    if (!(altitude_m >= Tabulation::kBottom_m && altitude_m <= Tabulation::kTop_m)) return outside_table(altitude_m);
+    const auto f = table_->values(altitude_m);
+    return {f[Tabulation::kTemperature], f[Tabulation::kPressure], f[Tabulation::kDensity], f[Tabulation::kSoundSpeed]};
+  }
   /// d(density)/d(altitude) of the tabulation [kg/m^4]: the derivative of the density's cubic
   /// piece (0 below the bottom, where `at` clamps; the exponential's slope above 1000 km).
   double density_gradient_kg_m4(double altitude_m, std::size_t& hint) const;
-  /// d(speed of sound)/d(altitude) of the tabulation [1/s]: c / (2 T) times the derivative of the
-  /// sound-speed temperature's cubic piece (0 where T is constant or `at` clamps).
+  /// d(speed of sound)/d(altitude) of the tabulation [1/s]: the derivative of the speed of
+  /// sound's cubic piece (0 above 1000 km, where T is constant, and below the bottom, where `at`
+  /// clamps).
   double sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const;
   /// The standard's formulas evaluated directly (exp/log per call): the tabulation's reference.
   static AtmosphereState exact(double altitude_m);
@@ -38,7 +45,11 @@ class Us76Atmosphere {
   }
 
  private:
+  /// `at` below the bottom (the -5 km state), above the top (the exponential) or at NaN (NaN).
+  AtmosphereState outside_table(double altitude_m) const;
+
   const us76_detail::Model* model_;
+  const us76_detail::Tabulation* table_;  ///< model_'s pieces
 };
 
 }  // namespace theo
