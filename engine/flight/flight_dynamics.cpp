@@ -37,91 +37,114 @@ double pitch_angle_rad(const FlightPoint& p) {
 
 void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode,
                                          FlightCursors& cur, FlightPoint& p) const {
+  // Computed in locals and stored to `p` as they are found, never read back from it: `p` might
+  // alias `y` as far as the compiler knows, and a 3-vector read back whole from the separate
+  // stores of its components cannot be forwarded from the store buffer (a stall of ~10 cycles on
+  // the chain of dependent operations each evaluation waits for).
+  const Eigen::Vector3d r = y.segment<3>(idx::r), v = y.segment<3>(idx::v);
+  const double mass_kg = y[idx::mass];
+  const double radius_m = r.norm();
+  const double inverse_radius_1_m = 1.0 / radius_m;
+  const Eigen::Vector3d up = r * inverse_radius_1_m;
+  const double surface_radius_m = c_.planet.surface_radius_m(r, radius_m);
+  const double altitude_m = radius_m - surface_radius_m;
+  const Eigen::Vector3d v_rel = relative_velocity(r, v, omega_rad_s_);
+  const double speed_m_s = mode.lifted_off ? v_rel.norm() : 0.0;
+  const AtmosphereState air = c_.atmosphere.at(altitude_m, cur.atmosphere);
+  const double dynamic_pressure_pa = 0.5 * air.density_kg_m3 * speed_m_s * speed_m_s;
   p.t_s = t;
-  p.r = y.segment<3>(idx::r);
-  p.v = y.segment<3>(idx::v);
-  p.mass_kg = y[idx::mass];
-  p.inverse_mass_1_kg = 1.0 / p.mass_kg;
-  p.radius_m = p.r.norm();
-  p.inverse_radius_1_m = 1.0 / p.radius_m;
-  p.up = p.r * p.inverse_radius_1_m;
-  p.surface_radius_m = c_.planet.surface_radius_m(p.r, p.radius_m);
-  p.altitude_m = p.radius_m - p.surface_radius_m;
-  p.v_rel = relative_velocity(p.r, p.v, omega_rad_s_);
-  p.speed_rel_m_s = mode.lifted_off ? p.v_rel.norm() : 0.0;
-  p.air = c_.atmosphere.at(p.altitude_m, cur.atmosphere);
-  p.mach = p.air.speed_of_sound_m_s > 0 ? p.speed_rel_m_s / p.air.speed_of_sound_m_s : 0.0;
-  p.dynamic_pressure_pa = 0.5 * p.air.density_kg_m3 * p.speed_rel_m_s * p.speed_rel_m_s;
-  p.heating_w_m2 = c_.heating_k_factor * p.dynamic_pressure_pa * p.speed_rel_m_s;
+  p.r = r;
+  p.v = v;
+  p.mass_kg = mass_kg;
+  p.inverse_mass_1_kg = 1.0 / mass_kg;
+  p.radius_m = radius_m;
+  p.inverse_radius_1_m = inverse_radius_1_m;
+  p.up = up;
+  p.surface_radius_m = surface_radius_m;
+  p.altitude_m = altitude_m;
+  p.v_rel = v_rel;
+  p.speed_rel_m_s = speed_m_s;
+  p.air = air;
+  p.mach = air.speed_of_sound_m_s > 0 ? speed_m_s / air.speed_of_sound_m_s : 0.0;
+  p.dynamic_pressure_pa = dynamic_pressure_pa;
+  p.heating_w_m2 = c_.heating_k_factor * dynamic_pressure_pa * speed_m_s;
 
   // Attitude: body axis from the pitch law.
-  const bool moving = p.speed_rel_m_s > kMovingSpeed_m_s;
-  const Eigen::Vector3d& up = p.up;
-  const double inverse_speed_1_m_s = moving ? 1.0 / p.speed_rel_m_s : 0.0;
-  if (moving) p.v_rel_hat = p.v_rel * inverse_speed_1_m_s;
-  double v_up_m_s = 0.0;  // v_rel . up, while pitching
+  const bool moving = speed_m_s > kMovingSpeed_m_s;
+  const double inverse_speed_1_m_s = moving ? 1.0 / speed_m_s : 0.0;
+  Eigen::Vector3d body_axis = up;  // vertical, and the gravity turn before moving
+  Eigen::Vector3d v_rel_hat = v_rel * inverse_speed_1_m_s;
+  double v_up_m_s = 0.0;            // v_rel . up, while pitching
+  double horizontal_speed_m_s = 0.0;  // |v_rel - v_up up| when the pitch plane holds v_rel, else 0
+  double pitch_sin = 0.0, pitch_cos = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();  // the pitch angle's horizontal
   switch (mode.attitude) {
     case Attitude::Vertical:
-      p.body_axis = up;
       break;
     case Attitude::GravityTurn:
-      p.body_axis = moving ? p.v_rel_hat : up;
+      if (moving) body_axis = v_rel_hat;
       break;
     case Attitude::Pitching: {
       const double turned_rad = mode.pitch_rate_rad_s * (t - mode.pitch_start_s);  // delta - delta_0
-      Eigen::Vector3d& h = p.pitch_horizontal;
-      v_up_m_s = p.v_rel.dot(up);
-      const Eigen::Vector3d v_h = p.v_rel - v_up_m_s * up;
+      v_up_m_s = v_rel.dot(up);
+      const Eigen::Vector3d v_h = v_rel - v_up_m_s * up;
       const double v_hn = mode.pitch_in_launch_plane ? 0.0 : v_h.norm();
       if (mode.pitch_in_launch_plane || v_hn < kMovingSpeed_m_s) {  // no horizontal direction yet
-        const LocalFrame f = local_frame(p.r);  // the launch azimuth's horizontal
+        const LocalFrame f = local_frame(r);  // the launch azimuth's horizontal
         h = cos_azimuth_ * f.north + sin_azimuth_ * f.east;
-        p.pitch_horizontal_speed_m_s = 0.0;
       } else {
         h = v_h * (1.0 / v_hn);
-        p.pitch_horizontal_speed_m_s = v_hn;
+        horizontal_speed_m_s = v_hn;
       }
       const SineCosine sc = sine_cosine_of_sum(mode.pitch_start_rad, mode.pitch_start_sc, turned_rad);
-      p.pitch_sin = sc.sin;
-      p.pitch_cos = sc.cos;
-      p.body_axis = sc.cos * h + sc.sin * up;
+      pitch_sin = sc.sin;
+      pitch_cos = sc.cos;
+      body_axis = sc.cos * h + sc.sin * up;
+      p.pitch_horizontal = h;
+      p.pitch_sin = pitch_sin;
+      p.pitch_cos = pitch_cos;
+      p.pitch_horizontal_speed_m_s = horizontal_speed_m_s;
       break;
     }
   }
-  if (!moving) p.v_rel_hat = p.body_axis;
+  if (!moving) v_rel_hat = body_axis;
+  p.body_axis = body_axis;
+  p.v_rel_hat = v_rel_hat;
 
   // Angle of attack: total angle between body axis and relative velocity, signed by which of the
   // two is higher above the horizon (the thesis's alpha = delta - gamma within the pitch plane).
   // In the gravity turn the body axis is the velocity direction itself: alpha is exactly zero.
-  p.lift_direction.setZero();
+  Eigen::Vector3d lift_direction = Eigen::Vector3d::Zero();
   if (mode.attitude == Attitude::GravityTurn || !moving) {
     p.alpha_rad = 0.0;
     p.alpha_sine = 0.0;
-  } else if (p.pitch_horizontal_speed_m_s > 0.0) {
+  } else if (horizontal_speed_m_s > 0.0) {
     // Pitching in v_rel's own vertical plane: v_rel = v_up up + |v_h| h and b = cos(delta) h +
     // sin(delta) up, so V sin(alpha) = sin(delta) |v_h| - cos(delta) v_up and V cos(alpha) =
     // cos(delta) |v_h| + sin(delta) v_up, and the lift normal is (|v_h| up - v_up h) / V: the same
     // angle as the general form below without its square root and dot products, which lie on
     // the chain of dependent operations into the lift.
-    const double v_h_m_s = p.pitch_horizontal_speed_m_s;
-    const double sine_speed = p.pitch_sin * v_h_m_s - p.pitch_cos * v_up_m_s;    // V sin(alpha)
-    const double cosine_speed = p.pitch_cos * v_h_m_s + p.pitch_sin * v_up_m_s;  // V cos(alpha)
-    p.alpha_sine = std::abs(sine_speed) * inverse_speed_1_m_s;
+    const double sine_speed = pitch_sin * horizontal_speed_m_s - pitch_cos * v_up_m_s;    // V sin(alpha)
+    const double cosine_speed = pitch_cos * horizontal_speed_m_s + pitch_sin * v_up_m_s;  // V cos(alpha)
+    const double alpha_sine = std::abs(sine_speed) * inverse_speed_1_m_s;
     const double angle = angle_from_sine_cosine(std::abs(sine_speed), cosine_speed);
+    p.alpha_sine = alpha_sine;
     p.alpha_rad = sine_speed >= 0.0 ? angle : -angle;
-    if (p.alpha_sine > kMinimumAlphaSine) {
-      p.lift_direction = (v_h_m_s * up - v_up_m_s * p.pitch_horizontal) * inverse_speed_1_m_s;
+    if (alpha_sine > kMinimumAlphaSine) {
+      lift_direction = (horizontal_speed_m_s * up - v_up_m_s * h) * inverse_speed_1_m_s;
     }
   } else {
-    const double cos_a = p.body_axis.dot(p.v_rel_hat);
-    const Eigen::Vector3d normal = p.body_axis - cos_a * p.v_rel_hat;  // length sin|alpha|
-    p.alpha_sine = normal.norm();
-    const bool body_above = p.body_axis.dot(up) >= p.v_rel_hat.dot(up);
-    const double angle = angle_from_sine_cosine(p.alpha_sine, cos_a);
+    const double cos_a = body_axis.dot(v_rel_hat);
+    const Eigen::Vector3d normal = body_axis - cos_a * v_rel_hat;  // length sin|alpha|
+    const double alpha_sine = normal.norm();
+    const bool body_above = body_axis.dot(up) >= v_rel_hat.dot(up);
+    const double angle = angle_from_sine_cosine(alpha_sine, cos_a);
+    p.alpha_sine = alpha_sine;
     p.alpha_rad = body_above ? angle : -angle;
     // Positive lift is toward increasing flight-path angle: toward the body axis when it is above.
-    if (p.alpha_sine > kMinimumAlphaSine) p.lift_direction = normal * ((body_above ? 1.0 : -1.0) / p.alpha_sine);
+    if (alpha_sine > kMinimumAlphaSine) lift_direction = normal * ((body_above ? 1.0 : -1.0) / alpha_sine);
   }
+  p.lift_direction = lift_direction;
 }
 
 void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,

@@ -278,11 +278,20 @@ struct Model {
       }
     }
     table.piece_base_m.push_back(kTop_m);
-    const auto bins = static_cast<std::size_t>((kTop_m - kBottom_m) * Tabulation::kInvBin_1_m) + 1;
+    table.last_piece = table.pieces.size() - 1;
+    double narrowest_m = kTop_m - kBottom_m;
+    for (std::size_t k = 0; k < table.pieces.size(); ++k) {
+      narrowest_m = std::min(narrowest_m, table.piece_base_m[k + 1] - table.piece_base_m[k]);
+    }
+    constexpr double kLargestBin_m = 100.0;
+    double bin_m = kLargestBin_m;
+    while (bin_m >= narrowest_m) bin_m *= 0.5;  // exact halvings: the bins' ends stay exact
+    table.inv_bin_width_1_m = 1.0 / bin_m;
+    const auto bins = static_cast<std::size_t>((kTop_m - kBottom_m) / bin_m) + 1;
     std::size_t i = 0;
     for (std::size_t k = 0; k < bins; ++k) {
-      const double z = kBottom_m + static_cast<double>(k) / Tabulation::kInvBin_1_m;
-      while (i + 1 < table.pieces.size() && z >= table.piece_base_m[i + 1]) ++i;
+      const double z = kBottom_m + static_cast<double>(k) * bin_m;
+      while (i < table.last_piece && z >= table.piece_base_m[i + 1]) ++i;
       table.first_piece_of_bin.push_back(static_cast<std::uint16_t>(i));
     }
   }

@@ -15,7 +15,6 @@ namespace theo::us76_detail {
 struct Tabulation {
   static constexpr double kBottom_m = -5000.0;  ///< the standard's lowest altitude [m]
   static constexpr double kTop_m = 1.0e6;       ///< the standard's highest altitude [m]
-  static constexpr double kInvBin_1_m = 1.0e-2; ///< 1 / (100 m bins of the piece index)
   /// The quantities, in the order of a piece's columns.
   enum Quantity : std::size_t { kTemperature, kSoundSpeed, kPressure, kDensity, kQuantities };
   /// One piece [base, base + width]: f = c0 + t (c1 + t (c2 + t c3)), t = (Z - base)/width, for f =
@@ -26,15 +25,20 @@ struct Tabulation {
   };
   std::vector<double> piece_base_m;  ///< piece lower ends, increasing; the last entry is the top (1000 km)
   std::vector<Piece> pieces;
+  /// The piece index's bins: narrower than every piece, so that at most one piece boundary lies
+  /// inside a bin (100 m, halved until narrower than the narrowest piece: 50 m for US76's).
+  double inv_bin_width_1_m = 0.0;
   std::vector<std::uint16_t> first_piece_of_bin;  ///< piece holding each bin's lower end
+  std::size_t last_piece = 0;                     ///< pieces.size() - 1
 
-  /// Index of the piece holding Z in [kBottom_m, kTop_m]: the first piece of Z's 100 m bin, then
-  /// at most a few steps up (O(1): a trajectory's stages jump kilometres within one step).
+  /// Index of the piece holding Z in [kBottom_m, kTop_m]: the piece holding the lower end of Z's
+  /// bin, or the next one. Without a loop: how many steps a loop takes is what a branch predictor
+  /// cannot know when consecutive lookups are kilometres apart (stages of one step).
   std::size_t locate(double z_m) const {
-    const auto bin = std::min(static_cast<std::size_t>((z_m - kBottom_m) * kInvBin_1_m), first_piece_of_bin.size() - 1);
-    std::size_t i = first_piece_of_bin[bin];
-    while (i + 1 < pieces.size() && z_m >= piece_base_m[i + 1]) ++i;
-    return i;
+    const auto bin = std::min(static_cast<std::size_t>((z_m - kBottom_m) * inv_bin_width_1_m), first_piece_of_bin.size() - 1);
+    const std::size_t first = first_piece_of_bin[bin];
+    const std::size_t i = first + static_cast<std::size_t>(z_m >= piece_base_m[first + 1]);
+    return std::min(i, last_piece);  // Z = kTop_m is the last piece's upper end
   }
   /// The piece holding Z in [kBottom_m, kTop_m] and Z's position t in it [-].
   const Piece& piece(double z_m, double& t) const {
