@@ -507,20 +507,22 @@ TEST_CASE("integrators: an adaptive step within the safety margin of a time even
   CHECK(steps_for(0.85) == 2);
 }
 
-TEST_CASE("integrators: the step controller's inverse root matches pow to a few ulp", "[integrators]") {
+TEST_CASE("integrators: the step controller's inverse root matches pow to 3e-6", "[integrators]") {
   // The controller's factor err^(-1/(q+1)) for q = 3 (RK4(3)) and 4 (Dormand-Prince), over
-  // error norms 1e-30 .. 1e30, against std::pow; the promise is 10 ulp (n roundings in x y^n).
-  double worst_ulps = 0.0;
+  // error norms 1e-30 .. 1e30, against std::pow; the promise is 3e-6 relative (three Newton steps
+  // from a start within 8 %: 8 % -> 2e-2 -> 1.1e-3 -> 2.6e-6), exact at 1.
+  double worst = 0.0;
   for (const int n : {4, 5}) {
     for (double x = 1e-30; x < 1e30; x *= 1.0137) {
       const double expected = std::pow(x, -1.0 / n);
-      const double ulp = std::nextafter(expected, INFINITY) - expected;
       const double got = n == 4 ? theo::ode::inverse_root<4>(x) : theo::ode::inverse_root<5>(x);
-      worst_ulps = std::max(worst_ulps, std::abs(got - expected) / ulp);
+      worst = std::max(worst, std::abs(got / expected - 1.0));
     }
   }
-  INFO("worst deviation from pow: " << worst_ulps << " ulp");
-  CHECK(worst_ulps <= 10.0);
+  INFO("worst relative deviation from pow: " << worst);
+  CHECK(worst <= 3e-6);
+  CHECK(worst > 1e-9);  // three steps, not five: the promise above is what is tested
+  CHECK(theo::ode::inverse_root<5>(1.0) == 1.0);
   // The clamp: a tiny error grows the step by at most kMaxStepFactor, a huge one shrinks it by
   // kMinStepFactor; err = 1 gives the safety factor.
   CHECK(theo::ode::step_factor(1e-30, 4) == theo::ode::kMaxStepFactor);

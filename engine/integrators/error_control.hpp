@@ -49,21 +49,25 @@ EIGEN_STRONG_INLINE void set_stage_state(Vec<N>& stage, const Vec<N>& y, const I
   stage.template head<F>() = y.template head<F>() + increment.template head<F>();
 }
 
-/// x^(-1/N) [-] for finite normal x > 0, within 10 ulp (the last Newton step's x y^N carries
-/// N roundings). std::pow cost ~200 instructions per step (2.6 % of a Table 2.4 sweep's); this
-/// costs a quarter of that. The start value reads log2 x off the bit pattern (exponent plus
-/// mantissa: a piecewise-linear log2, within 0.09 of it), so bits(y0) = bits(1) + (bits(1) -
-/// bits(x)) / N is within 6 % of the root for N >= 4; Newton's step on y^-N = x,
-/// y <- y ((N + 1) - x y^N) / N, then squares the relative error (times (N + 1) / 2) each time:
-/// 6 % -> 1e-2 -> 4e-4 -> 4e-7 -> 5e-13 -> rounding.
+/// Newton steps of inverse_root: a step-size factor needs a few digits, not 16 (the safety factor
+/// is 0.9, the error estimate itself good to a factor of ~2), so three steps (relative error
+/// <= 3e-6) instead of the five that reach rounding; they lie on the chain into the next step's
+/// stages, and the two saved cost 1.4 % of a sweep's wall time (bench/README.md, issue 10).
+inline constexpr int kInverseRootNewtonSteps = 3;
+
+/// x^(-1/N) [-] for finite normal x > 0, within 3e-6 relative. std::pow cost ~200 instructions
+/// per step (2.6 % of a Table 2.4 sweep's); this costs a fifth of that. The start value reads
+/// log2 x off the bit pattern (exponent plus mantissa: a piecewise-linear log2, within 0.09 of
+/// it), so bits(y0) = bits(1) + (bits(1) - bits(x)) / N is within 8 % of the root for N = 4, 5;
+/// Newton's step on y^-N = x, y <- y ((N + 1) - x y^N) / N, then about squares the relative
+/// error (times (N + 1) / 2) each time: 8 % -> 2e-2 -> 1.1e-3 -> 2.6e-6 (kInverseRootNewtonSteps).
 template <int N>
 double inverse_root(double x) {
   static_assert(N >= 1);
-  constexpr int kNewtonSteps = 5;
   const auto one = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(1.0));
   const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(x));
   double y = std::bit_cast<double>(static_cast<std::uint64_t>(one + (one - bits) / N));
-  for (int i = 0; i < kNewtonSteps; ++i) {
+  for (int i = 0; i < kInverseRootNewtonSteps; ++i) {
     double yn = y;
     for (int k = 1; k < N; ++k) yn *= y;  // unrolled: N is a constant
     y *= ((N + 1) - x * yn) * (1.0 / N);
