@@ -38,9 +38,9 @@ double pitch_angle_rad(const FlightPoint& p) {
 void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode,
                                          FlightCursors& cur, FlightPoint& p) const {
   // Computed in locals and stored to `p` as they are found, never read back from it: `p` might
-  // alias `y` as far as the compiler knows, and a 3-vector read back whole from the separate
-  // stores of its components cannot be forwarded from the store buffer (a stall of ~10 cycles on
-  // the chain of dependent operations each evaluation waits for).
+  // alias `y` as far as the compiler knows, so values read back from `p` are not kept in
+  // registers, and a 3-vector read back whole from its components' separate stores is not
+  // forwarded from the store buffer (bench/README.md, round 6656a11).
   const Eigen::Vector3d r = y.segment<3>(idx::r), v = y.segment<3>(idx::v);
   const double mass_kg = y[idx::mass];
   const double radius_m = r.norm();

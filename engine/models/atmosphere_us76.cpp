@@ -27,14 +27,15 @@
 ///
 /// Lookups (issue 10) do not evaluate these formulas: at construction the model is sampled into
 /// cubic Hermite pieces in geometric altitude for T, the speed of sound (from T_M below 86 km, T
-/// above: tabulated itself rather than its temperature, so a lookup takes no square root on the
-/// right-hand side's longest dependency chain, altitude to Mach number to drag), P and rho, with exact values and slopes at the piece ends (so each is C1 inside a
-/// layer), a piece boundary at every point where the formulas have a kink or a step (layer bases,
-/// the M/M0 nodes, 86 km, every Table I node), and pieces no wider than 1/25 of the local
-/// logarithmic scale of P, T and rho (Hermite error bound (width/scale)^4/384 = 1e-9; measured
-/// worst 7e-9 near 110 km, where the elliptical T law curves most). A lookup is a
-/// bin lookup and four cubics, without exp, log or a square root;
-/// tests/test_atmosphere_us76.cpp checks it against the formulas (`Us76Atmosphere::exact`).
+/// above; tabulated itself rather than its temperature, so that a lookup takes no square root on
+/// the right-hand side's longest dependency chain, altitude to Mach number to drag), P and rho,
+/// with exact values and slopes at the piece ends (so each is C1 inside a layer), a piece
+/// boundary at every point where the formulas have a kink or a step (layer bases, the M/M0
+/// nodes, 86 km, every Table I node), and pieces no wider than 1/40 of the local logarithmic
+/// scale of P, T and rho (Hermite error bound (width/scale)^4/384 = 1e-9; measured worst 7e-9
+/// near 110 km, where the elliptical T law curves most). A lookup (us76_tabulation.hpp) is a bin
+/// lookup and four cubics, without exp, log or a square root; tests/test_atmosphere_us76.cpp
+/// checks it against the formulas (`Us76Atmosphere::exact`).
 #include "engine/models/atmosphere_us76.hpp"
 
 #include <algorithm>
