@@ -70,8 +70,8 @@ BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7]}",
             "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
             "sweep.axes.stage1_propellant_kg={values=[700000.0,750000.0,800000.0,850000.0,"
             "900000.0,950000.0,1000000.0]}",
-            # Tighter than the study's (1e-7, 5e-7 after booster separation), so that this grid
-            # still runs for a few seconds on one thread: the interrupt tests below need it running.
+            # Tighter than the study's (1e-7, 1e-6 after booster separation), so that this grid
+            # still runs for ~2 s on one thread: the interrupt tests below need it running.
             "integrator.relative_tolerance=1e-8", "integrator.relative_tolerance_after_boosters=1e-8"]
 N_BIG = 2 * 4 * 27 * 7 * 13
 
@@ -412,9 +412,10 @@ def test_sigint(ref_cases, seed):
     t0 = time.time()
     rng = random.Random(seed + 1)
     out = path("big_sigint.h5")
-    # One thread (~3 s for this grid) and an early interrupt: the run must still be going.
+    # One thread (~1.8 s for this grid on the 2-core VM, bench/README.md round 6656a11) and an
+    # early interrupt: the run must still be going, and a 256-case chunk (~25 ms) committed.
     proc = start_sweep(big_args(out, "--threads", "1"))
-    time.sleep(rng.uniform(0.5, 1.2))
+    time.sleep(rng.uniform(0.3, 0.8))
     assert proc.poll() is None, "the sweep ended before the interrupt: grid too small for this machine"
     proc.send_signal(signal.SIGINT)
     o, e = proc.communicate(timeout=120)
