@@ -270,7 +270,12 @@ def test_second_writer(rng):
     assert proc.poll() is None, "the running sweep died"
     kill_after(proc, rng.uniform(0.0, 0.5))
     if proc.returncode != 0:
-        resume_until_done(out, "second-writer test", sets=SLOW_SETS)
+        # A kill that lands after the file was completed (the faster engine can finish inside the
+        # window under load) leaves nothing to resume: --resume says so, as after a kill at the end
+        # of a sweep (test_kill_at_end_of_sweep), and same_results checks the file is complete.
+        r = theo(*sweep_args(out, "--resume", sets=SLOW_SETS))
+        assert r.returncode == 0 or "already complete" in r.stderr, \
+            f"second-writer test: --resume exit {r.returncode}\n{r.stdout}\n{r.stderr}"
     same_results(out, ref, "sweep that a second writer tried to join")
     assert leftovers(TMP) == [], leftovers(TMP)
     print(f"(d) second writer (--resume, --overwrite, filter) refused naming pid {proc.pid}; {time.time() - t0:.1f} s")
