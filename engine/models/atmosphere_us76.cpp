@@ -43,7 +43,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <vector>
 
 #include "engine/models/us76_constants.hpp"
@@ -223,10 +222,16 @@ struct Model {
             us76::speed_of_sound_m_s(temperature_K)};
   }
 
-  /// T, speed of sound, P, rho at Z from `exact`.
-  std::array<double, 4> sample(double z_m) const {
+  /// The tabulated quantities at Z from `exact`, in the pieces' column order (Tabulation::state's
+  /// inverse).
+  std::array<double, Tabulation::kQuantities> sample(double z_m) const {
     const AtmosphereState s = exact(z_m);
-    return {s.temperature_k, s.speed_of_sound_m_s, s.pressure_pa, s.density_kg_m3};
+    std::array<double, Tabulation::kQuantities> f{};
+    f[Tabulation::kTemperature] = s.temperature_k;
+    f[Tabulation::kSoundSpeed] = s.speed_of_sound_m_s;
+    f[Tabulation::kPressure] = s.pressure_pa;
+    f[Tabulation::kDensity] = s.density_kg_m3;
+    return f;
   }
 
   /// One-sided limits of `sample` and of its slope d/dZ at a piece end `z_m`, from inside the
@@ -340,7 +345,7 @@ struct Model {
     top_molar_mass_kg_kmol = molar_mass.back();
     tabulate();
     const Tabulation::Piece& first = table.pieces.front();  // clamp to the tabulated -5 km state: no step there
-    bottom = {first.c[0][0], first.c[0][2], first.c[0][3], first.c[0][1]};
+    bottom = Tabulation::state(first.c[0]);
   }
 };
 
@@ -377,13 +382,13 @@ double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hi
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
   if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * model_->top_log_pressure_slope_1_m;
-  return table_->value_and_gradient(altitude_m, Tabulation::kDensity)[1];
+  return table_->gradient(altitude_m, Tabulation::kDensity);
 }
 
 double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& /*hint*/) const {
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   if (altitude_m > kTop_m) return 0.0;  // T = T_inf
-  return table_->value_and_gradient(altitude_m, Tabulation::kSoundSpeed)[1];
+  return table_->gradient(altitude_m, Tabulation::kSoundSpeed);
 }
 
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {

@@ -26,8 +26,7 @@ class Us76Atmosphere {
   AtmosphereState at(double altitude_m, std::size_t& /*hint*/) const {
     using us76_detail::Tabulation;
     if (!(altitude_m >= Tabulation::kBottom_m && altitude_m <= Tabulation::kTop_m)) return outside_table(altitude_m);
-    const auto f = table_->values(altitude_m);
-    return {f[Tabulation::kTemperature], f[Tabulation::kPressure], f[Tabulation::kDensity], f[Tabulation::kSoundSpeed]};
+    return Tabulation::state(table_->values(altitude_m));
   }
   /// d(density)/d(altitude) of the tabulation [kg/m^4]: the derivative of the density's cubic
   /// piece (0 below the bottom, where `at` clamps; the exponential's slope above 1000 km).

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/models/atmosphere_state.hpp"
+
 namespace theo::us76_detail {
 
 /// Cubic Hermite pieces over [kBottom_m, kTop_m] for the four quantities of `Quantity`.
@@ -29,7 +31,9 @@ struct Tabulation {
   /// inside a bin (100 m, halved until narrower than the narrowest piece: 50 m for US76's).
   double inv_bin_width_1_m = 0.0;
   std::vector<std::uint16_t> first_piece_of_bin;  ///< piece holding each bin's lower end
-  std::size_t last_piece = 0;                     ///< pieces.size() - 1
+  /// pieces.size() - 1, kept: the lookup would otherwise divide the vector's byte length by a
+  /// piece's 136 bytes on every call.
+  std::size_t last_piece = 0;
 
   /// Index of the piece holding Z in [kBottom_m, kTop_m]: the piece holding the lower end of Z's
   /// bin, or the next one. Without a loop: how many steps a loop takes is what a branch predictor
@@ -57,12 +61,15 @@ struct Tabulation {
     }
     return f;
   }
-  /// Value and altitude derivative [per m] of quantity q at Z in [kBottom_m, kTop_m].
-  std::array<double, 2> value_and_gradient(double z_m, Quantity q) const {
+  /// Altitude derivative [per m] of quantity q at Z in [kBottom_m, kTop_m].
+  double gradient(double z_m, Quantity q) const {
     double t = 0.0;
     const Piece& p = piece(z_m, t);
-    const double value = p.c[0][q] + t * (p.c[1][q] + t * (p.c[2][q] + t * p.c[3][q]));
-    return {value, (p.c[1][q] + t * (2.0 * p.c[2][q] + 3.0 * t * p.c[3][q])) * p.inv_width_1_m};
+    return (p.c[1][q] + t * (2.0 * p.c[2][q] + 3.0 * t * p.c[3][q])) * p.inv_width_1_m;
+  }
+  /// The air from the four quantities in the columns' order (`values`, a piece's c[0]).
+  static AtmosphereState state(const std::array<double, kQuantities>& f) {
+    return {f[kTemperature], f[kPressure], f[kDensity], f[kSoundSpeed]};
   }
 };
 
