@@ -212,6 +212,52 @@ TEST_CASE("integrators: state events are located on the dense output to 1e-8 s",
   CHECK(std::abs(t - 2.0 * kPi / 3.0) < 1e-8);
 }
 
+/// x = cos t (the oscillator from x = 1, v = 0); witness g = x + 1 - depth is positive except
+/// within sqrt(2 depth) of t = pi, where x dips below -(1 - depth). With `slopes` the integrator
+/// sees g' = v along the flow.
+struct DipWitness {
+  double depth;
+  void operator()(double, const ode::Vec<2>& y, std::array<double, 1>& g) const { g = {y[0] + 1.0 - depth}; }
+  void slopes(double, const ode::Vec<2>&, const ode::Vec<2>& dydt, std::array<double, 1>& gdot) const {
+    gdot = {dydt[0]};
+  }
+};
+/// The same witness without slopes: only a sign change between step ends is seen.
+struct DipWitnessEndsOnly {
+  DipWitness w;
+  void operator()(double t, const ode::Vec<2>& y, std::array<double, 1>& g) const { w(t, y, g); }
+};
+
+TEST_CASE("integrators: a witness dipping below zero and back inside one step is located", "[integrators]") {
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
+  INFO(name(m));
+  // A dip of depth 1e-4 lasts 2 sqrt(2e-4) = 0.028 s around pi, a fraction of a step (RK4 h = 0.1;
+  // DP45 at 1e-8 takes ~0.1-0.3 s steps here), so both ends of the step across it are positive.
+  const double depth = 1e-4;
+  const IntegratorOptions o = options(m, 0.1, 1e-8);
+  const auto fly = [&](auto witness, double& t, ode::Vec<2>& y) {
+    Recorder<2> rec;
+    ode::StepperState<2> st;
+    t = 0.0;
+    y = ode::Vec<2>(1.0, 0.0);
+    return ode::integrate_segment<2, 1>(oscillator, witness, rec, t, y, 4.0, o, control<2>(1e-8), st);
+  };
+  double t = 0.0;
+  ode::Vec<2> y;
+  // The premise: a sign test of the step ends does not see this dip.
+  REQUIRE(fly(DipWitnessEndsOnly{{depth}}, t, y).end == ode::SegmentEnd::ReachedEnd);
+  // With slopes: the first root, cos t = -(1 - depth). The event-time error is the dense output's
+  // error over |g'| = sin t = 0.014 there: RK4's Hermite h^4/384 = 2.6e-7 gives 2e-5 s; DP45 at
+  // 1e-8 less.
+  const auto res = fly(DipWitness{depth}, t, y);
+  REQUIRE(res.end == ode::SegmentEnd::StateEvent);
+  CHECK(res.event == 0);
+  CHECK(std::abs(t - std::acos(-(1.0 - depth))) < 1e-4);
+  CHECK(std::abs(y[0] + 1.0 - depth) < 1e-6);
+  // A witness that comes as close without reaching zero fires nothing.
+  CHECK(fly(DipWitness{-depth}, t, y).end == ode::SegmentEnd::ReachedEnd);
+}
+
 TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") {
   const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));

@@ -104,8 +104,7 @@ StepMaxima<kExtremeCount>::Values FlightRun::limit_quantities(const FlightPoint&
           p.heating_w_m2};
 }
 
-StepMaxima<kExtremeCount>::Values FlightRun::limit_rates(const FlightPoint& p) {
-  const KinematicRates r = dyn_.kinematic_rates(p, s_.mode, s_.cursors);
+StepMaxima<kExtremeCount>::Values FlightRun::limit_rates(const FlightPoint& p, const KinematicRates& r) const {
   const double abs_alpha = std::abs(p.alpha_rad);
   return {r.dynamic_pressure_pa_s, s_.below_alpha_ceiling ? r.abs_alpha_rad_s : 0.0,
           r.dynamic_pressure_pa_s * abs_alpha + p.dynamic_pressure_pa * r.abs_alpha_rad_s,
@@ -125,7 +124,8 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
         return limit_quantities(kinematic_point(t, d.at(t)));
       },
       [&](double t, const StepMaxima<kExtremeCount>::Values&, double) {
-        return limit_rates(t == d.t_end ? point(t, y_end) : s_.segment_start);
+        if (t == d.t_end) return limit_rates(point(t, y_end), point_rates(t, y_end));
+        return limit_rates(s_.segment_start, dyn_.kinematic_rates(s_.segment_start, s_.mode, s_.cursors));
       });
 }
 
@@ -154,6 +154,18 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
   // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.
   const double above_ceiling_m = p.altitude_m - c_.limits.angle_of_attack_ceiling_m;
   g[kAlphaCeiling] = s_.below_alpha_ceiling ? -above_ceiling_m : above_ceiling_m;
+}
+
+void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot) {
+  if (!s_.mode.lifted_off) {
+    gdot.fill(kNaN);
+    return;
+  }
+  const double altitude_rate_m_s = dyn_.altitude_rate_m_s(point(t, y));
+  gdot[kLiftoff] = 0.0;  // the constant 1 after lift-off
+  gdot[kJettison] = s_.mode.shroud_attached ? point_rates(t, y).heating_w_m2_s : 0.0;
+  gdot[kGroundImpact] = altitude_rate_m_s;
+  gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
 }
 
 void FlightRun::apply(const TimeEvent& e, double pitch_now_rad) {
@@ -362,11 +374,18 @@ struct FlightRun::Rhs {
   bool begin_step(double t0_s, double h_s) { return run.begin_step(t0_s, h_s); }
 };
 
+/// The witness functions the integrator calls, and their slopes (ode::integrate_segment).
+struct FlightRun::Witnesses {
+  FlightRun& run;
+  void operator()(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g) { run.witness(t, y, g); }
+  void slopes(double t, const FlightStateVector& y, const FlightStateVector&, std::array<double, kWitnessCount>& gdot) {
+    run.witness_slopes(t, y, gdot);
+  }
+};
+
 bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
   Rhs rhs{*this};
-  auto witness_fn = [this](double tt, const FlightStateVector& yy, std::array<double, kWitnessCount>& g) {
-    witness(tt, yy, g);
-  };
+  Witnesses witness_fn{*this};
   auto on_step_fn = [this](const ode::DenseStep<kStateSize>& d) { on_step(d); };
   while (!s_.done) {
     const double t_target = events_[s_.next_event].t_s;

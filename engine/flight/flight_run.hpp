@@ -72,6 +72,10 @@ struct FlightRunState {
   double cache_t_s = 0.0;
   ode::Vec<idx::fed_back> cache_y = ode::Vec<idx::fed_back>::Zero();  ///< the fed-back components of the cached point's state
   bool cache_valid = false;
+  /// kinematic_rates of the cached point, when cache_rates_valid (the witness slopes and the
+  /// extremum tracker both need them at each step end).
+  KinematicRates cache_rates;
+  bool cache_rates_valid = false;
   ode::StepperState<kStateSize> stepper;
   StepMaxima<kExtremeCount> extremes;
   bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
@@ -129,6 +133,7 @@ class FlightRun {
   FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
             bool with_pitch_program);
   struct Rhs;  ///< the right-hand side the integrator calls (flight.cpp)
+  struct Witnesses;  ///< the witness functions and their slopes the integrator calls (flight.cpp)
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
   /// side, witnesses, extremes).
   const FlightPoint& point(double t, const FlightStateVector& y) {
@@ -137,8 +142,18 @@ class FlightRun {
       s_.cache_t_s = t;
       s_.cache_y = y.head<idx::fed_back>();
       s_.cache_valid = true;
+      s_.cache_rates_valid = false;
     }
     return s_.cache;
+  }
+  /// kinematic_rates at point(t, y), computed once per cached point.
+  const KinematicRates& point_rates(double t, const FlightStateVector& y) {
+    const FlightPoint& p = point(t, y);
+    if (!s_.cache_rates_valid) {
+      s_.cache_rates = dyn_.kinematic_rates(p, s_.mode, s_.cursors);
+      s_.cache_rates_valid = true;
+    }
+    return s_.cache_rates;
   }
   /// The point at (t, y) for a reader of what `evaluate_kinematics` fills only (witnesses after
   /// lift-off, the extremum search): the cached point if it is this one, else a kinematics-only
@@ -181,13 +196,19 @@ class FlightRun {
   ode::ErrorControl<kStateSize, idx::fed_back> error_control(bool after_boosters) const;
   void sample(double t, const FlightStateVector& y);
   StepMaxima<kExtremeCount>::Values limit_quantities(const FlightPoint& p) const;
-  /// d/dt of limit_quantities at a full point (one filled by `evaluate`).
-  StepMaxima<kExtremeCount>::Values limit_rates(const FlightPoint& p);
+  /// d/dt of limit_quantities at a point with kinematic rates `r`.
+  StepMaxima<kExtremeCount>::Values limit_rates(const FlightPoint& p, const KinematicRates& r) const;
   void track_extremes(const ode::DenseStep<kStateSize>& d, const FlightStateVector& y_end);
   /// The flight's own step: history rows and extremes.
   void on_step(const ode::DenseStep<kStateSize>& d);
   /// The witness functions at (t, y) (Witness order).
   void witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g);
+  /// Their rates dg/dt at (t, y) [1/s in g's units], NaN where none is defined (the pad balance),
+  /// so that the integrator finds a crossing out and back inside one step (a heating dip below
+  /// the jettison threshold, an apogee just above the alpha ceiling). The altitude's rate for the
+  /// altitude witnesses and the heating's for the jettison come from the full point at (t, y):
+  /// the cached one at every step end (the step's last evaluation), so they cost no evaluation.
+  void witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot);
   /// Applies the state event `event` located at the current state; false if it ends the flight.
   void apply_state_event(int event);
   /// Applies every time event at the current instant, in kind order, and ends the flight at final burnout.

@@ -15,12 +15,14 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "engine/integrators/classical_rk4.hpp"
 #include "engine/integrators/dense_step.hpp"
 #include "engine/integrators/dormand_prince45.hpp"
 #include "engine/integrators/error_control.hpp"
 #include "engine/integrators/integrator_options.hpp"
+#include "engine/integrators/interior_peak.hpp"
 
 namespace theo::ode {
 
@@ -98,7 +100,11 @@ struct SegmentResult {
 };
 
 /// Integrates dy/dt = f(t, y) from (t, y) to t_end or to the first state event.
-/// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g.
+/// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g. A witness
+/// with a `slopes(t, y, dydt, gdot)` member also gives dg/dt along the flow (NaN where it has
+/// none): then a witness positive at both ends of a step that dips to zero or below inside it
+/// (a grazing crossing, out and back within one step) is found too (witness_dip), where a sign
+/// test of the step's ends misses it.
 /// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
 /// `stops(t, t_limit)`: at each step's start, the first time in (t, t_limit) at which the step must
 /// end although f is continuous there (a kink of f: its derivative jumps), or t_limit for none;
@@ -107,6 +113,24 @@ struct SegmentResult {
 /// `begin_step` member is told each step before its evaluations (ode::begin_step).
 /// With `pause_after_each_step`, returns Paused after each accepted step short of t_end.
 /// On return, t and y hold the end point (the event instant for StateEvent).
+/// Witnesses that give their slopes dg/dt (see integrate_segment).
+template <class Witness, int N, int K>
+concept WitnessWithSlopes = requires(Witness& w, double t, const Vec<N>& y, std::array<double, K>& g) {
+  w.slopes(t, y, y, g);
+};
+
+/// Where witness k, positive at both ends of the step [t0, t1] (values g0, g1, slopes gd0, gd1
+/// [1/s]), dips to zero or below inside it: the time of its lowest point (searched by
+/// interior_peak on -g, evaluated on the dense output by `g_at(t)`) and g there, or nullopt.
+template <class GAt>
+std::optional<BrentMaximum> witness_dip(double t0, double t1, double g0, double gd0, double g1, double gd1,
+                                        GAt&& g_at) {
+  const auto minus_g = [&](double t) { return -g_at(t); };
+  std::optional<BrentMaximum> lowest = interior_peak(t0, t1, -g0, -gd0, -g1, -gd1, 0.0, minus_g);
+  if (!lowest || lowest->value < 0.0) return std::nullopt;
+  return lowest;
+}
+
 template <int N, int K, class Rhs, class Witness, class OnStep, int F, class Stops = NoStops>
 SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, double& t,
                                    Vec<N>& y, double t_end, const IntegratorOptions& opt,
@@ -128,8 +152,10 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     st.accepted_h = 0.0;  // a discontinuity: the error's trend starts anew
   }
   st.derivative_valid = false;
-  std::array<double, K> g0{}, g1{};
+  constexpr bool kSlopes = WitnessWithSlopes<Witness, N, K>;
+  std::array<double, K> g0{}, g1{}, gd0{}, gd1{};
   witness(t, y, g0);
+  if constexpr (kSlopes) witness.slopes(t, y, k1, gd0);
   const bool adaptive = opt.method == IntegratorMethod::DormandPrince45;
   double h = adaptive ? (st.next_h > 0 ? st.next_h : opt.initial_step_s) : opt.fixed_step_s;
 
@@ -231,19 +257,34 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     d.t_end = t_new;
 
     witness(t_new, ynew, g1);
+    if constexpr (kSlopes) witness.slopes(t_new, ynew, f_new, gd1);
     int fired = -1;
     double t_event = t_new;
+    std::array<double, K> gm{};
     for (int k = 0; k < K; ++k) {
-      if (!(g0[k] > 0.0 && g1[k] <= 0.0)) continue;
-      // Illinois regula falsi on g_k(dense(t)) over [t, t_new], until the bracket is narrower
+      if (!(g0[k] > 0.0)) continue;
+      double ta = t, tb = t_new, ga = g0[k], gb = g1[k];
+      if (!(g1[k] <= 0.0)) {
+        // Positive at both ends: a crossing out and back inside the step brackets its first
+        // root between the step start and the lowest point.
+        if constexpr (kSlopes) {
+          const auto dip = witness_dip(t, t_new, g0[k], gd0[k], g1[k], gd1[k], [&](double tt) {
+            witness(tt, d.at(tt), gm);
+            return gm[k];
+          });
+          if (!dip) continue;
+          tb = dip->argument, gb = -dip->value;
+        } else {
+          continue;
+        }
+      }
+      // Illinois regula falsi on g_k(dense(t)) over [ta, tb], until the bracket is narrower
       // than kEventTimeTolerance. Regula falsi closes in on the root from one side: once its
       // estimate stops moving (by less than the tolerance), the next point is put just across
       // it, which closes the bracket at once instead of after further Illinois cycles.
-      double ta = t, tb = t_new, ga = g0[k], gb = g1[k];
       int side = 0;
       double t_previous = std::numeric_limits<double>::quiet_NaN();
       double t_across = std::numeric_limits<double>::quiet_NaN();
-      std::array<double, K> gm{};
       for (int it = 0; it < kMaxEventIterations; ++it) {
         const double tol = kEventTimeTolerance * std::max(1.0, std::abs(tb));
         if (!(tb - ta > tol)) break;
@@ -301,6 +342,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     y = ynew;
     k1 = f_new;
     g0 = g1;
+    gd0 = gd1;
     if (!adaptive) h = opt.fixed_step_s;
     if (pause_after_each_step && t < t_end) {
       result.end = SegmentEnd::Paused;  // carries the step proposal and derivative on, as at t_end
