@@ -124,8 +124,9 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
         return limit_quantities(kinematic_point(t, d.at(t)));
       },
       [&](double t, const StepMaxima<kExtremeCount>::Values&, double) {
-        if (t == d.t_end) return limit_rates(point(t, y_end), point_rates(t, y_end));
-        return limit_rates(s_.segment_start, dyn_.kinematic_rates(s_.segment_start, s_.mode, s_.cursors));
+        if (t != d.t_end) return limit_rates(s_.segment_start, s_.segment_start_rates);
+        const FlightPoint& p = point(t, y_end);
+        return limit_rates(p, cache_rates());
       });
 }
 
@@ -163,7 +164,7 @@ void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<
   }
   const double altitude_rate_m_s = dyn_.altitude_rate_m_s(point(t, y));
   gdot[kLiftoff] = 0.0;  // the constant 1 after lift-off
-  gdot[kJettison] = s_.mode.shroud_attached ? point_rates(t, y).heating_w_m2_s : 0.0;
+  gdot[kJettison] = s_.mode.shroud_attached ? cache_rates().heating_w_m2_s : 0.0;
   gdot[kGroundImpact] = altitude_rate_m_s;
   gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
 }
@@ -393,7 +394,10 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
       // The integrator evaluates the start point anyway (cached): keep it where the tracker will
       // need it after the first step (whose end point then holds the cache).
       s_.segment_start_t_s = s_.extremes.continuous() ? kNaN : s_.t_s;
-      if (!s_.extremes.continuous()) s_.segment_start = point(s_.t_s, s_.y);
+      if (!s_.extremes.continuous()) {
+        s_.segment_start = point(s_.t_s, s_.y);
+        s_.segment_start_rates = cache_rates();  // the tracker's rate there (and the witness slopes')
+      }
     }
     s_.inside_segment = false;
     const auto& ec = s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_;

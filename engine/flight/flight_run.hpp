@@ -84,6 +84,7 @@ struct FlightRunState {
   /// evaluates that start afresh (after an event instant); NaN otherwise.
   double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
   FlightPoint segment_start;
+  KinematicRates segment_start_rates;  ///< kinematic_rates of segment_start
   double next_sample_t_s = 0.0;
   int mode_version = 0;            ///< counts discrete changes, so each instant is sampled once per mode
   int sampled_mode_version = -1;   ///< mode_version of the last sample
@@ -146,11 +147,10 @@ class FlightRun {
     }
     return s_.cache;
   }
-  /// kinematic_rates at point(t, y), computed once per cached point.
-  const KinematicRates& point_rates(double t, const FlightStateVector& y) {
-    const FlightPoint& p = point(t, y);
+  /// kinematic_rates of the cached point (the one `point` returned last), computed once per point.
+  const KinematicRates& cache_rates() {
     if (!s_.cache_rates_valid) {
-      s_.cache_rates = dyn_.kinematic_rates(p, s_.mode, s_.cursors);
+      s_.cache_rates = dyn_.kinematic_rates(s_.cache, s_.mode, s_.cursors);
       s_.cache_rates_valid = true;
     }
     return s_.cache_rates;

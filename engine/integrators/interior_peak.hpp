@@ -85,13 +85,19 @@ inline double hermite(double qa, double ma, double qb, double mb, double s) {
 template <class Q>
 std::optional<BrentMaximum> interior_peak(double a, double b, double qa, double dqa, double qb, double dqb,
                                           double threshold, Q&& q) {
+  // A Hermite whose slope goes from <= 0 at a to >= 0 at b has no interior maximum (its p' is a
+  // quadratic: one sign change from - to + at most, a minimum); this also rejects NaN slopes.
+  if (!(dqa > 0.0 || dqb < 0.0)) return std::nullopt;
   const double h = b - a;
   // Quick rejection without roots: the cubic lies inside the convex hull of its Bernstein
   // control points (qa, qa + ma/3, qb - mb/3, qb), so the candidate test below cannot pass when
   // it fails for their maximum (the test is increasing in the predicted value). Same decisions,
   // a fraction of the cost on the many steps far below the threshold.
+  // (A third of the step as a product, not a division: the hull is a conservative bound with
+  // kHullRounding's slack, and it runs for every quantity and witness at every step.)
   const double ends = std::max(qa, qb);
-  const double hull = std::max({ends, qa + h * dqa / 3.0, qb - h * dqb / 3.0});
+  const double third_h = h * (1.0 / 3.0);
+  const double hull = std::max(ends, std::max(qa + third_h * dqa, qb - third_h * dqb));
   const double margin = kHullRounding * std::abs(threshold);
   if (!(hull + (kCandidateRiseFactor - 1.0) * (hull - ends) > threshold - margin)) return std::nullopt;
   double s_max, s_min;

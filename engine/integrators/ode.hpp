@@ -260,7 +260,7 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     if constexpr (kSlopes) witness.slopes(t_new, ynew, f_new, gd1);
     int fired = -1;
     double t_event = t_new;
-    std::array<double, K> gm{};
+    std::array<double, K> gm;  // witness values inside the step (written before every read)
     for (int k = 0; k < K; ++k) {
       if (!(g0[k] > 0.0)) continue;
       double ta = t, tb = t_new, ga = g0[k], gb = g1[k];
