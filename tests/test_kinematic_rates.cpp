@@ -15,6 +15,7 @@
 #include "engine/models/atmosphere_table.hpp"
 #include "engine/models/atmosphere_us76.hpp"
 #include "tests/test_core_vehicle.hpp"
+#include "tests/test_flight_state.hpp"
 
 namespace {
 
@@ -66,19 +67,8 @@ TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differ
   };
   for (const Case& c : cases) {
     INFO(c.name);
-    // State: position above the ellipsoid at the geocentric latitude, v_rel from gamma and heading.
-    const double phi = c.lat_deg * kDeg, lon = c.lon_deg * kDeg;
-    const Eigen::Vector3d u(std::cos(phi) * std::cos(lon), std::cos(phi) * std::sin(lon), std::sin(phi));
-    const Eigen::Vector3d e(-std::sin(lon), std::cos(lon), 0.0);
-    const Eigen::Vector3d n = u.cross(e);
-    const Eigen::Vector3d r = (planet.surface_radius_m(std::sin(phi)) + c.alt_m) * u;
-    const double gam = c.gamma_deg * kDeg, hdg = c.heading_deg * kDeg;
-    const Eigen::Vector3d v_rel =
-        c.speed_m_s * (std::sin(gam) * u + std::cos(gam) * (std::sin(hdg) * e + std::cos(hdg) * n));
-    FlightStateVector y = FlightStateVector::Zero();
-    y.segment<3>(idx::r) = r;
-    y.segment<3>(idx::v) = v_rel + planet.angular_velocity().cross(r);
-    y[idx::mass] = 1.2e6;
+    const FlightStateVector y = test::flight_state(planet, c.lat_deg, c.lon_deg, c.alt_m, c.speed_m_s,
+                                                   c.gamma_deg, c.heading_deg, 1.2e6);
 
     FlightMode mode;
     mode.lifted_off = true;

@@ -202,7 +202,16 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad) {
     }
     case TimeEventKind::TimeLimit: break;
   }
-  set_mode_changed();
+}
+
+bool FlightRun::keeps_rhs_continuous(const TimeEvent& e) {
+  // A pitch event starts from delta now (start_pitch), in the plane the body axis lies in: the
+  // launch plane from the vertical rise, v_rel's own plane from a gravity turn (body axis = v_rel's
+  // direction) or from the pitching before. So the body axis, and with it the thrust and alpha, is
+  // continuous there; only its rate jumps (a kink, which the segment end lands on). The primary's
+  // end changes the plane (launch azimuth to v_rel's), and a pitch event's end into a gravity turn
+  // swings the body axis onto v_rel (alpha jumps to 0); those are discontinuous.
+  return e.kind == TimeEventKind::PitchStart || (e.kind == TimeEventKind::PitchEnd && e.index != 0);
 }
 
 void FlightRun::start() {  // on a fresh run: s_ is default-constructed
@@ -280,6 +289,7 @@ void FlightRun::apply_time_events() {
     pitch_starts = pitch_starts || events_[i].kind == TimeEventKind::PitchStart;
   }
   const double pitch_now = pitch_starts ? pitch_angle_rad(point(t, s_.y)) : kNaN;
+  bool applied = false, rhs_continuous = true;
   while (s_.next_event < events_.size() && events_[s_.next_event].t_s <= t) {
     const TimeEvent& e = events_[s_.next_event++];
     if (!s_.mode.lifted_off) {
@@ -294,6 +304,15 @@ void FlightRun::apply_time_events() {
       return;
     }
     apply(e, pitch_now);
+    applied = true;
+    rhs_continuous = rhs_continuous && keeps_rhs_continuous(e);
+  }
+  if (applied) {
+    if (rhs_continuous && s_.mode.attitude == Attitude::Pitching) {
+      set_pitch_rate_changed();
+    } else {
+      set_mode_changed();
+    }
   }
   const Vehicle& veh = c_.vehicle;
   const bool propulsion_left = s_.mode.boosters_attached || s_.mode.stage1_burning ||

@@ -183,6 +183,20 @@ class FlightRun {
     s_.extremes.break_continuity();
     s_.mach_track = MachTrack{};
   }
+  /// Only the pitch rate changed, the right-hand side is continuous (keeps_rhs_continuous): the
+  /// derivative there (first-same-as-last) and the cached point stay valid to rounding (delta
+  /// restarts from its own value, re-read through atan2), but every rate (the extremum tracker's
+  /// one-sided start, the Mach-knot track, the cached point's kinematic rates) is taken afresh.
+  void set_pitch_rate_changed() {
+    ++s_.mode_version;
+    s_.cache_rates_valid = false;
+    s_.extremes.break_continuity();
+    s_.mach_track = MachTrack{};
+  }
+  /// The time event leaves the right-hand side continuous at its instant (a pitch event that
+  /// starts from the attitude flown, or ends into another pitch event), so the instant's events
+  /// need not drop the derivative when all of them do and the flight pitches on after them.
+  static bool keeps_rhs_continuous(const TimeEvent& e);
   /// The integrator's step [t0, t0 + h] is about to be evaluated (ode::begin_step): while the
   /// boosters burn, a step across a breakpoint of their curves reads their projection over it
   /// (BoosterStepCurve). Returns whether the right-hand side over the step is the flight's own.
