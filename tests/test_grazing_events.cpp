@@ -1,8 +1,9 @@
 /// A state event whose witness dips below zero and back inside one integration step (issue 10's
 /// accuracy goal; "events are located exactly"). Case 52249 of the Table 2.4 grid
-/// (studies/sweeps/table_2_4_validation.toml) coasts up through ~110 km with its aerodynamic heating
-/// falling to the shroud's jettison threshold (0.1 BTU/ft^2 s) and rising again as it descends: at
-/// the study's tolerance one step spanned the whole dip, so a sign test of the step ends kept the
+/// (studies/sweeps/table_2_4_validation.toml) climbs through 120 km on its second stage with its
+/// aerodynamic heating (k rho V^3) falling with the density to just below the shroud's jettison
+/// threshold (0.1 BTU/ft^2 s) for ~25 s, and rising again as the speed grows: at the study's
+/// tolerance one step spanned the whole dip, so a sign test of the step ends kept the
 /// shroud on to burnout, 337 m/s slower than the converged reference (888 times the accuracy goal;
 /// the only burnout above 100 km of the 694,980 that missed the goal against a 1e-9 sweep). The
 /// expectations are the converged reference (IntegratorOptions::converged_reference) and the goal,

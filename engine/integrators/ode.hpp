@@ -99,20 +99,6 @@ struct SegmentResult {
   int event = -1;  ///< index of the witness that fired (StateEvent)
 };
 
-/// Integrates dy/dt = f(t, y) from (t, y) to t_end or to the first state event.
-/// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g. A witness
-/// with a `slopes(t, y, dydt, gdot)` member also gives dg/dt along the flow (NaN where it has
-/// none): then a witness positive at both ends of a step that dips to zero or below inside it
-/// (a grazing crossing, out and back within one step) is found too (witness_dip), where a sign
-/// test of the step's ends misses it.
-/// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
-/// `stops(t, t_limit)`: at each step's start, the first time in (t, t_limit) at which the step must
-/// end although f is continuous there (a kink of f: its derivative jumps), or t_limit for none;
-/// t_limit is as far as the step could reach. A stop is landed on exactly, as t_end is, and the
-/// segment runs on (first-same-as-last derivative, step proposal). A right-hand side with a
-/// `begin_step` member is told each step before its evaluations (ode::begin_step).
-/// With `pause_after_each_step`, returns Paused after each accepted step short of t_end.
-/// On return, t and y hold the end point (the event instant for StateEvent).
 /// Witnesses that give their slopes dg/dt (see integrate_segment).
 template <class Witness, int N, int K>
 concept WitnessWithSlopes = requires(Witness& w, double t, const Vec<N>& y, std::array<double, K>& g) {
@@ -131,6 +117,20 @@ std::optional<BrentMaximum> witness_dip(double t0, double t1, double g0, double 
   return lowest;
 }
 
+/// Integrates dy/dt = f(t, y) from (t, y) to t_end or to the first state event.
+/// `f(t, y, dydt)`: right-hand side. `witness(t, y, g)`: fills std::array<double, K> g. A witness
+/// with a `slopes(t, y, dydt, gdot)` member also gives dg/dt along the flow (NaN where it has
+/// none): then a witness positive at both ends of a step that dips to zero or below inside it
+/// (a grazing crossing, out and back within one step) is found too (witness_dip), where a sign
+/// test of the step's ends misses it.
+/// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
+/// `stops(t, t_limit)`: at each step's start, the first time in (t, t_limit) at which the step must
+/// end although f is continuous there (a kink of f: its derivative jumps), or t_limit for none;
+/// t_limit is as far as the step could reach. A stop is landed on exactly, as t_end is, and the
+/// segment runs on (first-same-as-last derivative, step proposal). A right-hand side with a
+/// `begin_step` member is told each step before its evaluations (ode::begin_step).
+/// With `pause_after_each_step`, returns Paused after each accepted step short of t_end.
+/// On return, t and y hold the end point (the event instant for StateEvent).
 template <int N, int K, class Rhs, class Witness, class OnStep, int F, class Stops = NoStops>
 SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, double& t,
                                    Vec<N>& y, double t_end, const IntegratorOptions& opt,
