@@ -1,6 +1,6 @@
 """`mpirun -np N theo sweep` against the one-process run, bit for bit (h5py):
 
-  (a) the bundled study with 2 and 3 ranks (1 thread each, other task sizes) and a 19,656-case
+  (a) the bundled study with 2 and 3 ranks (1 thread each, other task sizes) and a 29,484-case
       slice of the Table 2.4 grid with 3 ranks (2 ranks in (b), (c)): every dataset of the file (/cases, /grid, /filter, /top) has the
       same dtype, shape and bytes as `theo sweep --threads 2` without MPI; provenance records the
       rank count and one host line per rank.
@@ -26,18 +26,20 @@ from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, s
 
 BUNDLED = os.path.join(SRC, "studies", "sweeps", "bundled_payload_pitch.toml")
 TABLE_2_4 = os.path.join(SRC, "studies", "sweeps", "table_2_4_validation.toml")
-# Table 2.4 restricted with --set to 2 x 4 x 27 x 7 x 13 = 19,656 cases: 5 HDF5 chunks of 4096.
-BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7]}",
+# Table 2.4 restricted with --set to 3 x 4 x 27 x 7 x 13 = 29,484 cases: 8 HDF5 chunks of 4096 (with
+# 5, a signal sent once the first chunk was committed landed after the end of the ~2.6 s sweep once,
+# under ctest -j2).
+BIG_SETS = ["sweep.axes.pitch_start_s={values=[8.7,12.7,16.7]}",
             "sweep.axes.pitch_length_s={values=[4.5,8.5,12.5,15.5]}",
             "sweep.axes.stage1_propellant_kg={values=[700000.0,750000.0,800000.0,850000.0,"
             "900000.0,950000.0,1000000.0]}",
-            # Tolerances far tighter than the study's keep these 19,656 cases running for several
-            # seconds (2 ranks of 1 thread: ~3.6 s; at 1e-9 with the default absolute floors, which
+            # Tolerances far tighter than the study's keep these 29,484 cases running for several
+            # seconds (2 ranks of 1 thread: ~4 s; at 1e-9 with the default absolute floors, which
             # then set the steps, 1.7 s was too short under load), so that the kills and signals below
             # land inside the sweep, not after it.
             "integrator.relative_tolerance=1e-10", "integrator.relative_tolerance_after_boosters=1e-10",
             "integrator.velocity_tolerance_m_s=1e-8", "integrator.position_tolerance_m=1e-5"]
-N_BIG = 2 * 4 * 27 * 7 * 13
+N_BIG = 3 * 4 * 27 * 7 * 13
 CHUNK_ROWS = 4096
 TMP = tempfile.mkdtemp(prefix="theo_sweep_mpi_")
 
