@@ -32,7 +32,13 @@ inline constexpr double kEventTimeTolerance = 1e-10;
 /// onto the event [-]. The controller proposes steps with the margin kSafetyFactor below the one
 /// its error estimate allows, so a step lengthened by up to 1 / kSafetyFactor still expects to
 /// pass (if it does not, the error test rejects it as any other).
+/// It must not exceed kSafetyFactor: a rejected step (error norm > 1) is retried with
+/// kSafetyFactor err^(-1/5) < kSafetyFactor times its length (inverse_root approaches the root from
+/// below), so the retry is never stretched back onto the same event and rejected again, forever. With
+/// 0.8 here, flights ran into the step limit (bench/README.md, round e00ff41).
 inline constexpr double kStretchToEventFraction = kSafetyFactor;
+static_assert(kStretchToEventFraction <= kSafetyFactor,
+              "a rejected stretched step would be retried unchanged (see kStretchToEventFraction)");
 /// Cap on the witness evaluations of one event location (a Table 2.4 flight's take ~15 each).
 inline constexpr int kMaxEventIterations = 60;
 
