@@ -44,11 +44,7 @@ void check_rate(double closed_form, double difference, double floor, const char*
 
 TEST_CASE("kinematic rates: q, V, |alpha| and heating rates equal central differences along the motion",
           "[extrema]") {
-  FlightConfig cfg;  // WGS-84 with J2, US76
-  cfg.aerodynamics = Aerodynamics(Table1D({0.0, 1.0, 3.0, 10.0}, {0.3, 0.7, 0.4, 0.25}, "cd"),
-                                  Table1D({0.0, 1.0, 5.0, 10.0}, {0.05, 0.06, 0.075, 0.07}, "cl_alpha"));
-  test::set_core_vehicle(cfg);
-  cfg.site.azimuth_rad = 70.0 * kDeg;
+  const FlightConfig cfg = test::core_vehicle_config();
   const FlightDynamics dyn(cfg);
   const Planet& planet = cfg.planet;
 
