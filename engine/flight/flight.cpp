@@ -309,7 +309,7 @@ void FlightRun::apply_time_events() {
   }
   if (applied) {
     if (rhs_continuous && s_.mode.attitude == Attitude::Pitching) {
-      set_pitch_rate_changed();
+      set_rates_changed();
     } else {
       set_mode_changed();
     }

@@ -175,19 +175,18 @@ class FlightRun {
     }
     return differing_bits == 0;
   }
-  /// The right-hand side changed discontinuously: drop the cached point and derivative.
+  /// The right-hand side changed discontinuously: its rates are taken afresh (set_rates_changed),
+  /// and the cached point and derivative are dropped.
   void set_mode_changed() {
-    ++s_.mode_version;
+    set_rates_changed();
     s_.cache_valid = false;
     s_.stepper.derivative_valid = false;
-    s_.extremes.break_continuity();
-    s_.mach_track = MachTrack{};
   }
-  /// Only the pitch rate changed, the right-hand side is continuous (keeps_rhs_continuous): the
-  /// derivative there (first-same-as-last) and the cached point stay valid to rounding (delta
-  /// restarts from its own value, re-read through atan2), but every rate (the extremum tracker's
-  /// one-sided start, the Mach-knot track, the cached point's kinematic rates) is taken afresh.
-  void set_pitch_rate_changed() {
+  /// Only the right-hand side's rates changed (a pitch rate, keeps_rhs_continuous): the derivative
+  /// there (first-same-as-last) and the cached point stay valid to rounding (delta restarts from its
+  /// own value, re-read through atan2), but every rate (the extremum tracker's one-sided start, the
+  /// Mach-knot track, the cached point's kinematic rates) is taken afresh.
+  void set_rates_changed() {
     ++s_.mode_version;
     s_.cache_rates_valid = false;
     s_.extremes.break_continuity();
