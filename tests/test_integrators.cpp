@@ -575,6 +575,15 @@ TEST_CASE("integrators: the step controller's inverse root matches pow to 3e-6",
   CHECK(theo::ode::step_factor(4.9e-320, 3) == theo::ode::kMaxStepFactor);  // subnormal
   CHECK(theo::ode::step_factor(1e30, 3) == theo::ode::kMinStepFactor);
   CHECK(theo::ode::step_factor(1.0, 4) == Approx(theo::ode::kSafetyFactor).epsilon(1e-15));
+  // A rejected step's retry is shorter than kSafetyFactor = kStretchToEventFraction times it, so the
+  // stretch never puts it back onto the event it failed on (ode.hpp): for every error norm just
+  // above 1, where the root's error would matter, the factor stays below the safety factor.
+  for (const int q : {3, 4}) {
+    for (double excess = 1e-15; excess < 1.0; excess *= 1.37) {
+      INFO("order " << q << ", error norm 1 + " << excess);
+      CHECK(theo::ode::step_factor(1.0 + excess, q) < theo::ode::kStretchToEventFraction);
+    }
+  }
 }
 
 TEST_CASE("integrators: a stage burning down takes few rejected steps (predictive step control)", "[integrators]") {
