@@ -351,7 +351,7 @@ double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
     const double since_s = t - track.previous_t_s;  // NaN after an event
     track.curvature_1_s2 =
         since_s > 0.0 ? (track.previous_mach - p.mach + track.rate_1_s * since_s) / (since_s * since_s) : 0.0;
-    track.kink_m_s3 = std::abs(track.rate_1_s) * p.dynamic_pressure_pa * p.reference_area_m2 / p.mass_kg;
+    track.kink_m_s3 = std::abs(track.rate_1_s) * p.dynamic_pressure_pa * p.reference_area_m2 * p.inverse_mass_1_kg;
     track.speed_m_s = p.v.norm();
     track.abs_alpha_deg = std::abs(p.alpha_rad) * units::kDegPerRad;
   }

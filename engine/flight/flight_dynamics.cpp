@@ -216,8 +216,7 @@ double FlightDynamics::mach_rate_1_s(const FlightPoint& p, FlightCursors& cur) c
   const double sound_m_s = p.air.speed_of_sound_m_s;
   const double sound_rate_m_s2 =
       c_.atmosphere.sound_speed_gradient_1_s(p.altitude_m, cur.atmosphere) * altitude_rate_m_s(p);
-  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, omega_rad_s_);
-  return (a_rel.dot(p.v_rel_hat) - p.mach * sound_rate_m_s2) / sound_m_s;
+  return (relative_acceleration_m_s2(p).dot(p.v_rel_hat) - p.mach * sound_rate_m_s2) / sound_m_s;
 }
 
 KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const FlightMode& mode,
@@ -227,8 +226,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
   const double density_rate =
       c_.atmosphere.density_gradient_kg_m4(p.altitude_m, cur.atmosphere) * altitude_rate_m_s(p);
 
-  // v_rel = v - omega x r, so dv_rel/dt = a - omega x v (the same form one derivative up).
-  const Eigen::Vector3d a_rel = relative_velocity(p.v, p.acceleration, omega_rad_s_);
+  const Eigen::Vector3d a_rel = relative_acceleration_m_s2(p);
   const double speed = p.speed_rel_m_s;
   out.speed_rel_m_s2 = a_rel.dot(p.v_rel_hat);
   out.dynamic_pressure_pa_s =

@@ -162,6 +162,12 @@ class FlightDynamics {
   double pad_weight_minus_thrust_n(const FlightPoint& p) const;
 
  private:
+  /// dv_rel/dt at `p` (filled by `evaluate`) [m/s^2]: v_rel = v - omega x r, so dv_rel/dt =
+  /// a - omega x v, the same form one derivative up.
+  Eigen::Vector3d relative_acceleration_m_s2(const FlightPoint& p) const {
+    return relative_velocity(p.v, p.acceleration, omega_rad_s_);
+  }
+
   const FlightConfig& c_;
   // Per-flight constants of the right-hand side (the configuration is immutable while it flies).
   std::optional<BoosterCurve> booster_curve_;

@@ -378,17 +378,24 @@ AtmosphereState Us76Atmosphere::outside_table(double altitude_m) const {
   return {nan, nan, nan, nan};
 }
 
-double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
+// Forced inline into its two callers, as the tabulation's own gradient (a call here costs more
+// than the branch on q, which is a constant after inlining).
+[[gnu::always_inline]] inline double Us76Atmosphere::gradient(double altitude_m, Tabulation::Quantity q,
+                                                              std::size_t& hint) const {
   if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
-  // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
-  if (altitude_m > kTop_m) return at(altitude_m, hint).density_kg_m3 * model_->top_log_pressure_slope_1_m;
-  return table_->gradient(altitude_m, Tabulation::kDensity);
+  if (altitude_m > kTop_m) {
+    // Above the top T and M are constant, so rho is proportional to P: d rho/dz = rho d ln P/dz.
+    return q == Tabulation::kDensity ? at(altitude_m, hint).density_kg_m3 * model_->top_log_pressure_slope_1_m : 0.0;
+  }
+  return table_->gradient(altitude_m, q);
 }
 
-double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& /*hint*/) const {
-  if (!(altitude_m >= kBottom_m)) return altitude_m < kBottom_m ? 0.0 : std::numeric_limits<double>::quiet_NaN();
-  if (altitude_m > kTop_m) return 0.0;  // T = T_inf
-  return table_->gradient(altitude_m, Tabulation::kSoundSpeed);
+double Us76Atmosphere::density_gradient_kg_m4(double altitude_m, std::size_t& hint) const {
+  return gradient(altitude_m, Tabulation::kDensity, hint);
+}
+
+double Us76Atmosphere::sound_speed_gradient_1_s(double altitude_m, std::size_t& hint) const {
+  return gradient(altitude_m, Tabulation::kSoundSpeed, hint);
 }
 
 AtmosphereState Us76Atmosphere::exact(double altitude_m) {

@@ -46,6 +46,10 @@ class Us76Atmosphere {
  private:
   /// `at` below the bottom (the -5 km state), above the top (the exponential) or at NaN (NaN).
   AtmosphereState outside_table(double altitude_m) const;
+  /// d(quantity q)/d(altitude) as `at` defines it: 0 below the bottom, where `at` clamps; NaN at a
+  /// NaN altitude; above the top, where T and M are constant, the density's is rho d ln P/dz and
+  /// the speed of sound's 0; the cubic piece's derivative in between.
+  double gradient(double altitude_m, us76_detail::Tabulation::Quantity q, std::size_t& hint) const;
 
   const us76_detail::Model* model_;
   const us76_detail::Tabulation* table_;  ///< model_'s pieces
