@@ -258,6 +258,69 @@ TEST_CASE("integrators: a witness dipping below zero and back inside one step is
   CHECK(fly(DipWitness{-depth}, t, y).end == ode::SegmentEnd::ReachedEnd);
 }
 
+/// Two witnesses on the oscillator: the dip (DipWitness, depth 1e-4) and x + 1.5, which never
+/// fires; with `single`, also one at a time (ode::WitnessWithValue). Counts the calls of each form.
+struct CountingWitness {
+  bool single;
+  int* full_calls;
+  int* single_calls;
+  static std::array<double, 2> values(const ode::Vec<2>& y) { return {y[0] + 1.0 - 1e-4, y[0] + 1.5}; }
+  void operator()(double, const ode::Vec<2>& y, std::array<double, 2>& g) const {
+    ++*full_calls;
+    g = values(y);
+  }
+  void slopes(double, const ode::Vec<2>&, const ode::Vec<2>& dydt, std::array<double, 2>& gdot) const {
+    gdot = {dydt[0], dydt[0]};
+  }
+};
+struct CountingSingleWitness : CountingWitness {
+  double value(double, const ode::Vec<2>& y, int k) const {
+    ++*single_calls;
+    return values(y)[k];
+  }
+};
+
+TEST_CASE("integrators: a witness that gives one function alone is asked for it inside steps, events unchanged",
+          "[integrators]") {
+  const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
+  INFO(name(m));
+  const IntegratorOptions o = options(m, 0.1, 1e-8);
+  struct Flown {
+    ode::SegmentResult<2> res;
+    double t;
+    ode::Vec<2> y;
+    std::size_t steps;
+    int full_calls = 0, single_calls = 0;
+  };
+  const auto fly = [&](auto make_witness) {
+    Flown f;
+    const auto witness = make_witness(&f.full_calls, &f.single_calls);
+    Recorder<2> rec;
+    ode::StepperState<2> st;
+    f.t = 0.0;
+    f.y = ode::Vec<2>(1.0, 0.0);
+    f.res = ode::integrate_segment<2, 2>(oscillator, witness, rec, f.t, f.y, 4.0, o, control<2>(1e-8), st);
+    f.steps = rec.steps.size();
+    return f;
+  };
+  const Flown full = fly([](int* a, int* b) { return CountingWitness{false, a, b}; });
+  const Flown single = fly([](int* a, int* b) { return CountingSingleWitness{{true, a, b}}; });
+  static_assert(ode::WitnessWithValue<CountingSingleWitness, 2> && !ode::WitnessWithValue<CountingWitness, 2>);
+  // The dip is found either way (the premise), at the same instant and state, bit for bit:
+  // g_k alone is the full call's component k.
+  REQUIRE(full.res.end == ode::SegmentEnd::StateEvent);
+  REQUIRE(single.res.end == ode::SegmentEnd::StateEvent);
+  CHECK(single.res.event == 0);
+  CHECK(single.t == full.t);
+  CHECK(single.y == full.y);
+  CHECK(single.steps == full.steps);
+  // Inside steps (the dip search, the root's bracketing) only g_0 is asked for; the full call is
+  // made once per step end and once at the segment start.
+  CHECK(full.full_calls > static_cast<int>(full.steps) + 1);
+  CHECK(single.single_calls == full.full_calls - static_cast<int>(full.steps) - 1);
+  CHECK(single.full_calls == static_cast<int>(single.steps) + 1);
+}
+
 TEST_CASE("integrators: dense output is accurate in mid-step", "[integrators]") {
   const auto m = GENERATE(kDormandPrince, kDormandPrinceRk43, kFixedRk4);
   INFO(name(m));

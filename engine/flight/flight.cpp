@@ -143,18 +143,43 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
   track_extremes(d, y_end);
 }
 
+double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m2) const {
+  switch (k) {
+    case kLiftoff: return 1.0;
+    case kJettison: return s_.mode.shroud_attached ? heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
+    case kGroundImpact: return altitude_m + 0.01;  // 1 cm below the pad
+    default: {
+      // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.
+      const double above_ceiling_m = altitude_m - c_.limits.angle_of_attack_ceiling_m;
+      return s_.below_alpha_ceiling ? -above_ceiling_m : above_ceiling_m;
+    }
+  }
+}
+
 [[gnu::always_inline]] inline void FlightRun::witness(double t, const FlightStateVector& y,
                                                       std::array<double, kWitnessCount>& g) {
   // Before lift-off the pad balance needs thrust and gravity; after it, every witness reads
   // kinematic quantities only (heating, altitude), so event location costs no forces.
   const bool lifted_off = s_.mode.lifted_off;
   const FlightPoint& p = lifted_off ? kinematic_point(t, y) : point(t, y);
-  g[kLiftoff] = lifted_off ? 1.0 : dyn_.pad_weight_minus_thrust_n(p);
-  g[kJettison] = (lifted_off && s_.mode.shroud_attached) ? p.heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
-  g[kGroundImpact] = lifted_off ? p.altitude_m + 0.01 : 1.0;  // 1 cm below the pad
-  // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.
-  const double above_ceiling_m = p.altitude_m - c_.limits.angle_of_attack_ceiling_m;
-  g[kAlphaCeiling] = s_.below_alpha_ceiling ? -above_ceiling_m : above_ceiling_m;
+  for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2);
+  if (!lifted_off) {
+    g[kLiftoff] = dyn_.pad_weight_minus_thrust_n(p);
+    g[kJettison] = g[kGroundImpact] = 1.0;  // no heating or fall on the pad
+  }
+}
+
+double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
+  if (!s_.mode.lifted_off || cached(t, y)) {
+    std::array<double, kWitnessCount> g;
+    witness(t, y, g);
+    return g[k];
+  }
+  if (k == kLiftoff) return 1.0;
+  if (k == kJettison) {
+    return s_.mode.shroud_attached ? witness_in_flight(k, kNaN, dyn_.heating_w_m2(y, s_.mode, s_.cursors)) : 1.0;
+  }
+  return witness_in_flight(k, dyn_.altitude_m(y), kNaN);
 }
 
 void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot) {
@@ -398,6 +423,7 @@ struct FlightRun::Rhs {
 struct FlightRun::Witnesses {
   FlightRun& run;
   void operator()(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g) { run.witness(t, y, g); }
+  double value(double t, const FlightStateVector& y, int k) { return run.witness_value(t, y, k); }
   void slopes(double t, const FlightStateVector& y, const FlightStateVector&, std::array<double, kWitnessCount>& gdot) {
     run.witness_slopes(t, y, gdot);
   }

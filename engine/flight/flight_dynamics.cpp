@@ -12,6 +12,31 @@ namespace {
 /// sin|alpha| [-] above which the lift direction (the normal of v_rel towards the body axis) and
 /// the rate of |alpha| are defined.
 constexpr double kMinimumAlphaSine = 1e-12;
+
+/// |r|, the ellipsoid radius under r and the altitude above it [m]: the first links of every
+/// point's chain of dependent operations.
+struct RadialPosition {
+  double radius_m, surface_radius_m, altitude_m;
+};
+EIGEN_STRONG_INLINE RadialPosition radial_position(const Planet& planet, const Eigen::Vector3d& r) {
+  const double radius_m = r.norm();
+  const double surface_radius_m = planet.surface_radius_m(r, radius_m);
+  return {radius_m, surface_radius_m, radius_m - surface_radius_m};
+}
+
+/// The air data at an altitude for an Earth-relative velocity (speed 0 on the pad).
+struct AirData {
+  double speed_m_s;  ///< |v_rel| [m/s]
+  AtmosphereState air;
+  double dynamic_pressure_pa, heating_w_m2;
+};
+EIGEN_STRONG_INLINE AirData air_data(const FlightConfig& c, double altitude_m, const Eigen::Vector3d& v_rel,
+                                     bool lifted_off, FlightCursors& cur) {
+  const double speed_m_s = lifted_off ? v_rel.norm() : 0.0;
+  const AtmosphereState air = c.atmosphere.at(altitude_m, cur.atmosphere);
+  const double dynamic_pressure_pa = 0.5 * air.density_kg_m3 * speed_m_s * speed_m_s;
+  return {speed_m_s, air, dynamic_pressure_pa, c.heating_k_factor * dynamic_pressure_pa * speed_m_s};
+}
 }  // namespace
 
 FlightDynamics::FlightDynamics(const FlightConfig& config)
@@ -43,31 +68,28 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   // forwarded from the store buffer (bench/README.md, round 6656a11).
   const Eigen::Vector3d r = y.segment<3>(idx::r), v = y.segment<3>(idx::v);
   const double mass_kg = y[idx::mass];
-  const double radius_m = r.norm();
-  const double inverse_radius_1_m = 1.0 / radius_m;
+  const RadialPosition pos = radial_position(c_.planet, r);
+  const double inverse_radius_1_m = 1.0 / pos.radius_m;
   const Eigen::Vector3d up = r * inverse_radius_1_m;
-  const double surface_radius_m = c_.planet.surface_radius_m(r, radius_m);
-  const double altitude_m = radius_m - surface_radius_m;
   const Eigen::Vector3d v_rel = relative_velocity(r, v, omega_rad_s_);
-  const double speed_m_s = mode.lifted_off ? v_rel.norm() : 0.0;
-  const AtmosphereState air = c_.atmosphere.at(altitude_m, cur.atmosphere);
-  const double dynamic_pressure_pa = 0.5 * air.density_kg_m3 * speed_m_s * speed_m_s;
+  const AirData air = air_data(c_, pos.altitude_m, v_rel, mode.lifted_off, cur);
+  const double speed_m_s = air.speed_m_s;
   p.t_s = t;
   p.r = r;
   p.v = v;
   p.mass_kg = mass_kg;
   p.inverse_mass_1_kg = 1.0 / mass_kg;
-  p.radius_m = radius_m;
+  p.radius_m = pos.radius_m;
   p.inverse_radius_1_m = inverse_radius_1_m;
   p.up = up;
-  p.surface_radius_m = surface_radius_m;
-  p.altitude_m = altitude_m;
+  p.surface_radius_m = pos.surface_radius_m;
+  p.altitude_m = pos.altitude_m;
   p.v_rel = v_rel;
   p.speed_rel_m_s = speed_m_s;
-  p.air = air;
-  p.mach = air.speed_of_sound_m_s > 0 ? speed_m_s / air.speed_of_sound_m_s : 0.0;
-  p.dynamic_pressure_pa = dynamic_pressure_pa;
-  p.heating_w_m2 = c_.heating_k_factor * dynamic_pressure_pa * speed_m_s;
+  p.air = air.air;
+  p.mach = air.air.speed_of_sound_m_s > 0 ? speed_m_s / air.air.speed_of_sound_m_s : 0.0;
+  p.dynamic_pressure_pa = air.dynamic_pressure_pa;
+  p.heating_w_m2 = air.heating_w_m2;
 
   // Attitude: body axis from the pitch law.
   const bool moving = speed_m_s > kMovingSpeed_m_s;
@@ -204,6 +226,16 @@ EIGEN_STRONG_INLINE Eigen::Vector3d unit_vector_rate(const Eigen::Vector3d& unit
 }
 
 }  // namespace
+
+double FlightDynamics::altitude_m(const FlightStateVector& y) const {
+  return radial_position(c_.planet, y.segment<3>(idx::r)).altitude_m;
+}
+
+double FlightDynamics::heating_w_m2(const FlightStateVector& y, const FlightMode& mode, FlightCursors& cur) const {
+  const Eigen::Vector3d r = y.segment<3>(idx::r);
+  const Eigen::Vector3d v_rel = relative_velocity(r, y.segment<3>(idx::v), omega_rad_s_);
+  return air_data(c_, radial_position(c_.planet, r).altitude_m, v_rel, mode.lifted_off, cur).heating_w_m2;
+}
 
 double FlightDynamics::altitude_rate_m_s(const FlightPoint& p) const {
   const double radial_speed_m_s = p.up.dot(p.v);

@@ -158,6 +158,13 @@ class FlightDynamics {
   /// d(altitude above the ellipsoid)/dt at `p` [m/s]: |r| - r0(sin phi), both terms moving.
   double altitude_rate_m_s(const FlightPoint& p) const;
 
+  /// Two of `evaluate_kinematics`'s quantities alone, for a reader that needs only one of them
+  /// (the witnesses while an event is located), bit for bit what it writes to FlightPoint:
+  /// the altitude above the ellipsoid [m] at state y,
+  double altitude_m(const FlightStateVector& y) const;
+  /// and the heating k q V [W/m^2] at state y in `mode`.
+  double heating_w_m2(const FlightStateVector& y, const FlightMode& mode, FlightCursors& cursors) const;
+
   /// Apparent weight on the pad minus thrust [N]: lift-off when it reaches zero.
   double pad_weight_minus_thrust_n(const FlightPoint& p) const;
 

@@ -216,6 +216,14 @@ class FlightRun {
   void on_step(const ode::DenseStep<kStateSize>& d);
   /// The witness functions at (t, y) (Witness order).
   void witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g);
+  /// Witness k after lift-off from the altitude [m] and the heating [W/m^2] it reads (the one
+  /// formula of each, for `witness` and `witness_value`).
+  double witness_in_flight(int k, double altitude_m, double heating_w_m2) const;
+  /// Witness k alone at (t, y), bit for bit `witness`'s g[k]: after lift-off, off the cached point,
+  /// from the altitude or the heating only (FlightDynamics::altitude_m, heating_w_m2) instead of
+  /// the whole kinematics, which locating an event or searching a dip would otherwise evaluate at
+  /// every iterate.
+  double witness_value(double t, const FlightStateVector& y, int k);
   /// Their rates dg/dt at (t, y) [1/s in g's units], NaN where none is defined (the pad balance),
   /// so that the integrator finds a crossing out and back inside one step (a heating dip below
   /// the jettison threshold, an apogee just above the alpha ceiling). The altitude's rate for the

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <limits>
 #include <optional>
 
@@ -111,6 +112,13 @@ concept WitnessWithSlopes = requires(Witness& w, double t, const Vec<N>& y, std:
   w.slopes(t, y, y, g);
 };
 
+/// Witnesses that give one function g_k alone (`value(t, y, k)`), equal bit for bit to component
+/// k of the full call: locating an event or searching a dip needs only the witness it follows.
+template <class Witness, int N>
+concept WitnessWithValue = requires(Witness& w, double t, const Vec<N>& y, int k) {
+  { w.value(t, y, k) } -> std::convertible_to<double>;
+};
+
 /// Where witness k, positive at both ends of the step [t0, t1] (values g0, g1, slopes gd0, gd1
 /// [1/s]), dips to zero or below inside it: the time of its lowest point (searched by
 /// interior_peak on -g, evaluated on the dense output by `g_at(t)`) and g there, or nullopt.
@@ -128,7 +136,8 @@ std::optional<BrentMaximum> witness_dip(double t0, double t1, double g0, double 
 /// with a `slopes(t, y, dydt, gdot)` member also gives dg/dt along the flow (NaN where it has
 /// none): then a witness positive at both ends of a step that dips to zero or below inside it
 /// (a grazing crossing, out and back within one step) is found too (witness_dip), where a sign
-/// test of the step's ends misses it.
+/// test of the step's ends misses it. A witness with a `value(t, y, k)` member (WitnessWithValue)
+/// is asked for g_k alone inside a step.
 /// `on_step(const DenseStep<N>&)`: called for every accepted (possibly truncated) step.
 /// `stops(t, t_limit)`: at each step's start, the first time in (t, t_limit) at which the step must
 /// end although f is continuous there (a kink of f: its derivative jumps), or t_limit for none;
@@ -266,7 +275,15 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
     if constexpr (kSlopes) witness.slopes(t_new, ynew, f_new, gd1);
     int fired = -1;
     double t_event = t_new;
-    std::array<double, K> gm;  // witness values inside the step (written before every read)
+    const auto witness_inside = [&](double tt, int k) -> double {  // g_k on the dense output
+      if constexpr (WitnessWithValue<Witness, N>) {
+        return witness.value(tt, d.at(tt), k);
+      } else {
+        std::array<double, K> g;
+        witness(tt, d.at(tt), g);
+        return g[k];
+      }
+    };
     for (int k = 0; k < K; ++k) {
       if (!(g0[k] > 0.0)) continue;
       double ta = t, tb = t_new, ga = g0[k], gb = g1[k];
@@ -274,10 +291,8 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         // Positive at both ends: a crossing out and back inside the step brackets its first
         // root between the step start and the lowest point.
         if constexpr (kSlopes) {
-          const auto dip = witness_dip(t, t_new, g0[k], gd0[k], g1[k], gd1[k], [&](double tt) {
-            witness(tt, d.at(tt), gm);
-            return gm[k];
-          });
+          const auto dip = witness_dip(t, t_new, g0[k], gd0[k], g1[k], gd1[k],
+                                       [&](double tt) { return witness_inside(tt, k); });
           if (!dip) continue;
           tb = dip->argument, gb = -dip->value;
         } else {
@@ -297,19 +312,19 @@ SegmentResult<K> integrate_segment(Rhs& f, Witness& witness, OnStep& on_step, do
         double tm = std::isnan(t_across) ? (ta * gb - tb * ga) / (gb - ga) : t_across;
         t_across = std::numeric_limits<double>::quiet_NaN();
         if (!(tm > ta && tm < tb)) tm = 0.5 * (ta + tb);
-        witness(tm, d.at(tm), gm);
-        if (gm[k] > 0.0) {
+        const double gk = witness_inside(tm, k);
+        if (gk > 0.0) {
           ta = tm;
-          ga = gm[k];
+          ga = gk;
           if (side == -1) gb *= 0.5;
           side = -1;
         } else {
           tb = tm;
-          gb = gm[k];
+          gb = gk;
           if (side == 1) ga *= 0.5;
           side = 1;
         }
-        if (std::abs(tm - t_previous) < tol) t_across = gm[k] > 0.0 ? tm + 0.5 * tol : tm - 0.5 * tol;
+        if (std::abs(tm - t_previous) < tol) t_across = gk > 0.0 ? tm + 0.5 * tol : tm - 0.5 * tol;
         t_previous = tm;
       }
       if (tb < t_event) {  // earliest event wins
