@@ -412,10 +412,20 @@ def test_sigint(ref_cases, seed):
     t0 = time.time()
     rng = random.Random(seed + 1)
     out = path("big_sigint.h5")
-    # One thread (~1.8 s for this grid on the 2-core VM, bench/README.md round 6656a11) and an
-    # early interrupt: the run must still be going, and a 256-case chunk (~25 ms) committed.
+    # One thread (~1.8 s for this grid on the 2-core VM, bench/README.md round 6656a11). The
+    # interrupt comes once a first 256-case chunk (~25 ms) is committed, as a reader sees it (a
+    # fixed delay could land before the start-up ends on a loaded machine), plus up to 0.3 s: the
+    # run must still be going then.
     proc = start_sweep(big_args(out, "--threads", "1"))
-    time.sleep(rng.uniform(0.3, 0.8))
+    deadline = time.time() + 60.0
+    while proc.poll() is None and time.time() < deadline:
+        try:
+            if committed_rows(out) > 0:
+                break
+        except (OSError, KeyError):  # not created yet, or /cases not yet in it
+            pass
+        time.sleep(0.02)
+    time.sleep(rng.uniform(0.0, 0.3))
     assert proc.poll() is None, "the sweep ended before the interrupt: grid too small for this machine"
     proc.send_signal(signal.SIGINT)
     o, e = proc.communicate(timeout=120)
