@@ -175,11 +175,11 @@ double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
     witness(t, y, g);
     return g[k];
   }
-  if (k == kLiftoff) return 1.0;
-  if (k == kJettison) {
-    return s_.mode.shroud_attached ? witness_in_flight(k, kNaN, dyn_.heating_w_m2(y, s_.mode, s_.cursors)) : 1.0;
-  }
-  return witness_in_flight(k, dyn_.altitude_m(y), kNaN);
+  // Only the quantity g_k reads is computed (witness_in_flight ignores the other).
+  const bool reads_heating = k == kJettison && s_.mode.shroud_attached;
+  const bool reads_altitude = k == kGroundImpact || k == kAlphaCeiling;
+  return witness_in_flight(k, reads_altitude ? dyn_.altitude_m(y) : kNaN,
+                           reads_heating ? dyn_.heating_w_m2(y, s_.mode, s_.cursors) : kNaN);
 }
 
 void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot) {

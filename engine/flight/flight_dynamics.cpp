@@ -72,8 +72,8 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   const double inverse_radius_1_m = 1.0 / pos.radius_m;
   const Eigen::Vector3d up = r * inverse_radius_1_m;
   const Eigen::Vector3d v_rel = relative_velocity(r, v, omega_rad_s_);
-  const AirData air = air_data(c_, pos.altitude_m, v_rel, mode.lifted_off, cur);
-  const double speed_m_s = air.speed_m_s;
+  const AirData flow = air_data(c_, pos.altitude_m, v_rel, mode.lifted_off, cur);
+  const double speed_m_s = flow.speed_m_s;
   p.t_s = t;
   p.r = r;
   p.v = v;
@@ -86,10 +86,10 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
   p.altitude_m = pos.altitude_m;
   p.v_rel = v_rel;
   p.speed_rel_m_s = speed_m_s;
-  p.air = air.air;
-  p.mach = air.air.speed_of_sound_m_s > 0 ? speed_m_s / air.air.speed_of_sound_m_s : 0.0;
-  p.dynamic_pressure_pa = air.dynamic_pressure_pa;
-  p.heating_w_m2 = air.heating_w_m2;
+  p.air = flow.air;
+  p.mach = flow.air.speed_of_sound_m_s > 0 ? speed_m_s / flow.air.speed_of_sound_m_s : 0.0;
+  p.dynamic_pressure_pa = flow.dynamic_pressure_pa;
+  p.heating_w_m2 = flow.heating_w_m2;
 
   // Attitude: body axis from the pitch law.
   const bool moving = speed_m_s > kMovingSpeed_m_s;
