@@ -33,6 +33,8 @@ import time
 import h5py
 import numpy as np
 
+from theo_cli import committed_rows, wait_for_rows
+
 THEO = os.environ["THEO_BINARY"]
 SRC = os.environ["THEO_SOURCE_DIR"]
 VALIDATION = os.path.join(SRC, "studies", "validation", "validation.toml")
@@ -322,15 +324,6 @@ def start_sweep(args):
     return subprocess.Popen([THEO, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def committed_rows(p):
-    with h5py.File(p, "r", libver="latest", swmr=True) as f:
-        ci = f["cases/case_index"][:]
-    k = 0
-    while k < len(ci) and ci[k] == k:
-        k += 1
-    return k
-
-
 def test_swmr_and_reference():
     """The uninterrupted reference run of the big grid, watched by an h5py SWMR reader."""
     t0 = time.time()
@@ -417,14 +410,7 @@ def test_sigint(ref_cases, seed):
     # fixed delay could land before the start-up ends on a loaded machine), plus up to 0.3 s: the
     # run must still be going then.
     proc = start_sweep(big_args(out, "--threads", "1"))
-    deadline = time.time() + 60.0
-    while proc.poll() is None and time.time() < deadline:
-        try:
-            if committed_rows(out) > 0:
-                break
-        except (OSError, KeyError):  # not created yet, or /cases not yet in it
-            pass
-        time.sleep(0.02)
+    wait_for_rows(proc, out, 1)
     time.sleep(rng.uniform(0.0, 0.3))
     assert proc.poll() is None, "the sweep ended before the interrupt: grid too small for this machine"
     proc.send_signal(signal.SIGINT)

@@ -3,6 +3,9 @@ import csv
 import os
 import subprocess
 import tempfile
+import time
+
+import h5py
 
 THEO = os.environ["THEO_BINARY"]
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -44,3 +47,28 @@ class ScratchDir:
         with open(p, "w") as f:
             f.write(text)
         return p
+
+
+def committed_rows(path):
+    """Rows of a sweep file's /cases whose case_index reads 0, 1, 2, ... (the commit marker, written
+    last per chunk), as an SWMR reader sees them while the sweep writes."""
+    with h5py.File(path, "r", libver="latest", swmr=True) as f:
+        ci = f["cases/case_index"][:]
+    n = 0
+    while n < len(ci) and ci[n] == n:
+        n += 1
+    return n
+
+
+def wait_for_rows(proc, path, rows, timeout=120):
+    """Waits until the running sweep `proc` has committed at least `rows` rows to `path`."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        assert proc.poll() is None, f"sweep ended before {rows} rows: {proc.communicate()}"
+        try:
+            if os.path.exists(path) and committed_rows(path) >= rows:
+                return
+        except (OSError, KeyError):
+            pass  # file being created
+        time.sleep(0.02)
+    raise AssertionError(f"no {rows} rows in {path} after {timeout} s")

@@ -24,6 +24,9 @@ import h5py
 
 from mpi_cli import SRC, THEO, mpirun, rank_lines, rank_pids, rank_total, run, same_file
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from theo_cli import committed_rows, wait_for_rows  # noqa: E402  (tests/theo_cli.py, shared with the other Python tests)
+
 BUNDLED = os.path.join(SRC, "studies", "sweeps", "bundled_payload_pitch.toml")
 TABLE_2_4 = os.path.join(SRC, "studies", "sweeps", "table_2_4_validation.toml")
 # Table 2.4 restricted with --set to 3 x 4 x 27 x 7 x 13 = 29,484 cases: 8 HDF5 chunks of 4096 (with
@@ -53,30 +56,6 @@ def sweep_args(study, out, sets=(), *more):
     for s in sets:
         a += ["--set", s]
     return a + list(more)
-
-
-def committed(p):
-    """Rows whose case_index reads 0, 1, 2, ... (the commit marker, written last per chunk)."""
-    with h5py.File(p, "r", swmr=True) as f:
-        ci = f["cases/case_index"][:]
-    n = 0
-    while n < len(ci) and ci[n] == n:
-        n += 1
-    return n
-
-
-def wait_for_rows(proc, out, rows, timeout=120):
-    """Waits until `out` has at least `rows` committed rows (an SWMR reader, as users do)."""
-    t0 = time.time()
-    while time.time() - t0 < timeout:
-        assert proc.poll() is None, f"sweep ended before {rows} rows: {proc.communicate()}"
-        try:
-            if os.path.exists(out) and committed(out) >= rows:
-                return
-        except (OSError, KeyError):
-            pass  # file being created
-        time.sleep(0.02)
-    raise AssertionError(f"no {rows} rows in {out} after {timeout} s")
 
 
 def check_provenance(p, ranks):
@@ -111,7 +90,7 @@ def kill_rank_and_resume(ref_big, victim, resume_ranks, label):
     os.kill(pids[victim], signal.SIGKILL)
     o, e = proc.communicate(timeout=120)
     assert proc.returncode != 0, f"{label}: mpirun exit 0 after a killed rank\n{o}\n{e}"
-    rows = committed(out)
+    rows = committed_rows(out)
     assert CHUNK_ROWS <= rows < N_BIG and rows % CHUNK_ROWS == 0, f"{label}: {rows} rows committed"
     prefix = mpirun(resume_ranks) if resume_ranks > 1 else []
     r = run(prefix + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
@@ -136,7 +115,7 @@ def test_interrupts(ref_big):
     proc.send_signal(signal.SIGTERM)
     o, e = proc.communicate(timeout=120)
     assert "interrupted after" in o and "--resume" in o, f"SIGTERM: no resume hint\n{o}\n{e}"
-    rows = committed(out)
+    rows = committed_rows(out)
     with h5py.File(out, "r") as f:
         assert f.attrs["completed"] == 0 and len(f["cases/case_index"]) == rows, "SIGTERM: rows beyond the commit"
     run(mpirun(3) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
@@ -150,7 +129,7 @@ def test_interrupts(ref_big):
     proc.send_signal(signal.SIGINT)
     o, e = proc.communicate(timeout=120)
     assert proc.returncode == 130, f"SIGINT: exit {proc.returncode}\n{o}\n{e}"
-    inside = committed(out)
+    inside = committed_rows(out)
     r = run(mpirun(2) + [THEO] + sweep_args(TABLE_2_4, out, BIG_SETS, "--resume"))
     assert f"resuming after {inside} committed cases" in r.stdout, r.stdout
     same_file(out, ref_big, f"one process interrupted at row {inside}, resumed with 2 ranks")
