@@ -29,81 +29,51 @@ find_package(ZLIB REQUIRED)  # the sweep writer deflates chunks itself, in paral
 # every algorithm); libnlopt-cxx-dev adds the header-only C++ wrapper nlopt.hpp we include.
 find_package(NLopt CONFIG REQUIRED)
 
-# Engine version for provenance: git describe, refreshed at every build (tools/version.cmake).
+# Engine version for provenance: git describe, refreshed at every build (tools/cli/version.cmake).
 set(THEO_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/theo/version.hpp)
 add_custom_target(theo_version
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${THEO_VERSION_HEADER}
-          -P ${CMAKE_SOURCE_DIR}/tools/version.cmake
+          -P ${CMAKE_SOURCE_DIR}/tools/cli/version.cmake
   BYPRODUCTS ${THEO_VERSION_HEADER} VERBATIM)
 
-# engine/: physics, integration, events, trajectory, sweep, analysis. No I/O.
-file(GLOB_RECURSE THEO_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)  # layers: core, models, integrators, flight, sweep, analysis
-list(FILTER THEO_ENGINE_SOURCES EXCLUDE REGEX "/engine/optimize/")
-add_library(theo_engine STATIC ${THEO_ENGINE_SOURCES})
-target_include_directories(theo_engine PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(theo_engine PUBLIC Eigen3::Eigen TBB::tbb)
-# The engine never reads errno after a math call, so sqrt needs no error branch (values are
-# unchanged: bench/README.md issue 10, -1.0 % instructions, /cases bitwise identical).
-target_compile_options(theo_engine PRIVATE -fno-math-errno)
-
-# engine/optimize/: NLP solvers (NLopt) and the flight design problem; its own target because of NLopt.
-file(GLOB THEO_OPTIMIZE_SOURCES CONFIGURE_DEPENDS engine/optimize/*.cpp)
-add_library(theo_optimize STATIC ${THEO_OPTIMIZE_SOURCES})
-target_link_libraries(theo_optimize PUBLIC theo_engine NLopt::nlopt)
-
-# io/: study files, CSV tables, HDF5.
-file(GLOB_RECURSE THEO_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
-add_library(theo_io STATIC ${THEO_IO_SOURCES})
-target_include_directories(theo_io PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS}
-  ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(theo_io PUBLIC theo_engine theo_optimize ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus ZLIB::ZLIB)
-add_dependencies(theo_io theo_version)
-
-# tools/: the `theo` command-line program. Its commands live in a library so tests can call them.
-file(GLOB THEO_CLI_SOURCES CONFIGURE_DEPENDS tools/cmd_*.cpp tools/cli_*.cpp)
-add_library(theo_cli STATIC ${THEO_CLI_SOURCES})
-target_include_directories(theo_cli PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(theo_cli PUBLIC theo_io CLI11::CLI11)
-add_executable(theo tools/main.cpp)
-target_link_libraries(theo PRIVATE theo_cli)
-
-# Installation (cmake --install BUILD --prefix PREFIX): PREFIX/bin/theo and its plot scripts in
-# PREFIX/share/theo/plot, which an installed theo finds relative to its executable
-# (tools/cli_python_plot.hpp); a theo in this build directory uses the source tree's scripts.
+# Installation layout (cmake --install BUILD --prefix PREFIX): PREFIX/bin/theo and its plot scripts
+# in PREFIX/share/theo/plot, which an installed theo finds relative to its executable
+# (tools/cli/cli_python_plot.hpp); a theo in this build directory uses the source tree's scripts.
 include(GNUInstallDirs)
 set(THEO_PLOT_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/theo/plot)
 file(RELATIVE_PATH THEO_PLOT_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${THEO_PLOT_INSTALL_DIR})
-set_source_files_properties(tools/cli_python_plot.cpp PROPERTIES COMPILE_DEFINITIONS
-  "THEO_SOURCE_TREE=\"${CMAKE_SOURCE_DIR}\";THEO_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";THEO_PLOT_DIR_FROM_BIN=\"${THEO_PLOT_DIR_FROM_BIN}\"")
-install(TARGETS theo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-file(GLOB THEO_PLOT_SCRIPTS CONFIGURE_DEPENDS tools/plot/*.py)
-install(FILES ${THEO_PLOT_SCRIPTS} DESTINATION ${THEO_PLOT_INSTALL_DIR})
 
-# mpi/: sweeps and optimizations over MPI ranks (Open MPI's C API), on by default where MPI is installed; the same
-# binary runs without mpirun (tools/main.cpp initializes MPI only under an MPI launcher).
+# The layers, each its own targets with explicit sources; dependencies point one way:
+#   engine -> io -> tools/run (the application layer) -> {tools/mpi, tools/cli}.
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(tools/run)
+add_subdirectory(tools/cli)
+# tools/mpi/: sweeps and optimizations over MPI ranks, on by default where MPI is installed; the same
+# binary runs without mpirun (main initializes MPI only under an MPI launcher).
 find_package(MPI COMPONENTS C)
-option(THEO_WITH_MPI "Build the MPI layer (mpi/) into theo" ${MPI_C_FOUND})
+option(THEO_WITH_MPI "Build the MPI layer (tools/mpi/) into theo" ${MPI_C_FOUND})
 if(THEO_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS C)
-  add_library(theo_mpi STATIC
-    mpi/mpi_session.cpp
-    mpi/mpi_sweep_ranks.cpp
-    mpi/mpi_task_ranks.cpp
-    mpi/sweep_messages.cpp)
-  target_link_libraries(theo_mpi PUBLIC theo_cli MPI::MPI_C)
-  # The C API from C++: no deprecated MPI C++ bindings (they would need libmpi_cxx).
-  target_compile_definitions(theo_mpi PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  add_subdirectory(tools/mpi)
+endif()
+
+add_executable(theo tools/cli/main.cpp)
+target_link_libraries(theo PRIVATE theo_cli_lib)
+if(THEO_WITH_MPI)
   target_link_libraries(theo PRIVATE theo_mpi)
   target_compile_definitions(theo PRIVATE THEO_WITH_MPI=1)
 endif()
+install(TARGETS theo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(GLOB THEO_PLOT_SCRIPTS CONFIGURE_DEPENDS tools/plot/*.py)
+install(FILES ${THEO_PLOT_SCRIPTS} DESTINATION ${THEO_PLOT_INSTALL_DIR})
 
 # bench/: benchmark programs (not run by ctest; see bench/README.md).
 file(GLOB THEO_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(src ${THEO_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE theo_cli)
+  target_link_libraries(${name} PRIVATE theo_cli_lib)
 endforeach()
 
 # tests/: Catch2 v2, each TEST_CASE registered with ctest.
@@ -111,7 +81,7 @@ enable_testing()
 include(Catch)
 file(GLOB THEO_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(theo_tests ${THEO_TEST_SOURCES})
-target_link_libraries(theo_tests PRIVATE theo_cli Catch2::Catch2)
+target_link_libraries(theo_tests PRIVATE theo_cli_lib Catch2::Catch2)
 target_compile_definitions(theo_tests PRIVATE
   THEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" THEO_BINARY="$<TARGET_FILE:theo>")
 add_dependencies(theo_tests theo)
@@ -124,8 +94,7 @@ foreach(script ${THEO_SCRIPT_TESTS})
   add_test(NAME script.${name} COMMAND /usr/bin/python3 ${script}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(script.${name} PROPERTIES ENVIRONMENT
-    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR};THEO_BUILD_DIR=${CMAKE_BINARY_DIR}"
-    SKIP_RETURN_CODE 77)  # exit 77: skipped (e.g. the shared NESC reference data are absent)
+    "THEO_BINARY=$<TARGET_FILE:theo>;THEO_SOURCE_DIR=${CMAKE_SOURCE_DIR};THEO_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
 
 # MPI tests: 2 and 3 ranks on this machine, bit for bit against one process (tests/mpi/).

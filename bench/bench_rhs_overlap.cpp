@@ -21,7 +21,7 @@
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_dynamics.hpp"
 #include "engine/flight/flight_history.hpp"
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 
 namespace {
 

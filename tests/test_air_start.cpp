@@ -12,8 +12,8 @@
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
-#include "engine/sweep/design_parameters.hpp"
-#include "io/study.hpp"
+#include "engine/design/design_parameters.hpp"
+#include "io/study/study.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include "engine/models/atmosphere_table.hpp"
 #include "engine/models/atmosphere_us76.hpp"
 #include "engine/core/config_error.hpp"
-#include "io/atmosphere_csv.hpp"
-#include "io/csv_table.hpp"
+#include "io/study/atmosphere_csv.hpp"
+#include "io/study/csv_table.hpp"
 
 using theo::TableAtmosphere;
 

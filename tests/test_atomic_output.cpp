@@ -12,11 +12,11 @@
 #include <string>
 
 #include "engine/core/config_error.hpp"
-#include "io/atomic_output.hpp"
+#include "io/files/atomic_output.hpp"
 
 namespace fs = std::filesystem;
 using theo::ConfigError;
-using namespace theo::io;
+using namespace theo;
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <regex>
 
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 #include "tests/run_theo.hpp"
 
 TEST_CASE("theo budget --study places the study's 2.5-stage vehicle at its own GLOW", "[budget][cli]") {

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <random>
 
-#include "io/chunk_compressor.hpp"
+#include "io/hdf5/chunk_compressor.hpp"
 
 TEST_CASE("shuffle+deflate round-trips doubles, int64 and int8 chunks", "[hdf5][sweep]") {
   std::mt19937_64 rng(7);
@@ -20,8 +20,8 @@ TEST_CASE("shuffle+deflate round-trips doubles, int64 and int8 chunks", "[hdf5][
       }
     }
     std::vector<std::uint8_t> encoded;
-    theo::shuffle_deflate(bytes, element, 1, encoded);
-    CHECK(theo::inflate_unshuffle(encoded, element, bytes.size()) == bytes);
+    theo::hdf5::shuffle_deflate(bytes, element, 1, encoded);
+    CHECK(theo::hdf5::inflate_unshuffle(encoded, element, bytes.size()) == bytes);
   }
 }
 
@@ -30,7 +30,7 @@ TEST_CASE("shuffle groups byte planes: a constant column compresses to a few byt
   const double v = 7782.0571;
   for (std::size_t i = 0; i < 4096; ++i) std::memcpy(&bytes[i * 8], &v, 8);
   std::vector<std::uint8_t> encoded;
-  theo::shuffle_deflate(bytes, 8, 1, encoded);
+  theo::hdf5::shuffle_deflate(bytes, 8, 1, encoded);
   // 8 byte planes of 4096 equal bytes each: deflate's run-length limit (258) bounds the size.
   CHECK(encoded.size() < 400);
 }

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/models/atmosphere_us76.hpp"
-#include "io/atmosphere_csv.hpp"
+#include "io/study/atmosphere_csv.hpp"
 
 namespace {
 

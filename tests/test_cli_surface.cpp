@@ -15,7 +15,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "io/hdf5.hpp"
+#include "io/hdf5/hdf5.hpp"
 
 namespace {
 
@@ -52,7 +52,7 @@ double fpa_deg(double d, double r, double start) {
 /// Writes the file; failed cases at (m1 1.5e6, start 8.7): (30, 0.5) ground impact, (10, 1.5)
 /// non-finite altitude; the last 5 rows (m1 1.55e6, start 9.7, duration 30) are not written.
 void write_sweep(const fs::path& path) {
-  using namespace theo::io;
+  using namespace theo::hdf5;
   File f = File::create(path);
   const std::vector<std::pair<std::string, std::pair<std::string, std::vector<double>>>> axes{
       {"vehicle.stage1.propellant_mass_kg", {"kg", kM1}},
@@ -212,7 +212,7 @@ TEST_CASE("theo surface / intersect bad planes exit 2 with the available choices
          " --altitude-tol 2", "--altitude-tol: value 2 must be in (0, 1)");
   expect("surface " + fx.path("none.h5") + kPlane, "no such file");
   {
-    using namespace theo::io;
+    using namespace theo::hdf5;
     File other = File::create(fx.dir / "other.h5");
     other.close();
   }

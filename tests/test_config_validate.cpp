@@ -11,7 +11,7 @@
 
 #include "engine/models/initial_state.hpp"
 #include "engine/models/mission.hpp"
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 
 namespace {
 

@@ -404,7 +404,7 @@ def test_bad_input():
     t0 = time.time()
     base = f'[study]\nname = "bad"\nbase = "{VALIDATION}"\n'
     cases = {
-        # The finding: "internal error: stoul", exit 1 (fixed in engine/sweep/design_parameters.cpp).
+        # The finding: "internal error: stoul", exit 1 (fixed in engine/design/design_parameters.cpp).
         "index": (base + '[sweep.axes]\n"pitch.secondary[99999999999999999999].rate_deg_s" = { values = [0.1] }\n',
                   ["sweep"], "pitch.secondary[99999999999999999999]"),
         # The finding: materialized (793 MB, 7 s) before case_limit refused it.

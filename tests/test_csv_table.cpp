@@ -5,7 +5,7 @@
 #include <string>
 
 #include "engine/core/config_error.hpp"
-#include "io/csv_table.hpp"
+#include "io/study/csv_table.hpp"
 
 namespace fs = std::filesystem;
 using theo::read_csv;

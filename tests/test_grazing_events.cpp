@@ -14,8 +14,8 @@
 
 #include "engine/core/units.hpp"
 #include "engine/flight/flight.hpp"
-#include "io/study.hpp"
-#include "io/sweep_spec.hpp"
+#include "io/study/study.hpp"
+#include "io/study/sweep_spec.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <limits>
 #include <type_traits>
 
-#include "io/hdf5.hpp"
+#include "io/hdf5/hdf5.hpp"
 
 namespace fs = std::filesystem;
-using namespace theo::io;
+using namespace theo::hdf5;
 
 namespace {
 

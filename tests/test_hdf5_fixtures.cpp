@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <thread>
 
-#include "io/hdf5.hpp"
+#include "io/hdf5/hdf5.hpp"
 
-using namespace theo::io;
+using namespace theo::hdf5;
 
 namespace {
 

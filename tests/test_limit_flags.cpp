@@ -7,7 +7,7 @@
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/target_check.hpp"
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 #include "tests/run_theo.hpp"
 
 namespace {

@@ -4,8 +4,8 @@ studies/nesc/) within the spread of the reference tools: at each of the 301 outp
 and dynamic pressure, |THEO - median of the tools| <= max(spread of the tools, floor) (spread and
 floors: tools/plot/nesc_reference.py). The comparison is shown to discriminate: the same flight
 over a non-rotating Earth, or with a 1 % drag error, fails it. tools/plot/plot_nesc.py (the README
-picture) draws a PNG. The reference data live beside the
-clone (<source>/../shared/reference/nesc-check-cases); without them the test is skipped (exit 77).
+picture) draws a PNG. The reference data are the project's trimmed copy of the tools' time
+histories, tests/data/nesc (its README.md: source, what was kept); without them the test fails.
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import os
 import subprocess
@@ -19,8 +19,6 @@ THEO = os.environ["THEO_BINARY"]
 sys.path.insert(0, os.path.join(SOURCE, "tools", "plot"))
 import nesc_reference as nesc  # noqa: E402
 
-SKIP = 77
-
 
 def worst(comparison):
     """(quantity, time index, deviation / tolerance) of the largest ratio."""
@@ -31,9 +29,6 @@ def worst(comparison):
 
 def main():
     reference = nesc.reference_dir(SOURCE)
-    if not os.path.isdir(reference):
-        print(f"SKIPPED: NESC reference data not found at {reference} (expected shared/ beside the clone)")
-        return SKIP
     with tempfile.TemporaryDirectory() as tmp:
         csv_path = os.path.join(tmp, "history.csv")
         for case, (_, study, title) in nesc.CASES.items():

@@ -202,7 +202,7 @@ def refusals():
     out = run(["optimize", STUDY, "-o", path("a.h5")], expect=2)
     assert "exists: use --overwrite" in out
     out = run(["optimize", STUDY, "-o", path("missing_dir/x.h5")], expect=2)
-    assert "does not exist" in out   # refused before flying, not after (io/atomic_output.hpp)
+    assert "does not exist" in out   # refused before flying, not after (io/files/atomic_output.hpp)
     out = run(["optimize", STUDY, "-o", path("x.h5"), "--seeds", path("a.h5")], expect=2)
     assert "--seeds: not a THEO sweep file" in out
     bad = {

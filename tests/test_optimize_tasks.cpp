@@ -1,11 +1,11 @@
-/// The byte encodings of `theo optimize`'s tasks (io/optimize_tasks.hpp), which carry runs between
+/// The byte encodings of `theo optimize`'s tasks (tools/run/optimize_tasks.hpp), which carry runs between
 /// MPI ranks: a run's outcome and a block's flights come back bit for bit (NaN included), and a
 /// truncated or padded message is refused rather than read as something else.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 
-#include "io/optimize_tasks.hpp"
+#include "tools/run/optimize_tasks.hpp"
 
 namespace {
 
@@ -37,7 +37,7 @@ TEST_CASE("an optimizer run's outcome survives its byte encoding bit for bit", "
   run.objective = 3231506.9;
 
   theo::OptimizationRun back;
-  theo::decode_run_outcome(theo::encode_run_outcome(run), back);
+  theo::run::decode_run_outcome(theo::run::encode_run_outcome(run), back);
   const theo::NlpSummary& s = back.summary;
   CHECK(s.termination == theo::NlpTermination::Interrupted);
   CHECK(s.message == run.summary.message);
@@ -59,14 +59,14 @@ TEST_CASE("an optimizer run's outcome survives its byte encoding bit for bit", "
 }
 
 TEST_CASE("task messages that are cut short or padded are refused", "[optimize]") {
-  std::vector<std::uint8_t> bytes = theo::encode_run_task({3, {0.5, 0.25}});
-  const theo::RunTask task = theo::decode_run_task(bytes);
+  std::vector<std::uint8_t> bytes = theo::run::encode_run_task({3, {0.5, 0.25}});
+  const theo::run::RunTask task = theo::run::decode_run_task(bytes);
   CHECK((task.combination == 3 && task.x0 == std::vector<double>{0.5, 0.25}));
   bytes.pop_back();
-  CHECK_THROWS_WITH(theo::decode_run_task(bytes), "optimizer run task: truncated");
-  bytes = theo::encode_flights({flight(1.0)});
+  CHECK_THROWS_WITH(theo::run::decode_run_task(bytes), "optimizer run task: truncated");
+  bytes = theo::run::encode_flights({flight(1.0)});
   bytes.push_back(0);
-  CHECK_THROWS_WITH(theo::decode_flights(bytes), "seed sweep flights: trailing bytes");
-  const theo::SeedSweepTask block = theo::decode_seed_sweep_task(theo::encode_seed_sweep_task({1, 64, 128}));
+  CHECK_THROWS_WITH(theo::run::decode_flights(bytes), "seed sweep flights: trailing bytes");
+  const theo::run::SeedSweepTask block = theo::run::decode_seed_sweep_task(theo::run::encode_seed_sweep_task({1, 64, 128}));
   CHECK((block.combination == 1 && block.begin == 64 && block.end == 128));
 }

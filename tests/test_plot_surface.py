@@ -1,5 +1,5 @@
 """`theo surface --plot` and `theo intersect --plot` end to end on a synthetic sweep file written
-with h5py (the layout of io/sweep_file.hpp, only the columns the commands read): the CSVs that
+with h5py (the layout of io/results/sweep_file.hpp, only the columns the commands read): the CSVs that
 went into the plots hold the synthetic function's values, curves on its analytic zero sets and
 the known common point; the PNGs are real images. Run by ctest under /usr/bin/python3 with
 THEO_BINARY set."""

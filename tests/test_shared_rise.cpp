@@ -10,8 +10,8 @@
 
 #include "engine/flight/flight.hpp"
 #include "engine/flight/shared_rise.hpp"
-#include "engine/sweep/design_parameters.hpp"
-#include "io/study.hpp"
+#include "engine/design/design_parameters.hpp"
+#include "io/study/study.hpp"
 #include "result_bits.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 #include "engine/flight/flight.hpp"
 #include "engine/integrators/ode.hpp"
 #include "engine/integrators/step_maxima.hpp"
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "io/hdf5.hpp"
+#include "io/hdf5/hdf5.hpp"
 
 namespace fs = std::filesystem;
 
@@ -210,9 +210,9 @@ TEST_CASE("study: theo fly succeeds, writes an HDF5 history and JSON", "[study]"
   CHECK(j.find("\"status_name\": \"burnout\"") != std::string::npos);
   CHECK(j.find("nan") == std::string::npos);
   REQUIRE(fs::exists(h5));
-  const auto f = theo::io::File::open(h5, theo::io::FileMode::read_only);
-  const auto g = theo::io::Group::open(f, "flight");
-  const auto time = theo::io::Dataset::open(g, "time_s").read<double>();
+  const auto f = theo::hdf5::File::open(h5, theo::hdf5::FileMode::read_only);
+  const auto g = theo::hdf5::Group::open(f, "flight");
+  const auto time = theo::hdf5::Dataset::open(g, "time_s").read<double>();
   REQUIRE(time.size() > 100);  // ~500 s at a 1 s history interval
   CHECK(time.front() == 0.0);
   // Increasing, except that every event instant (pitch-event edges, thrust-curve breakpoints,

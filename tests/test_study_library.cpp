@@ -7,8 +7,8 @@
 #include <set>
 
 #include "engine/flight/flight.hpp"
-#include "engine/sweep/design_parameters.hpp"
-#include "io/study.hpp"
+#include "engine/design/design_parameters.hpp"
+#include "io/study/study.hpp"
 
 namespace fs = std::filesystem;
 

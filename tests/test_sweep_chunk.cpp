@@ -1,4 +1,4 @@
-/// Chunks flown and encoded away from the writer (io/sweep_chunk.hpp, what an MPI rank sends) and
+/// Chunks flown and encoded away from the writer (io/results/sweep_chunk.hpp, what an MPI rank sends) and
 /// written with SweepWriter::write_encoded give the same /cases as the writer's own append path;
 /// the encoding inflates back to the rows run_sweep delivers; a chunk out of order is refused; a
 /// resumed file with committed rows inside the chunk takes the whole chunk and ends up identical.
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "io/chunk_compressor.hpp"
-#include "io/sweep_chunk.hpp"
-#include "io/sweep_file.hpp"
-#include "io/sweep_spec.hpp"
+#include "io/hdf5/chunk_compressor.hpp"
+#include "io/results/sweep_chunk.hpp"
+#include "io/results/sweep_file.hpp"
+#include "io/study/sweep_spec.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,7 +30,7 @@ fs::path temp_file(const std::string& name) {
 
 /// /cases of `path` column by column, as bytes of doubles (NaN payloads compared too).
 std::vector<std::vector<unsigned char>> case_bytes(const fs::path& path) {
-  const theo::io::File f = theo::io::File::open(path, theo::io::FileMode::read_only);
+  const theo::hdf5::File f = theo::hdf5::File::open(path, theo::hdf5::FileMode::read_only);
   const theo::SweepRows rows = theo::read_sweep_rows(f);
   std::vector<std::vector<unsigned char>> out;
   for (const auto& c : rows.columns) {
@@ -69,7 +69,7 @@ TEST_CASE("sweep chunks flown apart and written with write_encoded equal the wri
     const std::vector<std::size_t> sizes = theo::sweep_element_sizes(spec.grid);
     REQUIRE(chunk->columns.size() == sizes.size());
     REQUIRE(sizes.size() == theo::sweep_columns(spec.grid).size());
-    const std::vector<std::uint8_t> index = theo::inflate_unshuffle(chunk->columns.back(), 8, 8 * theo::kSweepChunkRows);
+    const std::vector<std::uint8_t> index = theo::hdf5::inflate_unshuffle(chunk->columns.back(), 8, 8 * theo::kSweepChunkRows);
     for (std::uint64_t i = 0; i < theo::kSweepChunkRows; ++i) {
       std::int64_t v;
       std::memcpy(&v, index.data() + 8 * i, sizeof v);

@@ -20,11 +20,11 @@
 
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight.hpp"
-#include "engine/sweep/design_parameters.hpp"
-#include "engine/sweep/sweep_grid.hpp"
+#include "engine/design/design_parameters.hpp"
+#include "engine/design/sweep_grid.hpp"
 #include "engine/core/units.hpp"
-#include "io/study.hpp"
-#include "io/sweep_spec.hpp"
+#include "io/study/study.hpp"
+#include "io/study/sweep_spec.hpp"
 
 namespace fs = std::filesystem;
 using theo::ConfigError;

@@ -15,8 +15,8 @@
 
 #include "engine/flight/flight.hpp"
 #include "engine/sweep/sweep_runner.hpp"
-#include "io/study.hpp"
-#include "io/sweep_spec.hpp"
+#include "io/study/study.hpp"
+#include "io/study/sweep_spec.hpp"
 #include "result_bits.hpp"
 
 namespace fs = std::filesystem;

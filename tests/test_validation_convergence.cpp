@@ -9,7 +9,7 @@
 
 #include "engine/flight/flight.hpp"
 #include "engine/core/units.hpp"
-#include "io/study.hpp"
+#include "io/study/study.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/optimize/nlp_problem.hpp"
-#include "engine/sweep/design_parameters.hpp"
+#include "engine/design/design_parameters.hpp"
 
 namespace theo {
 

@@ -3,7 +3,7 @@
 #include <bit>
 
 #include "engine/flight/flight.hpp"
-#include "engine/sweep/design_parameters.hpp"
+#include "engine/design/design_parameters.hpp"
 
 namespace theo {
 

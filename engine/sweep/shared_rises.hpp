@@ -1,6 +1,6 @@
 #pragma once
 /// A sweep task's SharedRise per vehicle: the cases of a grid that agree on every axis but the
-/// pitch-program ones (engine/sweep/design_parameters.hpp, is_pitch_program_key) fly the same
+/// pitch-program ones (engine/design/design_parameters.hpp, is_pitch_program_key) fly the same
 /// vertical rise, so each task flies it once per such combination and every case on from its
 /// last breakpoint before the case's first pitch event. Results are fly()'s bit for bit, so
 /// which task flies which case changes nothing.
@@ -13,7 +13,7 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/flight/shared_rise.hpp"
-#include "engine/sweep/sweep_grid.hpp"
+#include "engine/design/sweep_grid.hpp"
 
 namespace theo {
 

@@ -10,7 +10,7 @@
 
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
-#include "engine/sweep/sweep_grid.hpp"
+#include "engine/design/sweep_grid.hpp"
 
 namespace theo {
 

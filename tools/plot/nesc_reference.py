@@ -6,7 +6,8 @@ tools/plot/plot_nesc.py (picture and README table), so both use one definition o
 At every time and for every quantity, the reference is the median of the tools that report the
 quantity and the spread is max - min over them; THEO passes where |THEO - median| <= max(spread,
 floor). The floors cover instants at which the tools agree exactly (t = 0, a body at rest), see
-FLOORS. Reference columns are in US units; THEO's SI history is converted to them."""
+FLOORS. Reference columns are in US units; THEO's SI history is converted to them. The reference
+data are the project's trimmed copy in tests/data/nesc (reference_dir)."""
 import csv
 import glob
 import os
@@ -54,8 +55,10 @@ TIME_MATCH_S = 1e-5  # one tool writes float32 times (0.99000000954 for 0.99 s)
 
 
 def reference_dir(source_dir):
-    """`<source dir>/../shared/reference/nesc-check-cases`, where CI keeps the shared data."""
-    return os.path.normpath(os.path.join(source_dir, "..", "shared", "reference", "nesc-check-cases"))
+    """`<source dir>/tests/data/nesc`: the project's copy of the reference data, trimmed to the
+    columns of QUANTITIES and the 0.1 s output times (its README.md gives the source; trim.py
+    there regenerates it from the originals, which read_tools reads as well)."""
+    return os.path.normpath(os.path.join(source_dir, "tests", "data", "nesc"))
 
 
 def read_columns(path):
@@ -71,10 +74,13 @@ def read_columns(path):
 
 
 def read_tools(case_dir):
-    """{tool name: columns} of every Atmos_NN_sim_KK.csv in `case_dir`."""
+    """{tool name: columns} of every Atmos_NN_sim_KK.csv in `case_dir`; FileNotFoundError if
+    there is none (the reference data are missing)."""
     tools = {}
     for path in sorted(glob.glob(os.path.join(case_dir, "*_sim_*.csv"))):
         tools[os.path.basename(path)[-10:-4]] = read_columns(path)
+    if not tools:
+        raise FileNotFoundError(f"NESC reference data missing: no *_sim_*.csv in {case_dir}")
     return tools
 
 

@@ -8,7 +8,7 @@ Usage: /usr/bin/python3 plot_flight.py FLIGHT.h5 [--png OUT.png] [--csv DATA.csv
 Normally run by `theo plot`, which validates the file first.
 
 Limits come from the file's limit_* attributes (SI): the limits the flight was checked against,
-base studies, --set overrides and defaults included (io/flight_output.hpp). The alpha limit
+base studies, --set overrides and defaults included (io/results/flight_output.hpp). The alpha limit
 applies only below angle_of_attack_ceiling_m: it is drawn, and the panel shaded, only while the
 vehicle is below the ceiling. --csv writes exactly the plotted numbers in the plotted
 units; limits and events are '#' lines of the form "# limit NAME = VALUE" / "# event NAME = VALUE".
@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 PA_PER_PSF = 4.4482216152605 / (0.3048 * 0.3048)
 DEG_PER_RAD = 180.0 / math.pi
 
-# Root attributes holding the structural limits flown (io/flight_output.hpp), SI.
+# Root attributes holding the structural limits flown (io/results/flight_output.hpp), SI.
 LIMIT_ATTRIBUTES = ["limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad",
                     "limit_angle_of_attack_ceiling_m", "limit_max_q_alpha_pa_rad"]
 

@@ -9,7 +9,8 @@ Flies studies/nesc/ with `theo fly`, compares with the reference tools at their 
   --png    draws one case: for altitude, downrange (Earth-fixed y), down velocity and dynamic
            pressure, every tool's and THEO's difference from the tools' median over time;
   --table  prints the README table of every case (max |THEO - median| against the tools' spread).
-The reference directory defaults to <source>/../shared/reference/nesc-check-cases."""
+The reference directory defaults to the project's trimmed copy, <source>/tests/data/nesc; --reference
+may also name the original folder of the check cases (same layout)."""
 import argparse
 import os
 import sys

@@ -1,0 +1,40 @@
+#pragma once
+/// Writers for one flown trajectory: the time history and burnout record to HDF5 (the modern
+/// mav.out) and the time history to CSV. Column names, units and descriptions come from
+/// engine/flight/flight_history.hpp and engine/flight/flight_result_columns.hpp.
+#include <array>
+#include <filesystem>
+#include <string>
+
+#include "engine/flight/flight_history.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "io/hdf5/hdf5.hpp"
+#include "io/study/study.hpp"
+
+namespace theo {
+
+/// Writes `history` as one dataset per column into group `group_path` of `file`, and `result` as
+/// one-element datasets into `<group_path>/result`.
+void write_flight_group(const hdf5::Location& file, const std::string& group_path,
+                        const FlightHistory& history, const FlightResult& result);
+
+/// Creates `path` with provenance attributes of `study` and writes the flight at its root.
+void write_flight_hdf5(const std::filesystem::path& path, const Study& study,
+                       const FlightHistory& history, const FlightResult& result);
+
+/// Writes the history as CSV with a header of `name [units]`-free column names (units in a
+/// leading `#` comment line per column).
+void write_history_csv(const std::filesystem::path& path, const FlightHistory& history);
+
+/// The root attributes (SI) holding the structural limits a file's flights were checked against,
+/// in StructuralLimits' field order: written by write_provenance, required by `theo plot`.
+inline constexpr std::array<const char*, 4> kLimitAttributes{
+    "limit_max_dynamic_pressure_pa", "limit_max_angle_of_attack_rad", "limit_angle_of_attack_ceiling_m",
+    "limit_max_q_alpha_pa_rad"};
+
+/// Attaches the provenance every THEO file carries: study name, full text, resolved study
+/// (bases merged, overrides applied: what was flown), overrides, the structural limits flown
+/// (kLimitAttributes), engine version, creation time (UTC, ISO 8601).
+void write_provenance(const hdf5::Object& root, const Study& study);
+
+}  // namespace theo

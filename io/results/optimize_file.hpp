@@ -1,0 +1,78 @@
+#pragma once
+/// The optimization results file of `theo optimize` (one HDF5 file, SI units with `units` and
+/// `description` on every dataset, provenance on the root like every THEO file):
+///   /                    attributes: creator, file_kind = "optimization", format_version, engine
+///                        version, study text, resolved study, overrides, created_utc, objective,
+///                        algorithm, target_fraction, options_given, threads, seed_source,
+///                        trajectories, wall_time_s, best_run (-1: none), best_feasible; under
+///                        MPI also mpi_ranks and mpi_hosts (one line per rank)
+///   /evaluations/<col>   every trajectory flown, in a deterministic order (seed sweep cases first,
+///                        then run by run in solver order): run (-1 for the seed sweep), iteration,
+///                        gradient (1: a finite-difference neighbour), each variable, then every
+///                        burnout-record column; chunked, shuffle + deflate, like /cases
+///   /runs/<col>          one row per run (integer combination x seed): run, each variable's seed
+///                        and final value, termination code, feasible, violation, objective,
+///                        trajectories; /runs attributes name the termination codes
+///   /runs/run_<k>/history/<col>   the run's solver calls: iteration, each variable, objective
+///                        (scaled, as the solver saw it), violation, defined; group attributes
+///                        seed_origin, termination, message (why it stopped)
+///   /best                the best design re-flown with its full history (a `theo fly` group),
+///                        attributes run and one per variable
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/flight/flight_history.hpp"
+#include "engine/flight/flight_result.hpp"
+#include "engine/optimize/nlp_solver.hpp"
+#include "io/study/study.hpp"
+
+namespace theo {
+
+inline constexpr std::int64_t kOptimizeFormatVersion = 1;
+
+struct OptimizationVariable {
+  std::string key, units;
+  bool integer = false;  ///< enumerated (fixed within a run) rather than optimized
+};
+
+struct OptimizationRun {
+  std::vector<double> integer_values;  ///< this run's combination, in integer-variable order
+  std::string seed_origin;             ///< "study", "seed sweep case 12", "results.h5 row 345"
+  std::vector<double> x0;              ///< continuous variables at the seed
+  NlpSummary summary;
+  std::vector<FlightResult> flights;   ///< aligned with summary.evaluated
+  double objective = 0.0;              ///< the objective quantity at summary.x, own units
+};
+
+/// A flight of the seed sweep: every variable (continuous then integer) and its record.
+struct SeedSweepFlight {
+  std::vector<double> variables;
+  FlightResult result;
+};
+
+struct OptimizationRecord {
+  std::vector<OptimizationVariable> variables;  ///< continuous first, then integer
+  std::string objective, algorithm, options_given, seed_source;
+  double target_fraction = 0.0;
+  int threads = 1;           ///< oneTBB threads (per rank under MPI)
+  int mpi_ranks = 0;         ///< MPI ranks of the run; 0: one process (no mpi_* attributes)
+  std::string mpi_hosts;     ///< one line per rank: host, threads, tasks done
+  double wall_time_s = 0.0;
+  std::vector<SeedSweepFlight> seed_sweep;
+  std::vector<OptimizationRun> runs;
+  std::optional<std::size_t> best_run;
+  FlightHistory best_history;
+  FlightResult best_result;
+};
+
+/// Total trajectories in the record (seed sweep + every run's evaluations).
+std::size_t trajectory_count(const OptimizationRecord& record);
+
+/// Writes `record` to a new HDF5 file at `path`. Callers write to an AtomicOutput's temp_path()
+/// and commit it, so a reader never sees half a file and an existing one is replaced only when the
+/// new one is complete (io/files/atomic_output.hpp).
+void write_optimization_file(const std::filesystem::path& path, const Study& study, const OptimizationRecord& record);
+
+}  // namespace theo

@@ -1,0 +1,648 @@
+#include "io/study/study.hpp"
+
+#include "io/files/input_path.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string_view>
+
+#include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
+#include "engine/design/design_parameters.hpp"
+#include "io/study/atmosphere_csv.hpp"
+#include "io/study/catalog.hpp"
+#include "io/study/csv_table.hpp"
+#include "io/study/toml_section.hpp"
+
+namespace theo {
+
+namespace {
+
+constexpr double kDeg = units::kRadPerDeg;
+
+/// A study key that names a configuration field differently (its edge units: "flight_path_angle_deg"
+/// for the field "flight_path_angle_rad").
+struct KeyForField {
+  std::string_view field;
+  const char* key;
+};
+
+/// Fails at the study key of the field `v` names (the field's own name unless `renamed`), with the
+/// type's constraint: the configuration type states its ranges once, in its `violation()`.
+void fail_on_violation(const TomlSection& s, const std::optional<FieldViolation>& v,
+                       std::initializer_list<KeyForField> renamed = {}) {
+  if (!v) return;
+  std::string key = v->field;
+  for (const KeyForField& r : renamed) {
+    if (r.field == v->field) key = r.key;
+  }
+  s.fail(key, std::string("must be ") + v->constraint);
+}
+
+/// Fails at the key a FlightConfig-level violation names by its path ("integrator.relative_tolerance_after_boosters"
+/// is that key of `root`'s [integrator] section, which exists: the value came from it).
+void fail_on_config_violation(const TomlSection& root, const std::optional<FieldViolation>& v) {
+  if (!v) return;
+  const std::string field = v->field;
+  const std::size_t dot = field.find('.');
+  root.section(field.substr(0, dot)).fail(field.substr(dot + 1), std::string("must be ") + v->constraint);
+}
+
+/// `key` of `s` (a design key: sweepable and optimizable), checked against the design-parameter
+/// registry's rule for its key path, the one statement of its bounds; `fallback` (the struct's
+/// default) when the study leaves it out.
+double design_number(const TomlSection& s, const std::string& key, std::optional<double> fallback = std::nullopt) {
+  const DesignParameter rule = design_parameter_rule(s.key_path(key));
+  if (fallback && !s.has(key)) {
+    s.ignore(key);
+    return *fallback;
+  }
+  const double v = rule.integer ? double(s.integer_at_least(key, std::numeric_limits<long>::min())) : s.number(key);
+  if (!rule.admits(v)) s.fail(key, "must be " + rule.constraint());
+  return v;
+}
+
+/// `key` of `s` in edge units (psf, deg, BTU/ft^2/s) times `si_per_unit`, or `default_si` (the
+/// struct's default, kept bit for bit) when the study leaves it out; `ok(value)` must hold in edge
+/// units where given (fields whose type has a `violation()` are checked by it instead).
+double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si,
+                   bool (*ok)(double) = nullptr, const char* what = nullptr) {
+  s.ignore(key);
+  if (!s.has(key)) return default_si;
+  return (ok ? s.number_where(key, ok, what) : s.number(key)) * si_per_unit;
+}
+
+Planet read_planet(const TomlSection& s) {
+  const std::string constants = s.choice("constants", {"wgs84", "thesis_table_2_2"}, "wgs84");
+  const std::string shape = s.choice("shape", {"ellipsoid", "sphere"}, "ellipsoid");
+  const std::string gravity = s.choice("gravity", {"j2", "inverse_square", "thesis_inverse_square"}, "j2");
+  const bool rotating = s.boolean("rotating", true);
+  s.finish();
+  PlanetConstants c = constants == "wgs84" ? wgs84_constants() : thesis_table_2_2_constants();
+  if (shape == "sphere") c = spherical(c);
+  if (gravity == "inverse_square") c = without_j2(c);
+  if (!rotating) c = non_rotating(c);
+  return Planet(c, gravity == "thesis_inverse_square" ? GravityModelKind::ThesisInverseSquare
+                                                      : GravityModelKind::CentralJ2);
+}
+
+InitialState read_initial_state(const TomlSection& s) {
+  InitialState st;
+  st.geodetic_latitude_rad = s.number("geodetic_latitude_deg") * kDeg;
+  st.longitude_rad = s.number("longitude_deg") * kDeg;
+  st.geodetic_altitude_m = s.number("geodetic_altitude_m");
+  st.velocity_north_m_s = s.number("velocity_north_m_s");
+  st.velocity_east_m_s = s.number("velocity_east_m_s");
+  st.velocity_down_m_s = s.number("velocity_down_m_s");
+  fail_on_violation(s, st.violation(),
+                    {{"geodetic_latitude_rad", "geodetic_latitude_deg"}, {"longitude_rad", "longitude_deg"}});
+  s.finish();
+  return st;
+}
+
+AtmosphereModel read_atmosphere(const std::optional<TomlSection>& s) {
+  if (!s) return AtmosphereModel{};
+  const std::string model = s->choice("model", {"us76", "table"}, "us76");
+  s->ignore("table");
+  AtmosphereModel out;
+  if (model == "table") out = AtmosphereModel(read_table_atmosphere(s->existing_file("table")));
+  s->finish();
+  return out;
+}
+
+/// Drag coefficient vs Mach: a CSV `drag_table`, or one constant `drag_coefficient` (a table of
+/// one row, clamped: the same lookup).
+Table1D read_drag(const TomlSection& s) {
+  if (s.has("drag_table") == s.has("drag_coefficient")) {
+    s.fail("drag_table", "give exactly one of drag_table (CSV of cd vs mach) or drag_coefficient");
+  }
+  if (s.has("drag_coefficient")) {
+    return Table1D({0.0}, {s.number_where("drag_coefficient", is_non_negative, ">= 0")},
+                   s.key_path("drag_coefficient"));
+  }
+  const auto drag_file = s.existing_file("drag_table");
+  Table1D cd = table_from_csv(drag_file, "mach", "cd");
+  for (double v : cd.y()) {
+    if (v < 0) throw ConfigError(drag_file.string() + ": cd must be >= 0");
+  }
+  return cd;
+}
+
+Aerodynamics read_aerodynamics(const TomlSection& s) {
+  Table1D cd = read_drag(s);
+  const std::string lift = s.choice("lift", {"none", "cl_alpha", "table"});
+  s.ignore("cl_alpha_table");
+  s.ignore("lift_table");
+  Aerodynamics out(cd);
+  if (lift == "cl_alpha") {
+    out = Aerodynamics(cd, table_from_csv(s.existing_file("cl_alpha_table"), "mach", "cl_alpha_per_deg"));
+  } else if (lift == "table") {
+    // Long format on a full rectangular grid: one row per (mach, alpha_deg).
+    const auto file = s.existing_file("lift_table");
+    const CsvTable t = read_csv(file, {"mach", "alpha_deg", "cl"});
+    std::vector<double> mach, alpha;
+    for (double m : t.column("mach")) {
+      if (mach.empty() || m != mach.back()) mach.push_back(m);
+    }
+    const std::size_t n_alpha = t.rows() / mach.size();
+    for (std::size_t j = 0; j < n_alpha; ++j) alpha.push_back(t.column("alpha_deg")[j]);
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+      if (t.column("mach")[i] != mach[i / n_alpha] || t.column("alpha_deg")[i] != alpha[i % n_alpha]) {
+        throw ConfigError(file.string() + ": data row " + std::to_string(i + 1) +
+                          ": expected a full grid sorted by mach then alpha_deg");
+      }
+    }
+    out = Aerodynamics(cd, LiftTable2D(mach, alpha, t.column("cl"), file.string()));
+  }
+  s.finish();
+  return out;
+}
+
+LiquidEngineSpec engine_with_overrides(const TomlSection& s, const Catalog& cat) {
+  const std::string name = s.string("engine");
+  const auto it = cat.engines.find(name);
+  if (it == cat.engines.end()) {
+    s.fail("engine", "not in the engine catalog " + cat.engines_file.string());
+  }
+  LiquidEngineSpec e = it->second;
+  e.vacuum_thrust_n = s.number_where("vacuum_thrust_n", e.vacuum_thrust_n, is_positive, "> 0");
+  e.vacuum_isp_s = s.number_where("vacuum_isp_s", e.vacuum_isp_s, is_positive, "> 0");
+  e.nozzle_exit_area_m2 = s.number_where("nozzle_exit_area_m2", e.nozzle_exit_area_m2, is_non_negative, ">= 0");
+  return e;
+}
+
+CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
+  CoreStage st;
+  st.engines.engine = engine_with_overrides(s, cat);
+  st.engines.engine_count = static_cast<int>(design_number(s, "engine_count"));
+  st.engines.throttle = design_number(s, "throttle", st.engines.throttle);
+  const double propellant = design_number(s, "propellant_mass_kg");
+  if (s.has("inert_mass_kg") && s.has("inert_fraction")) {
+    s.fail("inert_mass_kg", "give exactly one of inert_mass_kg or inert_fraction");
+  }
+  if (!s.has("inert_mass_kg") && !s.has("inert_fraction")) {
+    s.fail("inert_mass_kg", "missing: give exactly one of inert_mass_kg or inert_fraction");
+  }
+  if (s.has("inert_fraction")) {
+    st.inert_fraction = s.number_where("inert_fraction", is_fraction_open, "in (0, 1)");
+  } else {
+    st.inert_mass_kg = design_number(s, "inert_mass_kg");
+  }
+  st.set_propellant_mass(propellant);
+  s.finish();
+  return st;
+}
+
+BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
+  const std::string name = s.string("motor");
+  const auto it = cat.boosters.find(name);
+  if (it == cat.boosters.end()) s.fail("motor", "not in the booster catalog " + cat.boosters_file.string());
+  BoosterSet b;
+  b.motor = it->second;
+  b.count = static_cast<int>(design_number(s, "count"));
+  b.thrust_factor = design_number(s, "thrust_factor", b.thrust_factor);
+  b.burn_time_scale = design_number(s, "burn_time_scale", b.burn_time_scale);
+  b.motor.vacuum_isp_s = s.number_where("vacuum_isp_s", b.motor.vacuum_isp_s, is_positive, "> 0");
+  b.motor.nozzle_exit_area_m2 =
+      s.number_where("nozzle_exit_area_m2", b.motor.nozzle_exit_area_m2, is_non_negative, ">= 0");
+  b.motor.inert_mass_kg = s.number_where("inert_mass_kg", b.motor.inert_mass_kg, is_non_negative, ">= 0");
+  b.motor.diameter_m = s.number_where("diameter_m", b.motor.diameter_m, is_positive, "> 0");
+  s.finish();
+  return b;
+}
+
+/// An unpowered body (`unpowered = true`): mass and reference area only, stored as an all-payload
+/// vehicle whose core cross-section is the reference area.
+Vehicle read_unpowered_body(const TomlSection& s) {
+  for (const char* key : {"payload_mass_kg", "shroud_mass_kg", "core_diameter_m", "boosters", "stage1", "stage2"}) {
+    if (s.has(key)) s.fail(key, "not allowed with unpowered = true (give mass_kg and reference_area_m2)");
+  }
+  Vehicle v;
+  v.payload_mass_kg = s.number_where("mass_kg", is_positive, "> 0");
+  const double area_m2 = s.number_where("reference_area_m2", is_positive, "> 0");
+  v.core_diameter_m = std::sqrt(4.0 * area_m2 / units::kPi);
+  s.finish();
+  return v;
+}
+
+Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
+  if (s.boolean("unpowered", false)) return read_unpowered_body(s);
+  Vehicle v;
+  v.payload_mass_kg = design_number(s, "payload_mass_kg");
+  const auto require_final_mass = [&] {
+    if (v.final_stage_inert_mass_kg() + v.payload_mass_kg > 0) return;
+    s.fail("payload_mass_kg", "must be > 0 when the last stage's inert mass is 0 (the vehicle would burn out with no mass left)");
+  };
+  v.shroud_mass_kg = design_number(s, "shroud_mass_kg");
+  v.core_diameter_m = s.number_where("core_diameter_m", is_positive, "> 0");
+  if (auto b = s.optional_section("boosters")) v.boosters = read_boosters(*b, cat);
+  if (auto st = s.optional_section("stage1")) v.stage1 = read_stage(*st, cat);
+  if (auto st = s.optional_section("stage2")) v.stage2 = read_stage(*st, cat);
+  if (!v.boosters && !v.stage1 && !v.stage2) {
+    throw ConfigError(s.file().string() +
+                      ": vehicle: needs at least one of boosters, stage1, stage2 (or unpowered = true "
+                      "for a body without propulsion)");
+  }
+  require_final_mass();
+  s.finish();
+  return v;
+}
+
+/// One pitch event. A secondary event may give `until_burnout = true` instead of duration_s: it then
+/// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes).
+PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
+  PitchEvent e;
+  e.start_s = design_number(s, "start_s");
+  if (may_run_until_burnout) e.until_burnout = s.boolean("until_burnout", false);
+  if (e.until_burnout && s.has("duration_s")) {
+    s.fail("duration_s", "give duration_s or until_burnout = true, not both");
+  }
+  if (!e.until_burnout) e.duration_s = design_number(s, "duration_s");
+  e.rate_rad_s = design_number(s, "rate_deg_s") * kDeg;
+  s.finish();
+  return e;
+}
+
+PitchProgram read_pitch(const TomlSection& s) {
+  PitchProgram p;
+  p.primary = read_pitch_event(s.section("primary"), false);
+  const std::vector<TomlSection> secondary = s.section_array("secondary");
+  for (const TomlSection& e : secondary) p.secondary.push_back(read_pitch_event(e, true));
+  if (const int i = p.first_overlap(); i >= 0) {
+    const std::string previous = i == 0 ? s.key_path("primary") : s.key_path("secondary[" + std::to_string(i - 1) + "]");
+    const PitchEvent& before = i == 0 ? p.primary : p.secondary[i - 1];
+    const std::string end = before.until_burnout ? "runs until burnout"
+                                                 : "ends at " + number_text(before.end_s()) + " s";
+    throw ConfigError(s.file().string() + ": " + secondary[i].key_path("start_s") + " = " +
+                      number_text(p.secondary[i].start_s) + ": must be >= the end of " + previous + " (" +
+                      end + "): events may not overlap");
+  }
+  s.finish();
+  return p;
+}
+
+IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& max_time_s) {
+  IntegratorOptions o;
+  if (!s) return o;
+  const std::string method = s->choice("method", {"adaptive", "rk4"}, "adaptive");
+  o.method = method == "adaptive" ? IntegratorMethod::DormandPrince45 : IntegratorMethod::FixedRk4;
+  // Defaults from the struct; ranges from IntegratorOptions::validate (one place for each).
+  o.relative_tolerance = s->number("relative_tolerance", o.relative_tolerance);
+  if (s->has("relative_tolerance_after_boosters")) {
+    o.relative_tolerance_after_boosters = s->number("relative_tolerance_after_boosters");
+  }
+  o.position_tolerance_m = s->number("position_tolerance_m", o.position_tolerance_m);
+  o.velocity_tolerance_m_s = s->number("velocity_tolerance_m_s", o.velocity_tolerance_m_s);
+  o.mass_tolerance_kg = s->number("mass_tolerance_kg", o.mass_tolerance_kg);
+  o.fixed_step_s = s->number("step_s", o.fixed_step_s);
+  o.max_step_s = s->number("max_step_s", o.max_step_s);
+  o.low_order_forced_steps = s->boolean("low_order_forced_steps", o.low_order_forced_steps);
+  max_time_s = s->number_where("max_flight_time_s", max_time_s, is_positive, "> 0");
+  fail_on_violation(*s, o.violation(), {{"fixed_step_s", "step_s"}});
+  s->finish();
+  return o;
+}
+
+/// One step of a key path: a table key, optionally followed by an array index ("secondary[3]").
+struct KeySegment {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+/// Splits a key path as TOML writes it: dotted keys, a key with dots in double quotes
+/// (`sweep.axes."pitch.primary.rate_deg_s"`), an array element as `key[i]`. Calls `bad(why)` (which
+/// must throw) on a malformed path.
+std::vector<KeySegment> split_key_path(const std::string& path, const std::function<void(const std::string&)>& bad) {
+  std::vector<KeySegment> out;
+  std::size_t pos = 0;
+  while (true) {
+    KeySegment seg;
+    if (pos < path.size() && path[pos] == '"') {
+      const std::size_t close = path.find('"', pos + 1);
+      if (close == std::string::npos) bad("unterminated quoted key");
+      seg.key = path.substr(pos + 1, close - pos - 1);
+      pos = close + 1;
+    } else {
+      const std::size_t stop = path.find_first_of(".[", pos);
+      seg.key = path.substr(pos, stop == std::string::npos ? std::string::npos : stop - pos);
+      pos = stop == std::string::npos ? path.size() : stop;
+    }
+    if (seg.key.empty()) bad("empty key in path");
+    if (pos < path.size() && path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      std::size_t i = 0;
+      const char* first = path.data() + pos + 1;
+      const char* last = close == std::string::npos ? first : path.data() + close;
+      const auto res = std::from_chars(first, last, i);
+      if (close == std::string::npos || res.ec != std::errc() || res.ptr != last) {
+        bad("malformed index in '" + path.substr(pos) + "'");
+      }
+      seg.index = i;
+      pos = close + 1;
+    }
+    out.push_back(std::move(seg));
+    if (pos == path.size()) return out;
+    if (path[pos] != '.') bad("expected '.' after '" + out.back().key + "'");
+    ++pos;
+  }
+}
+
+}  // namespace
+
+void apply_override(toml::table& table, const std::string& assignment, const std::filesystem::path& file) {
+  const auto eq = assignment.find('=');
+  const auto bad = [&](const std::string& why) {
+    throw ConfigError(file.string() + ": --set " + assignment + ": " + why);
+  };
+  if (eq == std::string::npos || eq == 0) bad("expected key.path=value");
+  if (assignment.substr(0, eq) == "study.base") {
+    bad("the base study cannot be set with --set (bases are merged before overrides): edit [study] base");
+  }
+  const std::vector<KeySegment> path = split_key_path(assignment.substr(0, eq), bad);
+  const std::string value_text = assignment.substr(eq + 1);
+  // Parse the value as TOML; a bare word that is not TOML becomes a string.
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value_text);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value_text}};
+  }
+  // Walk the path, creating tables as needed.
+  toml::table* cur = &table;
+  for (std::size_t n = 0; n < path.size(); ++n) {
+    const KeySegment& seg = path[n];
+    const bool last = n + 1 == path.size();
+    if (seg.index) {
+      toml::array* arr = (*cur)[seg.key].as_array();
+      if (!arr || *seg.index >= arr->size()) bad("'" + seg.key + "' has no element " + std::to_string(*seg.index));
+      if (last) {
+        arr->replace(arr->cbegin() + static_cast<std::ptrdiff_t>(*seg.index), *parsed.get("v"));
+        return;
+      }
+      cur = (*arr)[*seg.index].as_table();
+      if (!cur) bad("element " + std::to_string(*seg.index) + " of '" + seg.key + "' is not a table");
+    } else if (last) {
+      cur->insert_or_assign(seg.key, *parsed.get("v"));
+      return;
+    } else {
+      if (!cur->contains(seg.key)) cur->insert(seg.key, toml::table{});
+      cur = (*cur)[seg.key].as_table();
+      if (!cur) bad("'" + seg.key + "' is not a table");
+    }
+  }
+}
+
+Study build_study(toml::table table, const std::filesystem::path& file) {
+  Study st;
+  st.file = file;
+  st.resolved = std::move(table);
+  const TomlSection root(st.resolved, file, "");
+  const TomlSection meta = root.section("study");
+  st.name = meta.string("name");
+  st.description = meta.string("description", "");
+  meta.ignore("base");  // merged by load_study
+  if (meta.has("remove")) {  // load_study consumes it while merging; here it can only come from --set
+    meta.fail("remove", "edits the base while a study file is merged; it cannot be given with --set");
+  }
+  meta.finish();
+
+  // An unpowered body needs no engine catalog and aims at no target; it must start in the air.
+  const TomlSection vehicle_s = root.section("vehicle");
+  const bool unpowered = vehicle_s.boolean("unpowered", false);
+  Catalog cat;
+  if (const auto cat_s = unpowered ? root.optional_section("catalog") : root.section("catalog")) {
+    cat.engines_file = cat_s->existing_file("engines");
+    cat.boosters_file = cat_s->existing_file("boosters");
+    cat_s->finish();
+    cat.engines = read_engine_catalog(cat.engines_file);
+    cat.boosters = read_booster_catalog(cat.boosters_file);
+  }
+
+  FlightConfig& fc = st.flight;
+  if (const auto planet = root.optional_section("planet")) fc.planet = read_planet(*planet);
+  fc.atmosphere = read_atmosphere(root.optional_section("atmosphere"));
+
+  // Start: on the pad ([launch_site], flown with a [pitch] program) or in the air ([initial_state]).
+  if (root.has("launch_site") == root.has("initial_state")) {
+    throw ConfigError(file.string() + ": give exactly one of [launch_site] (a pad launch) or "
+                      "[initial_state] (a flight that starts in the air)");
+  }
+  if (const auto air = root.optional_section("initial_state")) {
+    fc.initial_state = read_initial_state(*air);
+    if (root.has("pitch")) {
+      throw ConfigError(file.string() + ": pitch: not allowed with [initial_state]: a flight from a given "
+                        "state has no vertical rise and follows its Earth-relative velocity");
+    }
+  } else {
+    const TomlSection site = root.section("launch_site");
+    fc.site.geocentric_latitude_rad = site.number("geocentric_latitude_deg") * kDeg;
+    fc.site.longitude_rad = site.number("longitude_deg") * kDeg;
+    fc.site.azimuth_rad = design_number(site, "azimuth_deg") * kDeg;
+    fail_on_violation(site, fc.site.violation(),
+                      {{"geocentric_latitude_rad", "geocentric_latitude_deg"}, {"longitude_rad", "longitude_deg"},
+                       {"azimuth_rad", "azimuth_deg"}});
+    site.finish();
+    if (unpowered) vehicle_s.fail("unpowered", "an unpowered body cannot lift off: give an [initial_state]");
+    fc.pitch = read_pitch(root.section("pitch"));
+  }
+
+  if (const auto target = unpowered ? root.optional_section("target") : root.section("target")) {
+    fc.target.altitude_m = design_number(*target, "altitude_m");
+    target->finish();
+  }
+
+  if (auto tol = root.optional_section("tolerances")) {
+    SuccessTolerances& t = fc.tolerances;
+    t.altitude_fraction = tol->number("altitude_fraction", t.altitude_fraction);
+    t.velocity_fraction = tol->number("velocity_fraction", t.velocity_fraction);
+    t.flight_path_angle_rad = edge_number(*tol, "flight_path_angle_deg", kDeg, t.flight_path_angle_rad);
+    t.partial_fpa_min_rad = edge_number(*tol, "partial_fpa_min_deg", kDeg, t.partial_fpa_min_rad);
+    t.partial_fpa_max_rad = edge_number(*tol, "partial_fpa_max_deg", kDeg, t.partial_fpa_max_rad);
+    fail_on_violation(*tol, t.violation(),
+                      {{"flight_path_angle_rad", "flight_path_angle_deg"},
+                       {"partial_fpa_min_rad", "partial_fpa_min_deg"},
+                       {"partial_fpa_max_rad", "partial_fpa_max_deg"}});
+    tol->finish();
+  }
+  if (auto lim = root.optional_section("limits")) {
+    StructuralLimits& l = fc.limits;
+    l.max_dynamic_pressure_pa =
+        edge_number(*lim, "max_dynamic_pressure_psf", units::kPascalPerPsf, l.max_dynamic_pressure_pa);
+    l.max_angle_of_attack_rad = edge_number(*lim, "max_angle_of_attack_deg", kDeg, l.max_angle_of_attack_rad);
+    l.angle_of_attack_ceiling_m = lim->number("angle_of_attack_ceiling_m", l.angle_of_attack_ceiling_m);
+    l.max_q_alpha_pa_rad =
+        edge_number(*lim, "max_q_alpha_deg_psf", units::kPascalPerPsf * kDeg, l.max_q_alpha_pa_rad);
+    fail_on_violation(*lim, l.violation(),
+                      {{"max_dynamic_pressure_pa", "max_dynamic_pressure_psf"},
+                       {"max_angle_of_attack_rad", "max_angle_of_attack_deg"},
+                       {"max_q_alpha_pa_rad", "max_q_alpha_deg_psf"}});
+    lim->finish();
+  }
+  fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));
+  fc.vehicle = read_vehicle(vehicle_s, cat);
+  const std::optional<TomlSection> integrator_s = root.optional_section("integrator");
+  fc.integrator = read_integrator(integrator_s, fc.max_flight_time_s);
+  if (auto sh = root.optional_section("shroud")) {
+    fc.shroud_jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
+                                                  fc.shroud_jettison_heating_w_m2, is_positive, "> 0");
+    fc.heating_k_factor = sh->number_where("heating_k_factor", fc.heating_k_factor, is_positive, "> 0");
+    sh->finish();
+  }
+  if (auto out = root.optional_section("output")) {
+    // Bounded so a history stays finite and small: t + interval must advance t, and a flight of
+    // max_flight_time_s gives at most kMaxHistorySamples samples (~40 doubles each).
+    constexpr double kMinHistoryInterval_s = 1e-3;
+    constexpr double kMaxHistorySamples = 1e7;
+    st.history_interval_s = out->number_where("history_interval_s", st.history_interval_s, is_positive, "> 0");
+    if (st.history_interval_s < kMinHistoryInterval_s || fc.max_flight_time_s / st.history_interval_s > kMaxHistorySamples) {
+      out->fail("history_interval_s", "must be >= 1e-3 s and >= integrator.max_flight_time_s / 1e7");
+    }
+    out->finish();
+  }
+  root.optional_section("sweep");     // read by the sweep engine (io/study/sweep_spec.hpp)
+  root.optional_section("optimize");  // read by the optimizer (io/study/optimize_spec.hpp)
+  fail_on_config_violation(root, fc.violation());
+  root.finish();
+  return st;
+}
+
+namespace {
+
+/// Keys whose values are file paths, relative to the file that states them.
+constexpr std::array<std::pair<const char*, const char*>, 6> kPathKeys{{
+    {"catalog", "engines"}, {"catalog", "boosters"}, {"atmosphere", "table"},
+    {"aerodynamics", "drag_table"}, {"aerodynamics", "cl_alpha_table"}, {"aerodynamics", "lift_table"},
+}};
+
+/// Rewrites the path keys of `table` to absolute paths, so the table means the same wherever it
+/// is merged or recorded.
+void absolutize_paths(toml::table& table, const std::filesystem::path& file) {
+  for (const auto& [section, key] : kPathKeys) {
+    toml::table* t = table[section].as_table();
+    if (!t) continue;
+    if (const auto v = (*t)[key].value<std::string>()) {
+      t->insert_or_assign(key, std::filesystem::absolute(file.parent_path() / *v).lexically_normal().string());
+    }
+  }
+}
+
+/// Deep merge: tables merge key by key, anything else in `over` replaces `base`.
+void merge_into(toml::table& base, const toml::table& over) {
+  for (const auto& [k, v] : over) {
+    toml::table* bt = base[k].as_table();
+    if (bt && v.is_table()) {
+      merge_into(*bt, *v.as_table());
+    } else {
+      base.insert_or_assign(k, v);
+    }
+  }
+}
+
+/// Deletes `path` (a table key or an array element) from `table`; false if it is not there.
+bool erase_key_path(toml::table& table, const std::vector<KeySegment>& path) {
+  toml::table* cur = &table;
+  for (std::size_t n = 0; n < path.size(); ++n) {
+    const KeySegment& seg = path[n];
+    const bool last = n + 1 == path.size();
+    if (!cur->contains(seg.key)) return false;
+    if (!seg.index) {
+      if (last) return cur->erase(seg.key) > 0;
+      cur = (*cur)[seg.key].as_table();
+    } else {
+      toml::array* arr = (*cur)[seg.key].as_array();
+      if (!arr || *seg.index >= arr->size()) return false;
+      if (last) {
+        arr->erase(arr->cbegin() + static_cast<std::ptrdiff_t>(*seg.index));
+        return true;
+      }
+      cur = (*arr)[*seg.index].as_table();
+    }
+    if (!cur) return false;
+  }
+  return false;
+}
+
+/// Applies `[study] remove = [...]` of `file` to the merged `base` (from `base_file`): each entry is
+/// a key path of the base, deleted before `file`'s own tables merge over it, so a variant can drop
+/// a table, a sweep axis, the boosters or a pitch event, not only override values.
+void remove_from_base(toml::table& base, const toml::table& meta, const std::filesystem::path& file,
+                      const std::filesystem::path& base_file) {
+  const toml::node* node = meta.get("remove");
+  if (!node) return;
+  const TomlSection s(meta, file, "study");
+  const toml::array* list = node->as_array();
+  if (!list) s.fail("remove", "expected an array of key paths, e.g. [\"vehicle.boosters\"]");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const auto path = (*list)[i].value<std::string>();
+    const std::string where = file.string() + ": study.remove[" + std::to_string(i) + "]";
+    if (!path) throw ConfigError(where + ": expected a key path string");
+    const auto bad = [&](const std::string& why) {
+      throw ConfigError(where + " = \"" + *path + "\": " + why);
+    };
+    if (!erase_key_path(base, split_key_path(*path, bad))) {
+      bad("not in the base study " + base_file.string() + " (nothing to remove)");
+    }
+  }
+}
+
+/// Parses `file` and, if its [study] names a `base` study, the chain of bases (child wins), each
+/// child's `remove` list applied to its merged base first.
+toml::table read_with_bases(const std::filesystem::path& file, int depth) {
+  toml::table table = parse_toml_file(file);
+  // A base's relative paths are relative to the base; the study's own stay as written (so
+  // messages show the user's text) and resolve relative to the study file.
+  if (depth > 0) absolutize_paths(table, file);
+  toml::table* meta = table["study"].as_table();
+  const toml::node* base_node = meta ? meta->get("base") : nullptr;
+  if (base_node && (!base_node->is_string() || base_node->value<std::string>()->empty())) {
+    throw ConfigError(file.string() + ": study.base: expected the path of a base study file (a non-empty string)");
+  }
+  const auto base = base_node ? base_node->value<std::string>() : std::nullopt;
+  if (!base) {
+    if (meta && meta->contains("remove")) {
+      TomlSection(*meta, file, "study").fail("remove", "needs study.base: there is no base study to remove from");
+    }
+    return table;
+  }
+  if (depth >= 8) throw ConfigError(file.string() + ": study.base: more than 8 levels of base studies (a cycle?)");
+  const std::filesystem::path base_file = file.parent_path() / *base;
+  if (const std::string why = unreadable_reason(base_file); !why.empty()) {
+    throw ConfigError(file.string() + ": study.base = \"" + *base + "\": " + base_file.string() + " " + why);
+  }
+  toml::table merged = read_with_bases(base_file, depth + 1);
+  remove_from_base(merged, *meta, file, base_file);
+  meta->erase("remove");
+  merge_into(merged, table);
+  merged["study"].as_table()->erase("base");
+  return merged;
+}
+
+}  // namespace
+
+Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  toml::table table = read_with_bases(file, 0);
+  for (const auto& o : overrides) apply_override(table, o, file);
+  Study st = build_study(std::move(table), file);
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  st.text = ss.str();
+  st.overrides = overrides;
+  return st;
+}
+
+std::string resolved_text(const Study& study) {
+  toml::table t = study.resolved;
+  absolutize_paths(t, study.file);  // location-independent record
+  std::ostringstream os;
+  os << toml::toml_formatter(t);
+  return os.str();
+}
+
+}  // namespace theo

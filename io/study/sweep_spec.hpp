@@ -1,0 +1,41 @@
+#pragma once
+/// The `[sweep]` table of a study file: which study parameters are swept and over which values.
+///
+///   [sweep]
+///   case_limit = 2000000                  # optional; larger grids need --yes
+///   [sweep.axes]
+///   "pitch.primary.start_s" = { min = 8.7, max = 18.7, step = 1.0 }
+///   "pitch.primary.rate_deg_s" = { min = -0.21, max = -0.47, step = -0.01 }
+///   "vehicle.boosters.count" = { values = [2, 3] }
+///   "vehicle.stage2.propellant_mass_kg" = 500000.0   # a single value is a fixed axis
+///
+/// Axis keys are study key paths (the design-parameter registry, engine/design/design_parameters.hpp); the thesis's five variables
+/// also have the short aliases pitch_start_s, pitch_length_s, pitch_rate_deg_s,
+/// stage1_propellant_kg, stage2_propellant_kg. Every value is validated up front against the same
+/// constraint the study loader applies to that key.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/design/sweep_grid.hpp"
+#include "engine/sweep/sweep_runner.hpp"
+#include "io/study/study.hpp"
+#include "io/study/toml_section.hpp"
+
+namespace theo {
+
+struct SweepSpec {
+  SweepGrid grid;
+  CaseConfigurer configure;          ///< applies one case's axis values to a FlightConfig
+  std::uint64_t case_limit = 10000000;  ///< refuse bigger grids unless confirmed
+};
+
+/// Reads the study's `[sweep]` table; throws ConfigError (file, key path, value, expectation).
+SweepSpec read_sweep_spec(const Study& study);
+
+/// Reads a table of axes written like `[sweep.axes]` (also `[optimize.seed_sweep]`); `axes_s` is
+/// the same table as a TomlSection (its key path prefixes every message).
+SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, const TomlSection& axes_s);
+
+
+}  // namespace theo

@@ -1,0 +1,184 @@
+/// `theo fly STUDY.toml [--set key=value ...] [--json] [-o flight.h5] [--csv flight.csv] [--overwrite]`
+/// Outputs follow io/files/atomic_output.hpp: written beside, renamed into place; an existing file is
+/// replaced only with --overwrite; an input (the study, --from) is never written.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+#include "engine/core/units.hpp"
+#include "io/files/atomic_output.hpp"
+#include "io/results/flight_output.hpp"
+#include "engine/core/config_error.hpp"
+#include "io/study/study.hpp"
+#include "io/results/sweep_file.hpp"
+#include "io/study/sweep_spec.hpp"
+#include "tools/cli/cli_commands.hpp"
+#include "tools/cli/cli_format.hpp"
+
+namespace theo::cli {
+
+namespace {
+
+struct FlyArgs {
+  std::string study;
+  std::vector<std::string> sets;
+  bool json = false;
+  std::string hdf5, csv;
+  std::string from;        ///< sweep results file whose case to re-fly
+  long long case_index = -1;
+  bool overwrite = false;
+};
+
+void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
+  const double deg = units::kDegPerRad;
+  const double psf = 1.0 / units::kPascalPerPsf;
+  const double btu = 1.0 / units::kWattPerM2PerBtuPerFt2S;
+  os << "THEO flight: " << st.name << " (" << st.file.string() << ")\n";
+  os << "status " << to_string(r.status) << ", target " << to_string(r.target_class)
+     << ", limits " << (r.limits_ok() ? "ok" : "VIOLATED") << "\n\n";
+  Table t;
+  t.row("quantity", "value", "units", "note");
+  t.row("burnout time", fixed(r.time_s, 3), "s", "");
+  t.row("altitude", fixed(r.altitude_m, 1), "m", "target " + fixed(r.target_altitude_m, 1) +
+        ", miss " + fixed(r.altitude_miss_m, 1));
+  t.row("inertial speed", fixed(r.inertial_speed_m_s, 3), "m/s", "circular " + fixed(r.target_speed_m_s, 3) +
+        ", miss " + fixed(r.speed_miss_m_s, 3));
+  t.row("inertial flight-path angle", fixed(r.inertial_fpa_rad * deg, 4), "deg", "target 0");
+  t.row("relative speed", fixed(r.relative_speed_m_s, 3), "m/s", "");
+  t.row("relative flight-path angle", fixed(r.relative_fpa_rad * deg, 4), "deg", "");
+  t.row("velocity azimuth", fixed(r.relative_azimuth_rad * deg, 3), "deg", "compass heading");
+  t.row("latitude / longitude", fixed(r.latitude_rad * deg, 4) + " / " + fixed(r.longitude_rad * deg, 4),
+        "deg", "geocentric");
+  t.row("geodetic latitude / altitude", fixed(r.geodetic_latitude_rad * deg, 4) + " / " +
+        fixed(r.geodetic_altitude_m, 1), "deg / m", "ellipsoid normal (as other tools report)");
+  t.row("burnout mass", fixed(r.mass_kg, 1), "kg", "");
+  t.row("GLOW", fixed(r.glow_kg, 1), "kg", "");
+  t.row("normalized miss", fixed(r.normalized_miss, 4), "-", "RSS of miss / tolerance");
+  t.row("perigee / apogee altitude", fixed(r.perigee_altitude_m / 1000, 3) + " / " +
+        fixed(r.apogee_altitude_m / 1000, 3), "km", "above equatorial radius");
+  t.row("eccentricity / inclination", fixed(r.eccentricity, 6) + " / " + fixed(r.inclination_rad * deg, 4),
+        "- / deg", "");
+  const auto verdict = [](bool ok) { return ok ? std::string(" ok") : std::string(" EXCEEDED"); };
+  t.row("max dynamic pressure", fixed(r.max_dynamic_pressure_pa * psf, 2), "psf",
+        fixed(r.max_dynamic_pressure_pa, 1) + " Pa at " + fixed(r.max_dynamic_pressure_time_s, 3) + " s" +
+        verdict(r.dynamic_pressure_ok));
+  t.row("  margin to q limit", fixed(r.dynamic_pressure_margin_pa * psf, 2), "psf", "limit - max");
+  t.row("max alpha (below ceiling)", fixed(r.max_alpha_rad * deg, 3), "deg",
+        "at " + fixed(r.max_alpha_time_s, 3) + " s" + verdict(r.alpha_ok));
+  t.row("  margin to alpha limit", fixed(r.alpha_margin_rad * deg, 3), "deg", "limit - max");
+  t.row("max q*alpha", fixed(r.max_q_alpha_pa_rad * deg * psf, 1), "deg psf",
+        "at " + fixed(r.max_q_alpha_time_s, 3) + " s" + verdict(r.q_alpha_ok));
+  t.row("  margin to q*alpha limit", fixed(r.q_alpha_margin_pa_rad * deg * psf, 1), "deg psf", "limit - max");
+  t.row("max heating indicator k*q*V", fixed(r.max_heating_w_m2 * btu, 3), "BTU/ft^2/s",
+        fixed(r.max_heating_w_m2, 1) + " W/m^2 at " + fixed(r.max_heating_time_s, 2) +
+        " s; free-molecular q*V (thesis Eq. 3.5) for shroud jettison, not a wall heat flux");
+  t.row("lift-off thrust / weight", fixed(r.liftoff_thrust_to_weight, 3), "-", "at ignition, on the pad");
+  t.row("stage 1 dry before boosters", r.stage1_dry_before_boosters ? "yes" : "no", "-",
+        r.stage1_dry_before_boosters
+            ? "stage 1 separates at " + fixed(r.stage_separation_s, 1) + " s; stage 2 ignites and carries the "
+              "burning boosters until they separate at " + fixed(r.booster_separation_s, 1) + " s (thesis 7.3)"
+            : "");
+  t.row("worst miss / tolerance", fixed(r.worst_miss_fraction, 3), "-",
+        r.success_at_tolerance_edge ? "success AT THE EDGE of a tolerance band" : "");
+  t.row("lift-off", fixed(r.liftoff_time_s, 3), "s", "");
+  t.row("primary pitch", fixed(r.primary_pitch_start_s, 3) + " - " + fixed(r.primary_pitch_end_s, 3), "s", "");
+  t.row("booster separation", fixed(r.booster_separation_s, 3), "s", "");
+  t.row("stage separation", fixed(r.stage_separation_s, 3), "s", "");
+  t.row("shroud jettison", fixed(r.shroud_jettison_s, 3), "s", "");
+  t.row("dV orbit (circular)", fixed(r.dv_orbit_m_s, 1), "m/s", "thesis Eq. 4.13 budget");
+  t.row("dV steering loss", fixed(r.dv_steering_m_s, 1), "m/s", "");
+  t.row("dV drag loss", fixed(r.dv_drag_m_s, 1), "m/s", "");
+  t.row("dV gravity loss", fixed(r.dv_gravity_m_s, 1), "m/s", "");
+  t.row("dV rotation", fixed(r.dv_rotation_m_s, 1), "m/s", "");
+  t.row("dV required", fixed(r.dv_required_m_s, 1), "m/s", "");
+  t.row("dV propellant", fixed(r.dv_propellant_m_s, 1), "m/s", "");
+  t.row("integration", std::to_string(r.steps) + " steps", "-", std::to_string(r.rhs_evaluations) + " rhs evaluations");
+  t.print(os);
+}
+
+void print_json(std::ostream& os, const Study& st, const FlightResult& r) {
+  os << "{\"study\": " << json_string(st.name) << ", \"status_name\": "
+     << json_string(std::string(to_string(r.status))) << ", \"target_class_name\": "
+     << json_string(std::string(to_string(r.target_class)));
+  for (const ResultColumn& c : result_columns()) os << ", \"" << c.name << "\": " << json_number(c.get(r));
+  os << "}\n";
+}
+
+/// The study to fly: the study file, or the study recorded in a sweep file (--from).
+Study fly_study(const FlyArgs& a) {
+  if (a.from.empty()) {
+    if (a.study.empty()) throw ConfigError("fly: give a study file, or --from RESULTS.h5 --case N");
+    return load_study(a.study, a.sets);
+  }
+  if (!a.study.empty()) throw ConfigError("fly: give either a study file or --from, not both");
+  if (!a.sets.empty()) throw ConfigError("fly --from: --set is not allowed: the case is flown as it was swept");
+  if (a.case_index < 0) throw ConfigError("fly --from " + a.from + ": --case N is required");
+  const hdf5::File f = hdf5::File::open(a.from, hdf5::FileMode::read_only);
+  require_sweep_file(f, a.from);
+  return study_from_sweep_file(f);
+}
+
+int run_fly(const FlyArgs& a) {
+  // Outputs are checked and locked before anything is flown.
+  const std::vector<std::filesystem::path> inputs{a.study, a.from};
+  std::optional<AtomicOutput> hdf5_out, csv_out;
+  if (!a.hdf5.empty()) hdf5_out.emplace(a.hdf5, OutputRule{a.overwrite, inputs, "-o"});
+  if (!a.csv.empty()) {
+    if (!a.hdf5.empty() && std::filesystem::absolute(a.hdf5) == std::filesystem::absolute(a.csv)) {
+      throw ConfigError("-o and --csv name the same file '" + a.csv + "'");
+    }
+    csv_out.emplace(a.csv, OutputRule{a.overwrite, inputs, "--csv"});
+  }
+  Study st = fly_study(a);
+  if (a.case_index >= 0) {
+    const SweepSpec spec = read_sweep_spec(st);
+    if (static_cast<std::uint64_t>(a.case_index) >= spec.grid.case_count()) {
+      throw ConfigError("--case " + std::to_string(a.case_index) + ": the grid has " +
+                        std::to_string(spec.grid.case_count()) + " cases (0 .. " +
+                        std::to_string(spec.grid.case_count() - 1) + ")");
+    }
+    st.flight = case_config(st.flight, spec.grid, spec.configure, static_cast<std::uint64_t>(a.case_index));
+  }
+  FlightHistory history;
+  history.interval_s = st.history_interval_s;
+  const bool want_history = !a.hdf5.empty() || !a.csv.empty();
+  const FlightResult r = fly(st.flight, want_history ? &history : nullptr);
+  if (a.json) {
+    print_json(std::cout, st, r);
+  } else {
+    print_summary(std::cout, st, r);
+  }
+  if (hdf5_out) {
+    write_flight_hdf5(hdf5_out->temp_path(), st, history, r);
+    hdf5_out->commit();
+  }
+  if (csv_out) {
+    write_history_csv(csv_out->temp_path(), history);
+    csv_out->commit();
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_fly(CLI::App& app, Action& action) {
+  auto args = std::make_shared<FlyArgs>();
+  CLI::App* cmd = app.add_subcommand("fly", "Fly one trajectory and print its burnout summary");
+  cmd->add_option("study", args->study, "study file (TOML)");
+  cmd->add_option("--from", args->from, "re-fly a case of this sweep results file (with --case)");
+  cmd->add_option("--case", args->case_index, "fly case N of the study's [sweep] grid (row N of a results file)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", args->sets, "override a study value: key.path=value (repeatable)");
+  cmd->add_flag("--json", args->json, "print the burnout record as JSON");
+  cmd->add_option("-o,--output", args->hdf5, "write the full time history to this HDF5 file");
+  cmd->add_option("--csv", args->csv, "write the full time history to this CSV file");
+  cmd->add_flag("--overwrite", args->overwrite, "replace existing -o / --csv files");
+  cmd->callback([args, &action] { action = [args] { return run_fly(*args); }; });
+}
+
+}  // namespace theo::cli

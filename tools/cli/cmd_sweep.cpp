@@ -1,0 +1,397 @@
+/// `theo sweep STUDY.toml -o results.h5 [--threads N] [--resume] [--overwrite] [--yes] [--set ...]`
+/// `theo filter results.h5 [--altitude-tol F] [--velocity-tol F] [--fpa-tol-deg D] [--partial-fpa MIN:MAX]`
+/// `theo filter ... [--within-limits] [--top N]` (ranked table of the lightest successful cases)
+/// `theo export results.h5 --csv out.csv [--successful | --within-limits] [--top N]`
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+
+#include <sys/resource.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "engine/core/config_error.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_result_columns.hpp"
+#include "engine/sweep/case_ranking.hpp"
+#include "io/files/atomic_output.hpp"
+#include "io/results/sweep_file.hpp"
+#include "io/results/sweep_filter_output.hpp"
+#include "io/results/sweep_output.hpp"
+#include "io/study/sweep_spec.hpp"
+#include "tools/cli/cli_commands.hpp"
+#include "tools/cli/cli_format.hpp"
+#include "tools/cli/cli_interrupt.hpp"
+#include "tools/cli/cli_progress.hpp"
+#include "tools/run/sweep_ranks.hpp"
+#include "tools/cli/cli_tolerance_options.hpp"
+
+namespace theo::cli {
+
+namespace {
+
+struct SweepArgs {
+  std::string study, output;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool resume = false, overwrite = false, yes = false;
+  std::size_t chunk = 64;
+};
+
+/// Times a few cases spread over the grid on one thread: seconds per case.
+double sample_seconds_per_case(const Study& st, const SweepSpec& spec) {
+  const std::uint64_t n = spec.grid.case_count();
+  const std::uint64_t samples = std::min<std::uint64_t>(n, 12);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    fly(case_config(st.flight, spec.grid, spec.configure, (n - 1) * k / std::max<std::uint64_t>(1, samples - 1)));
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(samples);
+}
+
+std::string options_text(const SweepArgs& a, int threads) {
+  std::ostringstream os;
+  os << "threads=" << threads << " chunk_cases=" << a.chunk << " resume=" << (a.resume ? "yes" : "no")
+     << " overwrite=" << (a.overwrite ? "yes" : "no") << " yes=" << (a.yes ? "yes" : "no");
+  return os.str();
+}
+
+std::string given_text(const SweepArgs& a) {
+  std::ostringstream os;
+  os << "study=" << a.study << " output=" << a.output;
+  if (a.threads > 0) os << " --threads " << a.threads;
+  if (a.resume) os << " --resume";
+  if (a.overwrite) os << " --overwrite";
+  if (a.yes) os << " --yes";
+  for (const auto& s : a.sets) os << " --set " << s;
+  return os.str();
+}
+
+/// A shell word: quoted unless it is plain.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+                        std::string::npos) {
+    return w;
+  }
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The command that continues this sweep: the same study, output and overrides, with --resume.
+std::string resume_command(const SweepArgs& a) {
+  std::string c = "theo sweep " + shell_word(a.study) + " -o " + shell_word(a.output);
+  for (const std::string& s : a.sets) c += " --set " + shell_word(s);
+  if (a.yes) c += " --yes";
+  return c + " --resume";
+}
+
+/// The record's limit margins (limit - maximum) of row `i` at the edge: "q psf / alpha deg / q*alpha deg psf".
+std::string margins_text(const SweepRows& row, std::size_t i) {
+  return fixed(row.column("dynamic_pressure_margin_pa")[i] / units::kPascalPerPsf, 1) + " / " +
+         fixed(row.column("alpha_margin_rad")[i] * units::kDegPerRad, 2) + " / " +
+         fixed(row.column("q_alpha_margin_pa_rad")[i] * units::kDegPerRad / units::kPascalPerPsf, 0);
+}
+
+void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
+  hdf5::File f = hdf5::File::open(path, hdf5::FileMode::read_only);
+  const std::vector<std::string> shown{"glow_kg", "altitude_m", "inertial_speed_m_s", "inertial_fpa_rad",
+                                       "max_dynamic_pressure_pa", "dynamic_pressure_margin_pa", "alpha_margin_rad",
+                                       "q_alpha_margin_pa_rad", "dynamic_pressure_ok", "alpha_ok", "q_alpha_ok"};
+  std::cout << "successful: " << sel.successful.size() << " (within limits: " << sel.successful_within_limits.size()
+            << "), partial: " << sel.partial.size() << " of " << sweep_row_count(f) << " cases\n";
+  Table t;
+  t.row("case", "row", "GLOW kg", "altitude m", "inertial speed m/s", "inertial FPA deg", "max q Pa",
+        "margins q psf / alpha deg / q*alpha deg psf", "limits");
+  for (const auto& [label, idx] : {std::pair{"top (smallest miss)", sel.best_miss},
+                                   std::pair{"min GLOW, successful, within limits", sel.min_glow}}) {
+    if (!idx) {
+      t.row(label, "-", "-", "-", "-", "-", "-", "-", "-");
+      continue;
+    }
+    const SweepRows row = read_sweep_rows(f, shown, *idx, 1);
+    const auto v = [&](const char* n) { return row.column(n)[0]; };
+    const bool ok = v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0;
+    t.row(label, std::to_string(*idx), fixed(v("glow_kg"), 0), fixed(v("altitude_m"), 1),
+          fixed(v("inertial_speed_m_s"), 2), fixed(v("inertial_fpa_rad") * units::kDegPerRad, 3),
+          fixed(v("max_dynamic_pressure_pa"), 0), margins_text(row, 0), ok ? "ok" : "violated");
+  }
+  t.print(std::cout);
+}
+
+/// Rows of `pick` (a selection already on target) ranked lightest first, at most `top` of them.
+std::vector<std::uint64_t> lightest(const hdf5::File& f, const std::vector<std::uint64_t>& pick, std::size_t top) {
+  std::vector<RankedCase> cases;
+  for (std::uint64_t row : pick) {
+    cases.push_back({.row = row, .glow_kg = read_sweep_rows(f, {"glow_kg"}, row, 1).columns[0][0]});
+  }
+  return rank_cases(std::move(cases), top);
+}
+
+/// The selection `--within-limits` / `--top` name: successful (within limits) rows from /filter.
+std::vector<std::uint64_t> filter_rows(const hdf5::File& f, const std::string& file, bool within_limits) {
+  const char* name = within_limits ? "filter/successful_within_limits_index" : "filter/successful_index";
+  if (!f.contains(name)) throw ConfigError(file + ": no /filter group: run theo filter first");
+  std::vector<std::uint64_t> rows;
+  for (auto i : hdf5::Dataset::open(f, name).read<std::int64_t>()) rows.push_back(std::uint64_t(i));
+  return rows;
+}
+
+/// Ranked table of the `top` lightest successful (within-limits) cases with their misses and margins.
+void print_lightest(const std::filesystem::path& path, bool within_limits, std::size_t top) {
+  hdf5::File f = hdf5::File::open(path, hdf5::FileMode::read_only);
+  const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, path.string(), within_limits), top);
+  std::cout << "lightest " << rows.size() << " successful cases" << (within_limits ? " within limits" : "")
+            << " (margin = limit - maximum; negative: exceeded)\n";
+  Table t;
+  t.row("rank", "row", "GLOW kg", "altitude miss m", "speed miss m/s", "FPA miss deg", "max q Pa",
+        "margins q psf / alpha deg / q*alpha deg psf");
+  const std::vector<std::string> shown{"glow_kg", "altitude_miss_m", "speed_miss_m_s", "fpa_miss_rad",
+                                       "max_dynamic_pressure_pa", "dynamic_pressure_margin_pa", "alpha_margin_rad",
+                                       "q_alpha_margin_pa_rad"};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const SweepRows r = read_sweep_rows(f, shown, rows[k], 1);
+    t.row(std::to_string(k + 1), std::to_string(rows[k]), fixed(r.column("glow_kg")[0], 0),
+          fixed(r.column("altitude_miss_m")[0], 1), fixed(r.column("speed_miss_m_s")[0], 2),
+          fixed(r.column("fpa_miss_rad")[0] * units::kDegPerRad, 3), fixed(r.column("max_dynamic_pressure_pa")[0], 0),
+          margins_text(r, 0));
+  }
+  t.print(std::cout);
+}
+
+int run_sweep_command(const SweepArgs& a, run::SweepRanks* ranks) {
+  const Study st = load_study(a.study, a.sets);
+  const SweepSpec spec = read_sweep_spec(st);
+  const std::uint64_t n = spec.grid.case_count();
+  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  const bool distributed = ranks && ranks->size() > 1;
+  const run::SweepJob job{st.flight, spec.grid, spec.configure, a.chunk, threads, interrupt_flag()};
+  if (distributed && ranks->rank() != 0) {
+    const InterruptHandlers handlers;
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+    return ranks->follow(job);
+  }
+  std::cout << "sweep of study " << st.name << " (" << st.file.string() << ")\n" << spec.grid.describe();
+  if (n > spec.case_limit && !a.yes) {
+    throw ConfigError(st.file.string() + ": sweep: " + std::to_string(n) + " cases exceed sweep.case_limit = " +
+                      std::to_string(spec.case_limit) + ": raise the limit or confirm with --yes");
+  }
+  SweepOutput output(a.output, a.resume, a.overwrite, {a.study});  // locked until the command ends
+  if (output.live_path() != output.target()) {
+    std::cout << (a.resume ? "resuming " : "writing ") << output.live_path().string() << "; " << a.output
+              << " keeps its old results until this sweep is complete\n";
+  }
+  SweepWriter writer = a.resume ? SweepWriter::resume(output.live_path(), st, spec.grid)
+                                : SweepWriter::create(output.live_path(), st, spec.grid, given_text(a),
+                                                      options_text(a, threads), threads);
+  const std::uint64_t start = writer.committed_rows();
+  const double per_case = sample_seconds_per_case(st, spec);
+  std::size_t row_bytes = 0;
+  for (const auto& c : sweep_columns(spec.grid)) row_bytes += c.type == hdf5::ElementType::int8 ? 1 : 8;
+  const int all_threads = threads * (distributed ? ranks->size() : 1);  // as if every rank had as many
+  if (distributed) std::cout << "ranks " << ranks->size() << " (MPI), ";
+  std::cout << "threads " << threads << "; estimated time " << format_duration(per_case * double(n - start) / all_threads)
+            << " for " << (n - start) << " cases (" << fixed(1.0 / per_case, 0) << " traj/s per thread); output "
+            << fixed(double(row_bytes) * double(n) / 1e6, 1) << " MB before compression\n";
+  if (start > 0) std::cout << "resuming after " << start << " committed cases\n";
+  std::cout.flush();
+
+  std::optional<InterruptHandlers> handlers(std::in_place);
+  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+  Progress progress(n, start);
+  std::uint64_t successes = 0;
+  SweepRunOptions opt;
+  opt.begin = start;
+  opt.end = n;
+  opt.chunk_cases = a.chunk;
+  opt.stop = interrupt_flag();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t done =
+      distributed ? ranks->lead(job, writer, [&](std::uint64_t rows, std::uint64_t ok) { progress.update(rows, successes = ok); })
+                  : run_sweep(st.flight, spec.grid, spec.configure, opt, [&](const SweepBlock& b) {
+                      writer.append(b);
+                      for (const FlightResult& r : b.results) successes += r.target_class == TargetClass::Success;
+                      progress.update(b.first_case + b.results.size(), successes);
+                    });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress.update(done, successes, true);
+  progress.finish();
+  handlers.reset();
+  const double write_s = writer.write_seconds();
+  writer.finish();
+  if (distributed) ranks->record(output.live_path());  // before completion copies the live file
+  std::cout << "flew " << (done - start) << " cases in " << format_duration(wall) << " ("
+            << fixed(double(done - start) / std::max(wall, 1e-9), 0) << " traj/s, writing " << fixed(100 * write_s / std::max(wall, 1e-9), 1)
+            << "% of wall time)\n";
+  if (distributed) ranks->print_summary(std::cout, wall);
+  if (done < n) {
+    std::cout << "interrupted after " << done << " of " << n << " cases; everything written is valid. Continue with:\n"
+              << "  " << resume_command(a) << "\n";
+    return 130;
+  }
+  const FilterSelection sel = output.complete(st.flight.tolerances, wall);
+  print_top(a.output, sel);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::cout << "peak resident memory " << fixed(double(usage.ru_maxrss) / 1024.0, 1) << " MB\n";
+  std::cout << "results: " << a.output << " (/cases every case, /filter successful cases, /top re-flown histories)\n";
+  return 0;
+}
+
+/// Rows `theo filter --within-limits` lists without --top.
+constexpr std::size_t kDefaultTop = 10;
+
+struct FilterArgs {
+  std::string file;
+  ToleranceOverrides tolerances;
+  std::string partial;
+  bool within_limits = false;
+  std::size_t top = 0;  ///< 0: no ranked table
+};
+
+int run_filter_command(const FilterArgs& a) {
+  const WriteLock lock(a.file);  // no sweep or filter may write it meanwhile
+  SuccessTolerances tol;
+  {
+    hdf5::File f = hdf5::File::open(a.file, hdf5::FileMode::read_only);
+    require_sweep_file(f, a.file);
+    tol = study_from_sweep_file(f).flight.tolerances;
+  }
+  tol = a.tolerances.applied_to(tol);
+  if (!a.partial.empty()) {
+    double lo, hi;
+    char colon;
+    std::istringstream is(a.partial);
+    if (!(is >> lo >> colon >> hi) || colon != ':' || !(lo < hi)) {
+      throw ConfigError("--partial-fpa " + a.partial + ": expected MIN:MAX in degrees with MIN < MAX");
+    }
+    tol.partial_fpa_min_rad = lo * units::kRadPerDeg;
+    tol.partial_fpa_max_rad = hi * units::kRadPerDeg;
+  }
+  const FilterSelection sel = write_sweep_filter(a.file, a.file, tol, lock);
+  print_top(a.file, sel);
+  if (a.top > 0 || a.within_limits) print_lightest(a.file, a.within_limits, a.top > 0 ? a.top : kDefaultTop);
+  return 0;
+}
+
+struct ExportArgs {
+  std::string file, csv;
+  bool successful = false, within_limits = false, overwrite = false;
+  std::size_t top = 0;  ///< 0: every selected row, in row order
+};
+
+
+/// --top: the N lightest rows of the selection, ranked (`rank` first, then every record column,
+/// the limit margins `*_margin_pa`/`_rad` included).
+int export_ranked(const ExportArgs& a, const hdf5::File& f, const std::vector<std::string>& names, std::ofstream& out) {
+  const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, a.file, a.within_limits), a.top);
+  out << "rank";
+  for (const auto& n : names) out << "," << n;
+  out << "\n" << std::setprecision(17);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const SweepRows r = read_sweep_rows(f, names, rows[k], 1);
+    out << k + 1;
+    for (const auto& c : r.columns) out << "," << c[0];
+    out << "\n";
+  }
+  if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
+  std::cout << "wrote the " << rows.size() << " lightest successful cases" << (a.within_limits ? " within limits" : "")
+            << " to " << a.csv << " (ranked by GLOW)\n";
+  return 0;
+}
+
+int run_export_command(const ExportArgs& a) {
+  AtomicOutput csv(a.csv, {a.overwrite, {a.file}, "--csv"});
+  hdf5::File f = hdf5::File::open(a.file, hdf5::FileMode::read_only);
+  require_sweep_file(f, a.file);
+  const std::vector<std::string> names = sweep_column_names(f);
+  const std::uint64_t n = sweep_row_count(f);
+  std::vector<std::uint64_t> pick;
+  if (a.successful || a.within_limits) pick = filter_rows(f, a.file, a.within_limits);
+  std::ofstream out(csv.temp_path());
+  if (!out) throw ConfigError(a.csv + ": cannot open for writing");
+  if (a.top > 0) {
+    const int rc = export_ranked(a, f, names, out);
+    out.close();
+    if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
+    csv.commit();
+    return rc;
+  }
+  const bool selected = a.successful || a.within_limits;
+  for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << names[k];
+  out << "\n" << std::setprecision(17);
+  // Stream in blocks: memory stays flat for any file size.
+  constexpr std::uint64_t kBlock = 16384;
+  std::uint64_t written = 0;
+  auto next = pick.begin();
+  for (std::uint64_t off = 0; off < n; off += kBlock) {
+    const std::uint64_t count = std::min(kBlock, n - off);
+    if (selected && (next == pick.end() || *next >= off + count)) continue;
+    const SweepRows b = read_sweep_rows(f, names, off, count);
+    for (std::uint64_t i = 0; i < count; ++i) {
+      if (selected) {
+        if (next == pick.end() || *next != off + i) continue;
+        ++next;
+      }
+      for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << b.columns[k][i];
+      out << "\n";
+      ++written;
+    }
+  }
+  out.close();
+  if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
+  csv.commit();
+  std::cout << "wrote " << written << " rows to " << a.csv << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app, Action& action, run::SweepRanks* ranks) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Fly every case of the study's [sweep] grid into an HDF5 file");
+  cmd->add_option("study", a->study, "study file (TOML) with a [sweep] table")->required();
+  cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
+  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", a->resume, "continue an interrupted sweep in the same file");
+  cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
+  cmd->add_flag("--yes", a->yes, "confirm a grid larger than sweep.case_limit");
+  cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
+  cmd->add_option("--chunk", a->chunk, "cases per parallel task")->check(CLI::Range(1, 100000));
+  cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_sweep_command(*a, ranks); }; });
+
+  auto fa = std::make_shared<FilterArgs>();
+  CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");
+  filter->add_option("results", fa->file, "sweep results file")->required()->check(CLI::ExistingFile);
+  add_tolerance_options(*filter, fa->tolerances);
+  const SuccessTolerances thesis;
+  const auto deg = [](double rad) { return fixed(rad * units::kDegPerRad, 1); };
+  filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: " +
+                                                      deg(thesis.partial_fpa_min_rad) + ":" +
+                                                      deg(thesis.partial_fpa_max_rad) + ")");
+  filter->add_flag("--within-limits", fa->within_limits,
+                   "list the lightest successful cases within the limits, with their margins");
+  filter->add_option("--top", fa->top, "how many of the lightest successful cases to list (default 10)")
+      ->check(CLI::Range(1, 1000000));
+  filter->callback([fa, &action] { action = [fa] { return run_filter_command(*fa); }; });
+
+  auto ea = std::make_shared<ExportArgs>();
+  CLI::App* exp = app.add_subcommand("export", "Export a sweep file's cases to CSV");
+  exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
+  exp->add_option("--csv", ea->csv, "CSV file to write")->required();
+  exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
+  exp->add_flag("--within-limits", ea->within_limits, "only the successful cases within the limits");
+  exp->add_option("--top", ea->top, "only the N lightest of the selection, ranked by GLOW, with limit margins")
+      ->check(CLI::Range(1, 1000000));
+  exp->add_flag("--overwrite", ea->overwrite, "replace an existing CSV file");
+  exp->callback([ea, &action] { action = [ea] { return run_export_command(*ea); }; });
+}
+
+}  // namespace theo::cli

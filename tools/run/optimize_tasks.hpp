@@ -1,0 +1,39 @@
+#pragma once
+/// The tasks of `theo optimize` and their outputs as bytes, so that any process of the run can do
+/// them (tools/run/task_ranks.hpp, tools/mpi/): a block of seed-sweep cases, and one local optimization
+/// (a run) from its seed. The encodings are exact (doubles as their bits): a task done on another
+/// rank gives the same file as one done here.
+#include <cstdint>
+#include <vector>
+
+#include "engine/flight/flight_result.hpp"
+#include "io/results/optimize_file.hpp"
+
+namespace theo::run {
+
+/// Cases [begin, end) of the seed sweep of integer combination `combination`.
+struct SeedSweepTask {
+  std::uint64_t combination = 0, begin = 0, end = 0;
+};
+std::vector<std::uint8_t> encode_seed_sweep_task(const SeedSweepTask& task);
+SeedSweepTask decode_seed_sweep_task(const std::vector<std::uint8_t>& bytes);
+
+/// A block's flights, in case order (fewer than asked when the block was interrupted).
+std::vector<std::uint8_t> encode_flights(const std::vector<FlightResult>& flights);
+std::vector<FlightResult> decode_flights(const std::vector<std::uint8_t>& bytes);
+
+/// One run: optimize integer combination `combination` from the continuous variables `x0`.
+struct RunTask {
+  std::uint64_t combination = 0;
+  std::vector<double> x0;
+};
+std::vector<std::uint8_t> encode_run_task(const RunTask& task);
+RunTask decode_run_task(const std::vector<std::uint8_t>& bytes);
+
+/// What a run produces: `summary`, `flights` and `objective` of an OptimizationRun (the caller
+/// knows its seed and combination).
+std::vector<std::uint8_t> encode_run_outcome(const OptimizationRun& run);
+/// Fills `run.summary`, `run.flights` and `run.objective` from `bytes`.
+void decode_run_outcome(const std::vector<std::uint8_t>& bytes, OptimizationRun& run);
+
+}  // namespace theo::run
