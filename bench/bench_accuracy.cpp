@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   const std::uint64_t seed = positional.size() > 2 ? std::stoull(positional[2]) : 1;
   const theo::Study study = theo::load_study(positional[0], sets);
   const theo::SweepSpec spec = theo::read_sweep_spec(study);
-  const std::uint64_t grid_cases = spec.grid.case_count();
+  const std::uint64_t grid_cases = spec.grid().case_count();
 
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::uint64_t> pick(0, grid_cases - 1);
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   WorstErrors all, above_atmosphere;
   long long evaluations = 0, steps = 0, status_mismatch = 0, class_mismatch = 0, burnouts = 0;
   for (std::uint64_t c : chosen) {
-    theo::FlightConfig cfg = theo::case_config(study.flight, spec.grid, spec.configure, c);
+    theo::FlightConfig cfg = spec.space.case_config(study.flight, c);
     const theo::FlightResult r = theo::fly(cfg);
     evaluations += r.rhs_evaluations;
     steps += r.steps;

@@ -12,7 +12,8 @@ function(theo_engine_layer name)
 endfunction()
 
 # core/: units, errors, value ranges, tables, number text.
-theo_engine_layer(theo_core SOURCES core/table1d.cpp DEPENDS Eigen3::Eigen)
+theo_engine_layer(theo_core DEPENDS Eigen3::Eigen SOURCES
+  core/field_violation.cpp core/number_text.cpp core/table1d.cpp core/value_range.cpp)
 # models/: planet, atmosphere, aerodynamics, propulsion, vehicle, pitch program, frames, orbits.
 theo_engine_layer(theo_models DEPENDS theo_core SOURCES
   models/aerodynamics.cpp models/atmosphere_table.cpp models/atmosphere_us76.cpp models/geodetic.cpp
@@ -25,7 +26,8 @@ theo_engine_layer(theo_flight DEPENDS theo_models theo_integrators SOURCES
   flight/flight.cpp flight/flight_config.cpp flight/flight_dynamics.cpp flight/flight_history.cpp
   flight/flight_result.cpp flight/flight_result_columns.cpp flight/shared_rise.cpp flight/target_check.cpp)
 # design/: the design-parameter registry, design points and spaces, grids.
-theo_engine_layer(theo_design DEPENDS theo_flight SOURCES design/design_parameters.cpp design/sweep_grid.cpp)
+theo_engine_layer(theo_design DEPENDS theo_flight SOURCES
+  design/design_parameters.cpp design/design_space.cpp design/sweep_grid.cpp)
 # sweep/: task-parallel sweeps (oneTBB), shared rises, the post-filter, case ranking.
 theo_engine_layer(theo_sweep DEPENDS theo_design TBB::tbb SOURCES
   sweep/case_ranking.cpp sweep/shared_rises.cpp sweep/sweep_filter.cpp sweep/sweep_runner.cpp)

@@ -3,6 +3,8 @@
 /// bad field gets "<field> = <value>: must be <constraint>", and the study loader reports the same
 /// violation at its file and key path (in the study's units, with the value as written).
 #include <catch2/catch.hpp>
+
+#include "engine/core/config_error.hpp"
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -55,7 +57,8 @@ TEST_CASE("LaunchSite::validate refuses each bad field by name", "[validate][stu
       {"geocentric_latitude_rad", [](LaunchSite& s) { s.geocentric_latitude_rad = kNan; },
        "geocentric_latitude_rad = nan: must be in [-90, 90] deg"},
       {"longitude_rad", [](LaunchSite& s) { s.longitude_rad = -4.0; }, "longitude_rad = -4: must be in [-180, 360] deg"},
-      {"azimuth_rad", [](LaunchSite& s) { s.azimuth_rad = kInf; }, "azimuth_rad = inf: must be finite"},
+      {"azimuth_rad", [](LaunchSite& s) { s.azimuth_rad = kInf; }, "azimuth_rad = inf: must be in [0, 360) deg"},
+      {"azimuth_rad", [](LaunchSite& s) { s.azimuth_rad = 2.0 * units::kPi; }, "azimuth_rad = 6.283185307179586: must be in [0, 360) deg"},
   });
   // The closed ends are admitted: the poles, 360 deg east.
   LaunchSite edge;

@@ -29,7 +29,7 @@ theo::FlightConfig grazing_case() {
   const theo::Study study =
       theo::load_study(std::string(THEO_SOURCE_DIR) + "/studies/sweeps/table_2_4_validation.toml");
   const theo::SweepSpec spec = theo::read_sweep_spec(study);
-  return theo::case_config(study.flight, spec.grid, spec.configure, kGrazingCase);
+  return spec.space.case_config(study.flight, kGrazingCase);
 }
 
 }  // namespace

@@ -208,7 +208,7 @@ def refusals():
     bad = {
         'objective = "maximize nothing"': 'optimize.objective = "maximize nothing": "nothing" is neither a result column',
         'objective = "shrink glow_kg"': "expected \"minimize <quantity>\"",
-        'algorithm = "newton"': 'optimize.algorithm = "newton": expected one of slsqp, auglag',
+        'algorithm = "newton"': 'optimize.algorithm = "newton": must be one of slsqp, auglag',
         "target_fraction = 1.5": "optimize.target_fraction = 1.5: must be in (0, 1)",
         "seeds = 0": "optimize.seeds = 0",
         '[optimize.variables]\n"pitch.primary.rate_deg_s" = { min = -0.1, max = -0.6 }':
@@ -223,7 +223,7 @@ def refusals():
             "the study's value -0.459 deg/s lies outside [min, max] = [-0.3, -0.2]",
         "[optimize.constraints]\nperigee_km = { min = 150.0 }": "optimize.constraints.perigee_km = {...}: not a result column",
         "[optimize.seed_sweep]\n\"vehicle.payload_mass_kg\" = { values = [1.0e5] }":
-            "optimize.seed_sweep.vehicle.payload_mass_kg = {...}: not a continuous variable",
+            "optimize.seed_sweep.vehicle.payload_mass_kg = {...}: must be a continuous variable",
         "bogus = 1": "optimize.bogus",
     }
     base = f'[study]\nname = "bad"\nbase = "{CONFIG_A}"\n[optimize]\n'

@@ -10,7 +10,7 @@
 
 #include "engine/flight/flight.hpp"
 #include "engine/flight/shared_rise.hpp"
-#include "engine/design/design_parameters.hpp"
+#include "engine/design/design_space.hpp"
 #include "io/study/study.hpp"
 #include "result_bits.hpp"
 
@@ -25,14 +25,15 @@ const std::string kValidation = std::string(THEO_SOURCE_DIR) + "/studies/validat
 const std::vector<double> kPitchStarts_s{13.7, 0.5, 8.7, 10.0, 18.7, 9.7, 45.0, 16.0, 8.7};
 
 void check_against_fly(const theo::FlightConfig& base) {
-  const theo::DesignParameter start = theo::find_design_parameter("pitch_start_s", base, "test");
-  const theo::DesignParameter rate = theo::find_design_parameter("pitch_rate_deg_s", base, "test");
+  // Pitch start and rate as a design space of two sweep axes; each case set through it.
+  const theo::DesignSpace space({{theo::find_design_parameter("pitch_start_s", base, "test"), theo::GridValues{{0.0}}},
+                                 {theo::find_design_parameter("pitch_rate_deg_s", base, "test"), theo::GridValues{{0.0}}}});
   theo::SharedRise rise(base);
   theo::FlightConfig c = base;
   for (std::size_t i = 0; i < kPitchStarts_s.size(); ++i) {
     INFO("pitch start " << kPitchStarts_s[i] << " s");
-    start.apply(c, kPitchStarts_s[i]);
-    rate.apply(c, i % 2 ? -0.3 : -0.45);  // the rise is shared whatever follows it
+    const std::vector<double> point{kPitchStarts_s[i], i % 2 ? -0.3 : -0.45};  // the rise is shared whatever follows it
+    space.configure(c, point);
     const theo::FlightResult shared = rise.fly(c);
     const theo::FlightResult alone = theo::fly(c);
     REQUIRE(result_bits(shared) == result_bits(alone));

@@ -37,8 +37,8 @@ TEST_CASE("study loader: keys left out of [limits], [tolerances], [shroud] take 
   CHECK(st.flight.tolerances.flight_path_angle_rad == tol.flight_path_angle_rad);
   CHECK(st.flight.tolerances.partial_fpa_min_rad == tol.partial_fpa_min_rad);
   CHECK(st.flight.tolerances.partial_fpa_max_rad == tol.partial_fpa_max_rad);
-  CHECK(st.flight.heating_k_factor == 3.0);
-  CHECK(st.flight.shroud_jettison_heating_w_m2 == fc.shroud_jettison_heating_w_m2);
+  CHECK(st.flight.shroud.heating_k_factor == 3.0);
+  CHECK(st.flight.shroud.jettison_heating_w_m2 == fc.shroud.jettison_heating_w_m2);
   // The validation study gives no throttle and no booster factors: the structs' defaults.
   CHECK(st.flight.vehicle.stage1->engines.throttle == theo::LiquidCluster{}.throttle);
   CHECK(st.flight.vehicle.boosters->thrust_factor == theo::BoosterSet{}.thrust_factor);
@@ -65,8 +65,9 @@ TEST_CASE("study loader: design keys are checked with the registry's rule", "[st
       "pitch.secondary[1].duration_s",
   };
   for (const std::string& key : keys) {
-    const theo::DesignParameter rule = theo::design_parameter_rule(key);
-    INFO(key << " must be " << rule.constraint());
+    const theo::DesignParameter param = theo::design_parameter_rule(key);
+    const theo::ValueRange rule = param.range();  // in the key's study units
+    INFO(key << " must be " << param.constraint());
     REQUIRE(rule.lower > -1e300);  // every key above has a lower bound
     // Just outside the lower bound (the bound itself when open), and outside a finite upper bound.
     std::vector<double> outside{rule.lower_open ? rule.lower : rule.lower - 1.0};
@@ -75,7 +76,7 @@ TEST_CASE("study loader: design keys are checked with the registry's rule", "[st
       const std::string set = key + "=" + theo::number_text(v);
       INFO(set);
       REQUIRE_THROWS_WITH(theo::load_study(kValidation, {set}),
-                          Catch::Contains(key + " = ") && Catch::Contains("must be " + rule.constraint()));
+                          Catch::Contains(key + " = ") && Catch::Contains("must be " + param.constraint()));
     }
     // A closed bound is admitted by the loader as by the registry.
     if (!rule.upper_open && rule.upper < 1e300) {
@@ -83,6 +84,6 @@ TEST_CASE("study loader: design keys are checked with the registry's rule", "[st
       CHECK(theo::find_design_parameter(key, st.flight, "test").value_in(st.flight) == rule.upper);
     }
   }
-  CHECK(theo::design_parameter_rule("pitch_rate_deg_s").key == "pitch.primary.rate_deg_s");
+  CHECK(theo::design_parameter_rule("pitch_rate_deg_s").key() == "pitch.primary.rate_deg_s");
   CHECK_THROWS_AS(theo::design_parameter_rule("vehicle.core_diameter_m"), std::logic_error);
 }

@@ -165,7 +165,7 @@ TEST_CASE("pitch until_burnout: misuse is reported precisely", "[study]") {
   CHECK(contains(error_of(both), both.string() + ": pitch.secondary[1].duration_s = 50.0: give duration_s or until_burnout = true, not both"));
   const fs::path after = s.derived("after", "", head + "  { start_s = 133.0, until_burnout = true, rate_deg_s = -0.01 },\n"
                                                        "  { start_s = 300.0, duration_s = 5.0, rate_deg_s = -0.01 },\n]\n");
-  CHECK(contains(error_of(after), "pitch.secondary[2].start_s = 300: must be >= the end of pitch.secondary[1] (runs until burnout)"));
+  CHECK(contains(error_of(after), "pitch.secondary[2].start_s = 300.0: must be >= the end of pitch.secondary[1] (runs until burnout)"));
   const fs::path not_bool = s.derived("not_bool", "", head + "  { start_s = 133.0, until_burnout = 1, rate_deg_s = -0.01 },\n]\n");
   CHECK(contains(error_of(not_bool), "pitch.secondary[1].until_burnout = 1: expected true or false"));
   const fs::path primary = s.derived("primary", "", "[pitch.primary]\nuntil_burnout = true\n");

@@ -105,7 +105,7 @@ TEST_CASE("configuration library: [optimize] variables exist on each vehicle and
       const double design = p.value_in(st.flight);
       const toml::table& bounds = *node.as_table();
       if (const toml::array* values = bounds["values"].as_array()) {
-        CHECK(p.integer);
+        CHECK(p.integer());
         bool listed = false;
         for (const auto& v : *values) listed = listed || v.value<double>() == design;
         CHECK(listed);

@@ -277,7 +277,7 @@ pitch_start_s = { values = [9.5, 8.7] }
 )");
   const theo::SweepSpec s = spec_of(p);
   CHECK(s.case_limit == 1234);
-  const auto& ax = s.grid.axes();
+  const auto& ax = s.grid().axes();
   REQUIRE(ax.size() == 5);
   // Axes in file order, named by their study key paths (aliases resolved).
   CHECK(ax[0].name == "pitch.primary.rate_deg_s");
@@ -292,16 +292,16 @@ pitch_start_s = { values = [9.5, 8.7] }
   CHECK(ax[2].values == std::vector<double>{450000.0});
   CHECK(ax[3].values == std::vector<double>{9.5, 8.7});  // list order kept
   CHECK(ax[4].values == std::vector<double>{-0.13, -0.14});
-  CHECK(s.grid.case_count() == 3 * 2 * 1 * 2 * 2);
+  CHECK(s.grid().case_count() == 3 * 2 * 1 * 2 * 2);
 
   // The configurer sets the aliased fields absolutely; check against the study loaded with the
   // same values as --set.
   const theo::Study base = theo::load_study(p);
-  const std::uint64_t idx = s.grid.case_count() - 1;  // last case: -0.40, 3, 450000, 8.7, -0.14
-  REQUIRE(s.grid.values(idx) == std::vector<double>{-0.40, 3, 450000.0, 8.7, -0.14});
+  const std::uint64_t idx = s.grid().case_count() - 1;  // last case: -0.40, 3, 450000, 8.7, -0.14
+  REQUIRE(s.grid().values(idx) == std::vector<double>{-0.40, 3, 450000.0, 8.7, -0.14});
   theo::FlightConfig cfg = base.flight;
-  s.configure(cfg, s.grid.values(0));  // configs are reused: set another case first
-  s.configure(cfg, s.grid.values(idx));
+  s.space.configure(cfg, s.grid().values(0));  // configs are reused: set another case first
+  s.space.configure(cfg, s.grid().values(idx));
   const theo::Study direct = theo::load_study(
       p, {"pitch.primary.rate_deg_s=-0.40", "vehicle.boosters.count=3", "vehicle.stage2.propellant_mass_kg=450000.0",
           "pitch.primary.start_s=8.7", "pitch.secondary[3].rate_deg_s=-0.14"});
@@ -317,8 +317,8 @@ pitch_start_s = { values = [9.5, 8.7] }
 
   // --set can replace an axis (the documented way to shrink Table 2.4).
   const theo::SweepSpec s2 = spec_of(p, {"sweep.axes.pitch_rate_deg_s={values=[-0.41]}"});
-  CHECK(s2.grid.axes()[0].values == std::vector<double>{-0.41});
-  CHECK(s2.grid.case_count() == 8);
+  CHECK(s2.grid().axes()[0].values == std::vector<double>{-0.41});
+  CHECK(s2.grid().case_count() == 8);
 }
 
 TEST_CASE("read_sweep_spec: unknown keys and constraint violations", "[sweep][grid][spec]") {
@@ -449,7 +449,7 @@ pitch_length_s = { values = [13.5, 100.0] }
 pitch_start_s = { values = [7.0, 8.0] }
 pitch_length_s = { values = [13.5, 100.0] }
 )");
-    CHECK(spec_of(p).grid.case_count() == 4);
+    CHECK(spec_of(p).grid().case_count() == 4);
   }
   {
     // Secondary events overlapping each other: secondary[0] 108 + 30 > 133.

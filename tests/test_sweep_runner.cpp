@@ -61,7 +61,7 @@ Run run(const Fixture& f, int threads, const theo::SweepRunOptions& opt,
         std::atomic<bool>* stop_after_first = nullptr) {
   oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
   Run r;
-  r.returned = theo::run_sweep(f.study.flight, f.spec.grid, f.spec.configure, opt, [&](const theo::SweepBlock& b) {
+  r.returned = theo::run_sweep(f.study.flight, f.spec.space, opt, [&](const theo::SweepBlock& b) {
     r.blocks.push_back(b);
     if (stop_after_first) stop_after_first->store(true);
   });
@@ -86,7 +86,7 @@ void check_tiling(const Run& r, std::uint64_t begin, std::uint64_t end, std::siz
 
 TEST_CASE("run_sweep: index order, every case once, identical for 1 and 2 threads", "[sweep][runner]") {
   const Fixture f;
-  const std::uint64_t n = f.spec.grid.case_count();
+  const std::uint64_t n = f.spec.grid().case_count();
   REQUIRE(n == 72);
 
   theo::SweepRunOptions opt;
@@ -109,7 +109,7 @@ TEST_CASE("run_sweep: index order, every case once, identical for 1 and 2 thread
       const std::uint64_t index = one.blocks[b].first_case + i;
       INFO("case " << index);
       const theo::FlightResult ref =
-          theo::fly(theo::case_config(f.study.flight, f.spec.grid, f.spec.configure, index));
+          theo::fly(f.spec.space.case_config(f.study.flight, index));
       REQUIRE(result_bits(one.blocks[b].results[i]) == result_bits(ref));
       REQUIRE(result_bits(two.blocks[b].results[i]) == result_bits(ref));
       successes += ref.target_class == theo::TargetClass::Success;
@@ -147,7 +147,7 @@ TEST_CASE("run_sweep: sub-range and empty range", "[sweep][runner]") {
     for (std::size_t i = 0; i < b.results.size(); ++i) {
       const std::uint64_t index = b.first_case + i;
       REQUIRE(result_bits(b.results[i]) ==
-              result_bits(theo::fly(theo::case_config(f.study.flight, f.spec.grid, f.spec.configure, index))));
+              result_bits(theo::fly(f.spec.space.case_config(f.study.flight, index))));
     }
   }
   opt.begin = opt.end = 30;
@@ -158,7 +158,7 @@ TEST_CASE("run_sweep: sub-range and empty range", "[sweep][runner]") {
 
 TEST_CASE("run_sweep: a stop flag stops early on a block boundary", "[sweep][runner]") {
   const Fixture f;
-  const std::uint64_t n = f.spec.grid.case_count();
+  const std::uint64_t n = f.spec.grid().case_count();
   for (int threads : {1, 2}) {
     INFO("threads " << threads);
     std::atomic<bool> stop{false};
@@ -177,8 +177,8 @@ TEST_CASE("run_sweep: a stop flag stops early on a block boundary", "[sweep][run
     // What was delivered is right.
     for (const auto& b : r.blocks) {
       for (std::size_t i = 0; i < b.results.size(); ++i) {
-        REQUIRE(result_bits(b.results[i]) == result_bits(theo::fly(theo::case_config(
-                                            f.study.flight, f.spec.grid, f.spec.configure, b.first_case + i))));
+        REQUIRE(result_bits(b.results[i]) == result_bits(theo::fly(f.spec.space.case_config(
+                                            f.study.flight, b.first_case + i))));
       }
     }
   }

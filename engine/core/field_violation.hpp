@@ -1,25 +1,34 @@
 #pragma once
 /// A configuration field outside its allowed range, as the `violation()` of a configuration type
-/// (IntegratorOptions, LaunchSite, SuccessTolerances, StructuralLimits, InitialState) reports it:
-/// the type states each range once; its `validate()` throws with the field's name, and the study
-/// loader maps the field to its own key path instead.
+/// reports it: the type states each range once (a ValueRange, or a rule across its fields); its
+/// `validate()` throws with the field's path, and the study loader maps the path to the study key
+/// that gave the value (io/study/study.cpp), naming the file and the value as written.
 #include <optional>
 #include <string>
+#include <string_view>
 
-#include "engine/core/config_error.hpp"
-#include "engine/core/number_text.hpp"
+#include "engine/core/value_range.hpp"
 
 namespace theo {
 
 struct FieldViolation {
-  const char* field;       ///< member name, e.g. "max_dynamic_pressure_pa"
+  std::string field;       ///< path of the member from the reporting type, e.g. "stage1.throttle"
   double value;            ///< the member's value (NaN is outside every range)
-  const char* constraint;  ///< "in [1e-14, 1e-2]", "> 0", "in (0, 90] deg", ...
+  std::string constraint;  ///< "in [1e-14, 1e-2]", "> 0", "in (0, 90] deg", ...
 };
 
+/// A violation of `range` by `field` = `value`, or none.
+std::optional<FieldViolation> range_violation(std::string_view field, double value, const ValueRange& range);
+
+/// `v` with its field path prefixed by `prefix` ("vehicle" + "stage1.throttle" gives
+/// "vehicle.stage1.throttle").
+std::optional<FieldViolation> prefixed(std::string_view prefix, std::optional<FieldViolation> v);
+
+/// `key` as one segment of a field path: in double quotes when it holds dots (a design key such as
+/// "vehicle.stage1.propellant_mass_kg" naming a variable), as TOML writes such a key.
+std::string quoted_key(std::string_view key);
+
 /// Throws ConfigError "<field> = <value>: must be <constraint>" if `v` holds a violation.
-inline void throw_if_violated(const std::optional<FieldViolation>& v) {
-  if (v) throw ConfigError(std::string(v->field) + " = " + number_text(v->value) + ": must be " + v->constraint);
-}
+void throw_if_violated(const std::optional<FieldViolation>& v);
 
 }  // namespace theo

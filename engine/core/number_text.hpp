@@ -1,16 +1,21 @@
 #pragma once
-/// The one number-to-text helper: the shortest text that reads back as the same double
-/// ("10300", "0.06", "1e+30", "0.1" rather than "0.10000000000000001"), so every message names a
-/// value exactly as the program holds it.
-#include <charconv>
+/// THEO's one number formatter: every number a command prints, a message names or a text file
+/// (CSV, JSON, attribute) holds is written by one of these.
+///   number_text   the shortest text that reads back as the same double ("10300", "0.06", "1e+30",
+///                 "0.1" rather than "0.10000000000000001"): messages, CSV, JSON, exact values
+///   fixed_text    a fixed number of decimals for tables a person reads; "-" where not finite
+///                 ("inf" / "-inf" for infinities)
+///   json_number   number_text, or null where not finite (JSON has no NaN)
+///   duration_text a duration for a person: "12.3s", "4m05s", "1h02m03s"
 #include <string>
 
 namespace theo {
 
-inline std::string number_text(double value) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, res.ptr);
-}
+std::string number_text(double value);
+std::string fixed_text(double value, int decimals);
+std::string json_number(double value);
+std::string duration_text(double seconds);
+/// `value` rounded to `digits` significant decimal digits (for showing derived bounds).
+double rounded_to_digits(double value, int digits);
 
 }  // namespace theo

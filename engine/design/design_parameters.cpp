@@ -1,243 +1,242 @@
 #include "engine/design/design_parameters.hpp"
 
 #include <charconv>
-#include <cmath>
-#include <functional>
-#include <limits>
-#include <map>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 
 #include "engine/core/config_error.hpp"
-#include "engine/core/number_text.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
 
-namespace {
+/// How a row's '#' is read: none, a core stage's number (1 or 2), a secondary pitch event's index.
+enum class RowIndex { None, Stage, SecondaryEvent };
 
-constexpr double kUnbounded = 1e300;
-/// The largest admissible throttle setting [1] (study loader and sweeps alike).
-constexpr double kMaxThrottle = 1.2;
-
-PitchEvent& event(FlightConfig& c, const DesignParameter& p) {
-  return p.index < 0 ? c.pitch.primary : c.pitch.secondary[static_cast<std::size_t>(p.index)];
-}
-const PitchEvent& event(const FlightConfig& c, const DesignParameter& p) {
-  return p.index < 0 ? c.pitch.primary : c.pitch.secondary[static_cast<std::size_t>(p.index)];
-}
-CoreStage& stage(FlightConfig& c, const DesignParameter& p) {
-  return p.index == 1 ? *c.vehicle.stage1 : *c.vehicle.stage2;
-}
-const CoreStage& stage(const FlightConfig& c, const DesignParameter& p) {
-  return p.index == 1 ? *c.vehicle.stage1 : *c.vehicle.stage2;
-}
-
-DesignParameter make(std::string key, std::string units, bool integer, double lower, bool lower_open,
-                     double upper, bool upper_open, int index,
-                     double (*read)(const FlightConfig&, const DesignParameter&),
-                     void (*write)(FlightConfig&, const DesignParameter&, double)) {
-  DesignParameter p;
-  p.key = std::move(key);
-  p.units = std::move(units);
-  p.integer = integer;
-  p.lower = lower;
-  p.lower_open = lower_open;
-  p.upper = upper;
-  p.upper_open = upper_open;
-  p.index = index;
-  p.read = read;
-  p.write = write;
-  return p;
-}
-
-/// Secondary pitch event index of `text` (decimal digits), range-checked against `shape`'s events
-/// (no range check without a shape).
-std::size_t event_index(const std::string& text, const FlightConfig* shape,
-                        const std::function<void(const std::string&)>& fail) {
-  std::size_t i = 0;
-  const auto res = std::from_chars(text.data(), text.data() + text.size(), i);
-  const std::size_t count = shape ? shape->pitch.secondary.size() : std::numeric_limits<std::size_t>::max();
-  if (res.ec != std::errc() || res.ptr != text.data() + text.size() || i >= count) {
-    fail("secondary pitch event index " + text + " is out of range: the study has " +
-         std::to_string(count) + " secondary pitch events (indices 0.." +
-         (count == 0 ? std::string("none") : std::to_string(count - 1)) + ")");
-  }
-  return i;
-}
-
-}  // namespace
-
-bool DesignParameter::admits(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (integer && v != std::floor(v)) return false;
-  if (lower_open ? !(v > lower) : !(v >= lower)) return false;
-  if (upper_open ? !(v < upper) : !(v <= upper)) return false;
-  return true;
-}
-
-std::string DesignParameter::constraint() const {
-  const std::string kind = integer ? "an integer " : "";
-  const bool has_lower = lower > -kUnbounded, has_upper = upper < kUnbounded;
-  if (has_lower && has_upper) {
-    return kind + "in " + (lower_open ? "(" : "[") + number_text(lower) + ", " + number_text(upper) +
-           (upper_open ? ")" : "]");
-  }
-  if (has_lower) return kind + (lower_open ? "> " : ">= ") + number_text(lower);
-  if (has_upper) return kind + (upper_open ? "< " : "<= ") + number_text(upper);
-  return integer ? "an integer" : "finite";
-}
-
-bool is_pitch_program_key(const std::string& canonical_key) { return canonical_key.starts_with("pitch."); }
-
-std::string canonical_design_key(const std::string& key) {
-  static const std::map<std::string, std::string> aliases = {
-      {"pitch_start_s", "pitch.primary.start_s"},
-      {"pitch_length_s", "pitch.primary.duration_s"},
-      {"pitch_rate_deg_s", "pitch.primary.rate_deg_s"},
-      {"stage1_propellant_kg", "vehicle.stage1.propellant_mass_kg"},
-      {"stage2_propellant_kg", "vehicle.stage2.propellant_mass_kg"},
-  };
-  const auto alias = aliases.find(key);
-  return alias == aliases.end() ? key : alias->second;
-}
+/// One row of the registry. `pattern` is the canonical key with '#' where a stage number or a
+/// secondary event index goes; `range` is the owning type's, in SI, and `si_per_unit` turns the
+/// study's value into SI (deg to rad), so a value is admitted exactly when the type would admit
+/// the value it becomes.
+struct DesignParameterRow {
+  std::string_view pattern;
+  std::string_view units;
+  ValueRange range;
+  double si_per_unit;
+  FirstChanged first_changed;
+  RowIndex index;
+  /// Why `shape` has no such parameter (no stage 2, no such pitch event, ...); empty if it has.
+  std::string (*unavailable)(const FlightConfig& shape, int index);
+  double (*read)(const FlightConfig& config, int index);       ///< SI
+  void (*write)(FlightConfig& config, int index, double value);  ///< SI
+};
 
 namespace {
 
-/// The parameter for canonical key `k`. With a `shape`, also checks that the stage, booster set or
-/// pitch event it names exists there (and may be varied); without one, only the key's pattern.
-DesignParameter lookup_design_parameter(const std::string& k, const FlightConfig* shape,
-                                        const std::function<void(const std::string&)>& fail) {
-  constexpr double kDeg = units::kRadPerDeg;
-  constexpr double inf = kUnbounded;
-  std::smatch m;
-  if (shape && shape->initial_state && (k.starts_with("pitch.") || k.starts_with("launch_site."))) {
-    fail(k + ": the study starts from [initial_state]: it has no pitch program and no launch site");
-  }
+constexpr double kDeg = units::kRadPerDeg;
+constexpr std::string_view kNoPitchProgram =
+    ": the study starts from [initial_state]: it has no pitch program and no launch site";
 
-  static const std::regex pitch_re(R"(pitch\.(primary|secondary\[(\d+)\])\.(start_s|duration_s|rate_deg_s))");
-  if (std::regex_match(k, m, pitch_re)) {
-    const int i = m[1] == "primary" ? -1 : static_cast<int>(event_index(m[2], shape, fail));
-    const std::string field = m[3];
-    if (field == "start_s") {
-      return make(k, "s", false, 0, false, inf, false, i,
-                  [](const FlightConfig& c, const DesignParameter& p) { return event(c, p).start_s; },
-                  [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).start_s = v; });
-    }
-    if (field == "duration_s") {
-      if (shape && i >= 0 && shape->pitch.secondary[static_cast<std::size_t>(i)].until_burnout) {
-        fail("pitch.secondary[" + std::to_string(i) +
-             "] runs until burnout (until_burnout = true): its end follows the vehicle, it has no duration_s");
-      }
-      return make(k, "s", false, 0, true, inf, false, i,
-                  [](const FlightConfig& c, const DesignParameter& p) { return event(c, p).duration_s; },
-                  [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).duration_s = v; });
-    }
-    return make(k, "deg/s", false, -inf, false, inf, false, i,
-                [](const FlightConfig& c, const DesignParameter& p) { return event(c, p).rate_rad_s / kDeg; },
-                [](FlightConfig& c, const DesignParameter& p, double v) { event(c, p).rate_rad_s = v * kDeg; });
-  }
+// Accessors, each written once and shared by the rows they serve (index -1: the primary event).
+PitchEvent& event(FlightConfig& c, int i) { return i < 0 ? c.pitch.primary : c.pitch.secondary[std::size_t(i)]; }
+const PitchEvent& event(const FlightConfig& c, int i) {
+  return i < 0 ? c.pitch.primary : c.pitch.secondary[std::size_t(i)];
+}
+CoreStage& stage(FlightConfig& c, int n) { return n == 1 ? *c.vehicle.stage1 : *c.vehicle.stage2; }
+const CoreStage& stage(const FlightConfig& c, int n) { return n == 1 ? *c.vehicle.stage1 : *c.vehicle.stage2; }
 
-  static const std::regex stage_re(R"(vehicle\.stage([12])\.(propellant_mass_kg|inert_mass_kg|engine_count|throttle))");
-  if (std::regex_match(k, m, stage_re)) {
-    const int n = m[1] == "1" ? 1 : 2;
-    const std::optional<CoreStage>* st = !shape ? nullptr : n == 1 ? &shape->vehicle.stage1 : &shape->vehicle.stage2;
-    if (st && !*st) fail("the vehicle has no stage" + std::to_string(n));
-    const std::string field = m[2];
-    if (field == "propellant_mass_kg") {
-      return make(k, "kg", false, 0, true, inf, false, n,
-                  [](const FlightConfig& c, const DesignParameter& p) { return stage(c, p).propellant_mass_kg; },
-                  [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).set_propellant_mass(v); });
-    }
-    if (field == "inert_mass_kg") {
-      if (st && (*st)->inert_fraction) fail("stage" + std::to_string(n) + " inert mass is given as inert_fraction");
-      return make(k, "kg", false, 0, false, inf, false, n,
-                  [](const FlightConfig& c, const DesignParameter& p) { return stage(c, p).inert_mass_kg; },
-                  [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).inert_mass_kg = v; });
-    }
-    if (field == "engine_count") {
-      return make(k, "1", true, 1, false, inf, false, n,
-                  [](const FlightConfig& c, const DesignParameter& p) { return double(stage(c, p).engines.engine_count); },
-                  [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).engines.engine_count = int(v); });
-    }
-    return make(k, "1", false, 0, true, kMaxThrottle, false, n,
-                [](const FlightConfig& c, const DesignParameter& p) { return stage(c, p).engines.throttle; },
-                [](FlightConfig& c, const DesignParameter& p, double v) { stage(c, p).engines.throttle = v; });
+std::string event_unavailable(const FlightConfig& shape, int i) {
+  if (shape.initial_state) return std::string(kNoPitchProgram);
+  const std::size_t count = shape.pitch.secondary.size();
+  if (i >= 0 && std::size_t(i) >= count) {
+    return "secondary pitch event index " + std::to_string(i) + " is out of range: the study has " +
+           std::to_string(count) + " secondary pitch events (indices 0.." +
+           (count == 0 ? std::string("none") : std::to_string(count - 1)) + ")";
   }
-
-  static const std::regex booster_re(R"(vehicle\.boosters\.(count|thrust_factor|burn_time_scale))");
-  if (std::regex_match(k, m, booster_re)) {
-    if (shape && !shape->vehicle.boosters) fail("the vehicle has no boosters");
-    const std::string field = m[1];
-    if (field == "count") {
-      return make(k, "1", true, 1, false, inf, false, 0,
-                  [](const FlightConfig& c, const DesignParameter&) { return double(c.vehicle.boosters->count); },
-                  [](FlightConfig& c, const DesignParameter&, double v) { c.vehicle.boosters->count = int(v); });
-    }
-    if (field == "thrust_factor") {
-      return make(k, "1", false, 0, true, inf, false, 0,
-                  [](const FlightConfig& c, const DesignParameter&) { return c.vehicle.boosters->thrust_factor; },
-                  [](FlightConfig& c, const DesignParameter&, double v) { c.vehicle.boosters->thrust_factor = v; });
-    }
-    return make(k, "1", false, 0, true, inf, false, 0,
-                [](const FlightConfig& c, const DesignParameter&) { return c.vehicle.boosters->burn_time_scale; },
-                [](FlightConfig& c, const DesignParameter&, double v) { c.vehicle.boosters->burn_time_scale = v; });
-  }
-  if (k == "vehicle.payload_mass_kg") {
-    return make(k, "kg", false, 0, false, inf, false, 0,
-                [](const FlightConfig& c, const DesignParameter&) { return c.vehicle.payload_mass_kg; },
-                [](FlightConfig& c, const DesignParameter&, double v) { c.vehicle.payload_mass_kg = v; });
-  }
-  if (k == "vehicle.shroud_mass_kg") {
-    return make(k, "kg", false, 0, false, inf, false, 0,
-                [](const FlightConfig& c, const DesignParameter&) { return c.vehicle.shroud_mass_kg; },
-                [](FlightConfig& c, const DesignParameter&, double v) { c.vehicle.shroud_mass_kg = v; });
-  }
-  if (k == "target.altitude_m") {
-    return make(k, "m", false, 0, true, inf, false, 0,
-                [](const FlightConfig& c, const DesignParameter&) { return c.target.altitude_m; },
-                [](FlightConfig& c, const DesignParameter&, double v) { c.target.altitude_m = v; });
-  }
-  if (k == "launch_site.azimuth_deg") {
-    return make(k, "deg", false, 0, false, 360, true, 0,
-                [](const FlightConfig& c, const DesignParameter&) { return c.site.azimuth_rad / kDeg; },
-                [](FlightConfig& c, const DesignParameter&, double v) { c.site.azimuth_rad = v * kDeg; });
-  }
-  std::string list;
-  for (const auto& p : design_parameter_list()) list += "\n  " + p;
-  fail("not a design parameter; these can be swept or optimized:" + list);
   return {};
 }
+std::string duration_unavailable(const FlightConfig& shape, int i) {
+  if (std::string why = event_unavailable(shape, i); !why.empty()) return why;
+  if (i >= 0 && shape.pitch.secondary[std::size_t(i)].until_burnout) {
+    return "pitch.secondary[" + std::to_string(i) +
+           "] runs until burnout (until_burnout = true): its end follows the vehicle, it has no duration_s";
+  }
+  return {};
+}
+std::string stage_unavailable(const FlightConfig& shape, int n) {
+  const bool present = n == 1 ? shape.vehicle.stage1.has_value() : shape.vehicle.stage2.has_value();
+  return present ? std::string() : "the vehicle has no stage" + std::to_string(n);
+}
+std::string inert_mass_unavailable(const FlightConfig& shape, int n) {
+  if (std::string why = stage_unavailable(shape, n); !why.empty()) return why;
+  return stage(shape, n).inert_fraction ? "stage" + std::to_string(n) + " inert mass is given as inert_fraction"
+                                        : std::string();
+}
+std::string boosters_unavailable(const FlightConfig& shape, int) {
+  return shape.vehicle.boosters ? std::string() : "the vehicle has no boosters";
+}
+std::string site_unavailable(const FlightConfig& shape, int) {
+  return shape.initial_state ? std::string(kNoPitchProgram) : std::string();
+}
+std::string always_available(const FlightConfig&, int) { return {}; }
+
+double event_start(const FlightConfig& c, int i) { return event(c, i).start_s; }
+void set_event_start(FlightConfig& c, int i, double v) { event(c, i).start_s = v; }
+double event_duration(const FlightConfig& c, int i) { return event(c, i).duration_s; }
+void set_event_duration(FlightConfig& c, int i, double v) { event(c, i).duration_s = v; }
+double event_rate(const FlightConfig& c, int i) { return event(c, i).rate_rad_s; }
+void set_event_rate(FlightConfig& c, int i, double v) { event(c, i).rate_rad_s = v; }
+
+const DesignParameterRow kRows[] = {
+    {"pitch.primary.start_s", "s", PitchEvent::kStart, 1.0, FirstChanged::PitchProgram,
+     RowIndex::None, event_unavailable, event_start, set_event_start},
+    {"pitch.primary.duration_s", "s", PitchEvent::kDuration, 1.0, FirstChanged::PitchProgram,
+     RowIndex::None, duration_unavailable, event_duration, set_event_duration},
+    {"pitch.primary.rate_deg_s", "deg/s", PitchEvent::kRate, kDeg, FirstChanged::PitchProgram,
+     RowIndex::None, event_unavailable, event_rate, set_event_rate},
+    {"pitch.secondary[#].start_s", "s", PitchEvent::kStart, 1.0, FirstChanged::PitchProgram,
+     RowIndex::SecondaryEvent, event_unavailable, event_start, set_event_start},
+    {"pitch.secondary[#].duration_s", "s", PitchEvent::kDuration, 1.0, FirstChanged::PitchProgram,
+     RowIndex::SecondaryEvent, duration_unavailable, event_duration, set_event_duration},
+    {"pitch.secondary[#].rate_deg_s", "deg/s", PitchEvent::kRate, kDeg, FirstChanged::PitchProgram,
+     RowIndex::SecondaryEvent, event_unavailable, event_rate, set_event_rate},
+    {"vehicle.stage#.propellant_mass_kg", "kg", CoreStage::kPropellantMass, 1.0, FirstChanged::Ignition,
+     RowIndex::Stage, stage_unavailable, [](const FlightConfig& c, int n) { return stage(c, n).propellant_mass_kg; },
+     [](FlightConfig& c, int n, double v) { stage(c, n).set_propellant_mass(v); }},
+    {"vehicle.stage#.inert_mass_kg", "kg", CoreStage::kInertMass, 1.0, FirstChanged::Ignition, RowIndex::Stage,
+     inert_mass_unavailable, [](const FlightConfig& c, int n) { return stage(c, n).inert_mass_kg; },
+     [](FlightConfig& c, int n, double v) { stage(c, n).inert_mass_kg = v; }},
+    {"vehicle.stage#.engine_count", "1", LiquidCluster::kEngineCount, 1.0, FirstChanged::Ignition,
+     RowIndex::Stage, stage_unavailable,
+     [](const FlightConfig& c, int n) { return double(stage(c, n).engines.engine_count); },
+     [](FlightConfig& c, int n, double v) { stage(c, n).engines.engine_count = int(v); }},
+    {"vehicle.stage#.throttle", "1", LiquidCluster::kThrottle, 1.0, FirstChanged::Ignition, RowIndex::Stage,
+     stage_unavailable, [](const FlightConfig& c, int n) { return stage(c, n).engines.throttle; },
+     [](FlightConfig& c, int n, double v) { stage(c, n).engines.throttle = v; }},
+    {"vehicle.boosters.count", "1", BoosterSet::kCount, 1.0, FirstChanged::Ignition, RowIndex::None,
+     boosters_unavailable, [](const FlightConfig& c, int) { return double(c.vehicle.boosters->count); },
+     [](FlightConfig& c, int, double v) { c.vehicle.boosters->count = int(v); }},
+    {"vehicle.boosters.thrust_factor", "1", BoosterSet::kThrustFactor, 1.0, FirstChanged::Ignition,
+     RowIndex::None, boosters_unavailable, [](const FlightConfig& c, int) { return c.vehicle.boosters->thrust_factor; },
+     [](FlightConfig& c, int, double v) { c.vehicle.boosters->thrust_factor = v; }},
+    {"vehicle.boosters.burn_time_scale", "1", BoosterSet::kBurnTimeScale, 1.0, FirstChanged::Ignition,
+     RowIndex::None, boosters_unavailable,
+     [](const FlightConfig& c, int) { return c.vehicle.boosters->burn_time_scale; },
+     [](FlightConfig& c, int, double v) { c.vehicle.boosters->burn_time_scale = v; }},
+    {"vehicle.payload_mass_kg", "kg", Vehicle::kPayloadMass, 1.0, FirstChanged::Ignition, RowIndex::None,
+     always_available, [](const FlightConfig& c, int) { return c.vehicle.payload_mass_kg; },
+     [](FlightConfig& c, int, double v) { c.vehicle.payload_mass_kg = v; }},
+    {"vehicle.shroud_mass_kg", "kg", Vehicle::kShroudMass, 1.0, FirstChanged::Ignition, RowIndex::None,
+     always_available, [](const FlightConfig& c, int) { return c.vehicle.shroud_mass_kg; },
+     [](FlightConfig& c, int, double v) { c.vehicle.shroud_mass_kg = v; }},
+    {"target.altitude_m", "m", TargetOrbit::kAltitude, 1.0, FirstChanged::Ignition, RowIndex::None,
+     always_available, [](const FlightConfig& c, int) { return c.target.altitude_m; },
+     [](FlightConfig& c, int, double v) { c.target.altitude_m = v; }},
+    {"launch_site.azimuth_deg", "deg", LaunchSite::kAzimuth, kDeg, FirstChanged::Ignition, RowIndex::None,
+     site_unavailable, [](const FlightConfig& c, int) { return c.site.azimuth_rad; },
+     [](FlightConfig& c, int, double v) { c.site.azimuth_rad = v; }},
+};
+
+/// The thesis's five variables by their short names (its Table 2.4), and the keys they stand for.
+constexpr std::pair<std::string_view, std::string_view> kAliases[] = {
+    {"pitch_start_s", "pitch.primary.start_s"},
+    {"pitch_length_s", "pitch.primary.duration_s"},
+    {"pitch_rate_deg_s", "pitch.primary.rate_deg_s"},
+    {"stage1_propellant_kg", "vehicle.stage1.propellant_mass_kg"},
+    {"stage2_propellant_kg", "vehicle.stage2.propellant_mass_kg"},
+};
+
+/// The row whose pattern `key` (canonical) matches, and the index its '#' stands for.
+std::optional<std::pair<const DesignParameterRow*, int>> match(std::string_view key) {
+  for (const DesignParameterRow& row : kRows) {
+    const std::size_t hash = row.pattern.find('#');
+    if (hash == std::string_view::npos) {
+      if (key == row.pattern) return std::pair{&row, -1};
+      continue;
+    }
+    const std::string_view head = row.pattern.substr(0, hash), tail = row.pattern.substr(hash + 1);
+    if (key.size() <= head.size() + tail.size() || !key.starts_with(head) || !key.ends_with(tail)) continue;
+    const std::string_view digits = key.substr(head.size(), key.size() - head.size() - tail.size());
+    int index = 0;
+    const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+    if (res.ec != std::errc() || res.ptr != digits.data() + digits.size() || index < 0) continue;
+    if (row.index == RowIndex::Stage && index != 1 && index != 2) continue;
+    return std::pair{&row, index};
+  }
+  return std::nullopt;
+}
+
+[[noreturn]] void not_a_design_parameter(const std::string& key, const std::string& where) {
+  std::string list;
+  for (const std::string& line : design_parameter_list()) list += "\n  " + line;
+  throw ConfigError(where + ": " + key + ": not a design parameter; these can be swept or optimized:" + list);
+}
 
 }  // namespace
 
-DesignParameter find_design_parameter(const std::string& key, const FlightConfig& base,
-                                      const std::string& where) {
-  return lookup_design_parameter(canonical_design_key(key), &base,
-                                 [&](const std::string& why) { throw ConfigError(where + ": " + why); });
+std::string_view DesignParameter::units() const { return row_->units; }
+
+ValueRange DesignParameter::range() const {
+  // The type's range in study units: bounds divided by the unit's size in SI; shown as the type shows it.
+  ValueRange r = row_->range;
+  r.lower /= row_->si_per_unit;
+  r.upper /= row_->si_per_unit;
+  r.display_per_si *= row_->si_per_unit;
+  return r;
+}
+
+FirstChanged DesignParameter::first_changed() const { return row_->first_changed; }
+
+double DesignParameter::value_in(const FlightConfig& config) const {
+  return row_->read(config, index_) / row_->si_per_unit;
+}
+
+void DesignParameter::apply(FlightConfig& config, double value) const {
+  row_->write(config, index_, value * row_->si_per_unit);
+}
+
+std::string canonical_design_key(const std::string& key) {
+  for (const auto& [alias, canonical] : kAliases) {
+    if (key == alias) return std::string(canonical);
+  }
+  return key;
+}
+
+DesignParameter find_design_parameter(const std::string& key, const FlightConfig& shape, const std::string& where) {
+  const std::string k = canonical_design_key(key);
+  const auto found = match(k);
+  if (!found) not_a_design_parameter(k, where);
+  const auto [row, index] = *found;
+  if (std::string why = row->unavailable(shape, index); !why.empty()) {
+    throw ConfigError(where + ": " + (why.starts_with(":") ? k + why : why));
+  }
+  return DesignParameter(row, index, k);
 }
 
 DesignParameter design_parameter_rule(const std::string& key) {
-  DesignParameter p = lookup_design_parameter(canonical_design_key(key), nullptr, [&](const std::string& why) {
-    throw std::logic_error("design_parameter_rule(\"" + key + "\"): " + why);
-  });
-  p.read = nullptr;  // bound to no configuration shape: a rule, not an accessor
-  p.write = nullptr;
-  return p;
+  const std::string k = canonical_design_key(key);
+  const auto found = match(k);
+  if (!found) throw std::logic_error("design_parameter_rule(\"" + key + "\"): not a design parameter");
+  return DesignParameter(found->first, found->second, k);
 }
 
+bool is_design_key(const std::string& key) { return match(canonical_design_key(key)).has_value(); }
+
 std::vector<std::string> design_parameter_list() {
-  return {"pitch.primary.start_s [s] (alias pitch_start_s)",
-          "pitch.primary.duration_s [s] (alias pitch_length_s)",
-          "pitch.primary.rate_deg_s [deg/s] (alias pitch_rate_deg_s)",
-          "pitch.secondary[i].start_s / duration_s / rate_deg_s",
-          "vehicle.stage1.propellant_mass_kg [kg] (alias stage1_propellant_kg)",
-          "vehicle.stage2.propellant_mass_kg [kg] (alias stage2_propellant_kg)",
-          "vehicle.stage1|stage2.inert_mass_kg [kg], .engine_count, .throttle",
-          "vehicle.boosters.count, .thrust_factor, .burn_time_scale",
-          "vehicle.payload_mass_kg [kg], vehicle.shroud_mass_kg [kg]",
-          "target.altitude_m [m]", "launch_site.azimuth_deg [deg]"};
+  std::vector<std::string> lines;
+  for (const DesignParameterRow& row : kRows) {
+    std::string pattern(row.pattern);
+    if (const auto hash = pattern.find('#'); hash != std::string::npos) {
+      pattern.replace(hash, 1, row.index == RowIndex::Stage ? "1|2" : "i");
+    }
+    const DesignParameter p(&row, row.index == RowIndex::Stage ? 1 : -1, pattern);
+    std::string aliases;
+    for (const auto& [alias, canonical] : kAliases) {
+      if (match(canonical) && match(canonical)->first == &row) {
+        aliases += (aliases.empty() ? " (alias " : ", ") + std::string(alias) + " for " + std::string(canonical);
+      }
+    }
+    lines.push_back(pattern + " [" + std::string(row.units) + "] " + p.constraint() + (aliases.empty() ? "" : aliases + ")"));
+  }
+  return lines;
 }
 
 }  // namespace theo

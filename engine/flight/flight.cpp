@@ -146,7 +146,7 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
 double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m2) const {
   switch (k) {
     case kLiftoff: return 1.0;
-    case kJettison: return s_.mode.shroud_attached ? heating_w_m2 - c_.shroud_jettison_heating_w_m2 : 1.0;
+    case kJettison: return s_.mode.shroud_attached ? heating_w_m2 - c_.shroud.jettison_heating_w_m2 : 1.0;
     case kGroundImpact: return altitude_m + 0.01;  // 1 cm below the pad
     default: {
       // The alpha limit's region (thesis §3.2.3): crossing the ceiling either way is an event.

@@ -3,6 +3,19 @@
 namespace theo {
 
 std::optional<FieldViolation> FlightConfig::violation() const {
+  if (auto v = prefixed("vehicle", vehicle.violation())) return v;
+  if (initial_state) {
+    if (auto v = prefixed("initial_state", initial_state->violation())) return v;
+  } else {
+    if (auto v = prefixed("launch_site", site.violation())) return v;
+    if (auto v = prefixed("pitch", pitch.violation())) return v;
+  }
+  if (auto v = prefixed("target", target.violation())) return v;
+  if (auto v = prefixed("tolerances", tolerances.violation())) return v;
+  if (auto v = prefixed("limits", limits.violation())) return v;
+  if (auto v = prefixed("integrator", integrator.violation())) return v;
+  if (auto v = prefixed("shroud", shroud.violation())) return v;
+  if (auto v = range_violation("max_flight_time_s", max_flight_time_s, kMaxFlightTime)) return v;
   if (integrator.relative_tolerance_after_boosters && !vehicle.boosters) {
     return FieldViolation{"integrator.relative_tolerance_after_boosters", *integrator.relative_tolerance_after_boosters,
                           "unset: the vehicle has no boosters to separate"};

@@ -11,6 +11,7 @@
 #include "engine/models/mission.hpp"
 #include "engine/models/pitch_program.hpp"
 #include "engine/models/planet.hpp"
+#include "engine/models/shroud.hpp"
 #include "engine/core/units.hpp"
 #include "engine/models/vehicle.hpp"
 
@@ -30,18 +31,18 @@ struct FlightConfig {
   SuccessTolerances tolerances;
   StructuralLimits limits;
   IntegratorOptions integrator;
-  /// Shroud jettison when the heating rate of thesis Eq. 3.5 falls to this after its peak [W/m^2]
-  /// (thesis §3.2.4: 0.1 BTU/ft^2/s, Isakowitz et al. 2004).
-  double shroud_jettison_heating_w_m2 = 0.1 * units::kWattPerM2PerBtuPerFt2S;
-  /// k-factor of the free-molecular heating rate q_dot = k * q * V (thesis Eq. 3.5: 2).
-  double heating_k_factor = 2.0;
+  /// When the shroud is dropped, and the heating indicator's k.
+  ShroudJettison shroud;
   /// The flight stops with status time_limit at this mission time [s].
   double max_flight_time_s = 3000.0;
+  static constexpr ValueRange kMaxFlightTime = ranges::kPositive;
 
-  /// The first rule across this configuration's parts that it breaks, with the field named by its
-  /// path from here ("integrator.relative_tolerance_after_boosters"); each part's own ranges are
-  /// that part's `violation()`. The one such rule: a tolerance from booster separation on needs a
-  /// vehicle with boosters (without, it would never apply, silently).
+  /// The first rule this configuration breaks, the field named by its path from here
+  /// ("vehicle.stage1.throttle", "pitch.secondary[2].start_s", "limits.max_dynamic_pressure_pa"):
+  /// each part's own `violation()` (the vehicle; the launch site and pitch program, or the initial
+  /// state; target, tolerances, limits, integrator, shroud), max_flight_time_s, then the rule
+  /// across parts: a tolerance from booster separation on needs a vehicle with boosters (without,
+  /// it would never apply, silently). None when every rule holds.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError naming the field, its value and the rule (FieldViolation).
   void validate() const;

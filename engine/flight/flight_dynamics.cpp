@@ -35,7 +35,7 @@ EIGEN_STRONG_INLINE AirData air_data(const FlightConfig& c, double altitude_m, c
   const double speed_m_s = lifted_off ? v_rel.norm() : 0.0;
   const AtmosphereState air = c.atmosphere.at(altitude_m, cur.atmosphere);
   const double dynamic_pressure_pa = 0.5 * air.density_kg_m3 * speed_m_s * speed_m_s;
-  return {speed_m_s, air, dynamic_pressure_pa, c.heating_k_factor * dynamic_pressure_pa * speed_m_s};
+  return {speed_m_s, air, dynamic_pressure_pa, c.shroud.heating_k_factor * dynamic_pressure_pa * speed_m_s};
 }
 }  // namespace
 
@@ -263,7 +263,7 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
   out.speed_rel_m_s2 = a_rel.dot(p.v_rel_hat);
   out.dynamic_pressure_pa_s =
       0.5 * density_rate * speed * speed + p.air.density_kg_m3 * speed * out.speed_rel_m_s2;
-  out.heating_w_m2_s = c_.heating_k_factor * (out.dynamic_pressure_pa_s * speed +
+  out.heating_w_m2_s = c_.shroud.heating_k_factor * (out.dynamic_pressure_pa_s * speed +
                                               p.dynamic_pressure_pa * out.speed_rel_m_s2);
 
   // |alpha| = angle between the body axis b and v_hat: cos|alpha| = b . v_hat, so

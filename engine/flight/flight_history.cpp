@@ -9,6 +9,14 @@
 
 namespace theo {
 
+std::optional<FieldViolation> OutputOptions::violation(double max_flight_time_s) const {
+  if (!(history_interval_s >= kMinHistoryInterval_s && max_flight_time_s / history_interval_s <= kMaxHistorySamples)) {
+    return FieldViolation{"history_interval_s", history_interval_s,
+                          ">= 1e-3 s and >= integrator.max_flight_time_s / 1e7"};
+  }
+  return std::nullopt;
+}
+
 FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const FlightMode& mode,
                          const Planet& planet) {
   FlightSample s{};

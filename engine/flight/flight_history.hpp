@@ -1,9 +1,11 @@
 #pragma once
 /// The full time history of one flight (the modern mav.out): one sample per output instant with
 /// every state and derived quantity. Columns are described once, here, for every writer.
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "engine/core/field_violation.hpp"
 #include "engine/flight/flight_dynamics.hpp"
 
 namespace theo {
@@ -39,8 +41,21 @@ struct HistoryColumn {
 };
 std::span<const HistoryColumn> history_columns();
 
+/// What a study's [output] asks of a recorded history.
+struct OutputOptions {
+  double history_interval_s = 1.0;  ///< sample spacing [s]; event instants are always added
+
+  /// At least 1 ms, so that t + interval advances t...
+  static constexpr double kMinHistoryInterval_s = 1e-3;
+  /// ... and at most this many samples (~40 doubles each) over the longest flight.
+  static constexpr double kMaxHistorySamples = 1e7;
+  /// history_interval_s outside [kMinHistoryInterval_s, ...) or giving more than kMaxHistorySamples
+  /// over a flight of `max_flight_time_s`, or none.
+  std::optional<FieldViolation> violation(double max_flight_time_s) const;
+};
+
 struct FlightHistory {
-  double interval_s = 1.0;  ///< output spacing [s]; event instants are always added
+  double interval_s = OutputOptions{}.history_interval_s;  ///< output spacing [s]; event instants are always added
   std::vector<FlightSample> samples;
 };
 

@@ -22,6 +22,12 @@ std::string_view to_string(FlightStatus s);
 enum class TargetClass : std::int8_t { Fail = 0, Partial = 1, Success = 2 };
 std::string_view to_string(TargetClass c);
 
+/// Within the structural limits: every limit's flag set (each flag is "margin >= 0"). The one
+/// statement of "within limits", for a flight's record and for a results file's columns alike.
+constexpr bool within_limits(bool dynamic_pressure_ok, bool alpha_ok, bool q_alpha_ok) {
+  return dynamic_pressure_ok && alpha_ok && q_alpha_ok;
+}
+
 struct FlightResult {
   FlightStatus status = FlightStatus::Burnout;
   TargetClass target_class = TargetClass::Fail;
@@ -94,7 +100,7 @@ struct FlightResult {
   bool dynamic_pressure_ok = true;
   bool alpha_ok = true;
   bool q_alpha_ok = true;
-  bool limits_ok() const { return dynamic_pressure_ok && alpha_ok && q_alpha_ok; }
+  bool limits_ok() const { return within_limits(dynamic_pressure_ok, alpha_ok, q_alpha_ok); }
 
   // Target miss.
   double target_altitude_m = 0.0;

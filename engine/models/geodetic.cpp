@@ -46,14 +46,8 @@ Geodetic geodetic_from_earth_fixed(const Eigen::Vector3d& r, double a, double b)
 
 std::optional<FieldViolation> position_violation(const char* latitude_field, double latitude_rad,
                                                  const char* longitude_field, double longitude_rad) {
-  constexpr double kDeg = units::kRadPerDeg;
-  if (!(latitude_rad >= -90.0 * kDeg && latitude_rad <= 90.0 * kDeg)) {
-    return FieldViolation{latitude_field, latitude_rad, "in [-90, 90] deg"};
-  }
-  if (!(longitude_rad >= -180.0 * kDeg && longitude_rad <= 360.0 * kDeg)) {
-    return FieldViolation{longitude_field, longitude_rad, "in [-180, 360] deg"};
-  }
-  return std::nullopt;
+  if (auto v = range_violation(latitude_field, latitude_rad, kLatitudeRange)) return v;
+  return range_violation(longitude_field, longitude_rad, kLongitudeRange);
 }
 
 NedFrame ned_frame(double lat, double lon) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "engine/core/field_violation.hpp"
+#include "engine/core/units.hpp"
 
 namespace theo {
 
@@ -26,8 +27,14 @@ Eigen::Vector3d earth_fixed_from_geodetic(const Geodetic& g, double a_m, double 
 /// (|r| > 50 km), with no iteration.
 Geodetic geodetic_from_earth_fixed(const Eigen::Vector3d& r_m, double a_m, double b_m);
 
-/// The range a configured position must lie in: latitude [rad] in [-90, 90] deg, longitude [rad]
-/// in [-180, 360] deg (east positive; either way of counting a full turn). The violation names
+/// Latitude [rad]: [-90, 90] deg.
+inline constexpr ValueRange kLatitudeRange{-90.0 * units::kRadPerDeg, 90.0 * units::kRadPerDeg, false, false,
+                                           false, units::kDegPerRad, " deg"};
+/// Longitude [rad], east positive, either way of counting a full turn: [-180, 360] deg.
+inline constexpr ValueRange kLongitudeRange{-180.0 * units::kRadPerDeg, 360.0 * units::kRadPerDeg, false, false,
+                                            false, units::kDegPerRad, " deg"};
+
+/// The range a configured position must lie in: kLatitudeRange and kLongitudeRange. The violation names
 /// `latitude_field` or `longitude_field`; none when both are in range (NaN is out of range).
 std::optional<FieldViolation> position_violation(const char* latitude_field, double latitude_rad,
                                                  const char* longitude_field, double longitude_rad);

@@ -20,8 +20,7 @@ std::optional<FieldViolation> LaunchSite::violation() const {
   if (auto v = position_violation("geocentric_latitude_rad", geocentric_latitude_rad, "longitude_rad", longitude_rad)) {
     return v;
   }
-  if (!std::isfinite(azimuth_rad)) return FieldViolation{"azimuth_rad", azimuth_rad, "finite"};
-  return std::nullopt;
+  return range_violation("azimuth_rad", azimuth_rad, kAzimuth);
 }
 
 void LaunchSite::validate() const { throw_if_violated(violation()); }

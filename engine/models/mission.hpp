@@ -13,9 +13,10 @@ struct LaunchSite {
   double longitude_rad = 0.0;            ///< pad longitude, east positive [rad]
   double azimuth_rad = 0.5 * units::kPi; ///< launch azimuth, compass heading (0 north, pi/2 east) [rad]
 
-  /// The first field outside its range: latitude in [-90, 90] deg, longitude in [-180, 360] deg,
-  /// a finite azimuth (any heading flies; the design-parameter registry bounds the study's
-  /// `azimuth_deg` to [0, 360)). None when all are in range.
+  /// A compass heading, each direction once: [0, 360) deg.
+  static constexpr ValueRange kAzimuth{0.0, 2.0 * units::kPi, false, true, false, units::kDegPerRad, " deg"};
+  /// The first field outside its range: latitude in [-90, 90] deg, longitude in [-180, 360] deg
+  /// (engine/models/geodetic.hpp), the azimuth in kAzimuth. None when all are in range.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;
@@ -23,6 +24,10 @@ struct LaunchSite {
 
 struct TargetOrbit {
   double altitude_m = 400000.0;  ///< target burnout altitude above the ellipsoid [m] (thesis: 400 km)
+
+  static constexpr ValueRange kAltitude = ranges::kPositive;
+  /// altitude_m outside kAltitude, or none.
+  std::optional<FieldViolation> violation() const { return range_violation("altitude_m", altitude_m, kAltitude); }
 };
 
 /// Success and partial-success tolerances (thesis §2.5.1).

@@ -3,7 +3,11 @@
 /// secondary pitch events, each a constant pitch rate over an interval, with gravity turns (alpha = 0)
 /// between them. Times are mission elapsed time since ignition [s].
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "engine/core/field_violation.hpp"
 
 namespace theo {
 
@@ -19,6 +23,12 @@ struct PitchEvent {
   double end_s() const {
     return until_burnout ? std::numeric_limits<double>::infinity() : start_s + duration_s;
   }
+
+  static constexpr ValueRange kStart = ranges::kNonNegative;
+  static constexpr ValueRange kDuration = ranges::kPositive;
+  static constexpr ValueRange kRate = ranges::kFinite;
+  /// The first field outside its range (start_s, duration_s unless until_burnout, rate_rad_s), or none.
+  std::optional<FieldViolation> violation() const;
 };
 
 struct PitchProgram {
@@ -32,6 +42,15 @@ struct PitchProgram {
   /// (events must be in time order and disjoint; an event after an `until_burnout` one always
   /// overlaps it), or -1 if there is none.
   int first_overlap() const;
+  /// The first rule broken, the field named by its path from here ("secondary[2].start_s"): each
+  /// event's ranges; the primary event may not run until burnout; events in time order and
+  /// disjoint (the one statement of that rule's message). None when every rule holds.
+  std::optional<FieldViolation> violation() const;
+  /// The name of event `i` of events(): "pitch.primary", "pitch.secondary[0]", ... (its study key).
+  static std::string event_name(std::size_t i);
+  /// The order rule's violation by secondary event `i` = `after` starting before `before` (the
+  /// event ahead of it) ends: the one statement of that rule's message.
+  static FieldViolation overlap_violation(std::size_t i, const PitchEvent& before, const PitchEvent& after);
 };
 
 }  // namespace theo

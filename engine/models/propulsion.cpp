@@ -6,6 +6,32 @@
 
 namespace theo {
 
+std::optional<FieldViolation> LiquidEngineSpec::violation() const {
+  if (auto v = range_violation("vacuum_thrust_n", vacuum_thrust_n, kVacuumThrust)) return v;
+  if (auto v = range_violation("vacuum_isp_s", vacuum_isp_s, kVacuumIsp)) return v;
+  return range_violation("nozzle_exit_area_m2", nozzle_exit_area_m2, kNozzleExitArea);
+}
+
+std::optional<FieldViolation> LiquidCluster::violation() const {
+  if (auto v = engine.violation()) return v;
+  if (auto v = range_violation("engine_count", engine_count, kEngineCount)) return v;
+  return range_violation("throttle", throttle, kThrottle);
+}
+
+std::optional<FieldViolation> SolidMotorSpec::violation() const {
+  if (auto v = range_violation("vacuum_isp_s", vacuum_isp_s, kVacuumIsp)) return v;
+  if (auto v = range_violation("nozzle_exit_area_m2", nozzle_exit_area_m2, kNozzleExitArea)) return v;
+  if (auto v = range_violation("inert_mass_kg", inert_mass_kg, kInertMass)) return v;
+  return range_violation("diameter_m", diameter_m, kDiameter);
+}
+
+std::optional<FieldViolation> BoosterSet::violation() const {
+  if (auto v = motor.violation()) return v;
+  if (auto v = range_violation("count", count, kCount)) return v;
+  if (auto v = range_violation("thrust_factor", thrust_factor, kThrustFactor)) return v;
+  return range_violation("burn_time_scale", burn_time_scale, kBurnTimeScale);
+}
+
 double LiquidCluster::mass_flow_kg_s() const {
   return vacuum_thrust_n() / (engine.vacuum_isp_s * units::kStandardGravity_m_s2);
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/field_violation.hpp"
 #include "engine/core/table1d.hpp"
 
 namespace theo {
@@ -23,13 +24,27 @@ struct LiquidEngineSpec {
   double vacuum_thrust_n = 0.0;      ///< vacuum thrust at 100% throttle [N]
   double vacuum_isp_s = 0.0;         ///< vacuum specific impulse [s]
   double nozzle_exit_area_m2 = 0.0;  ///< nozzle exit area A_e [m^2]
+
+  static constexpr ValueRange kVacuumThrust = ranges::kPositive;
+  static constexpr ValueRange kVacuumIsp = ranges::kPositive;
+  static constexpr ValueRange kNozzleExitArea = ranges::kNonNegative;
+  /// The first field outside its range (vacuum_thrust_n, vacuum_isp_s, nozzle_exit_area_m2), or none.
+  std::optional<FieldViolation> violation() const;
 };
 
 /// A cluster of identical liquid engines firing at one throttle setting.
 struct LiquidCluster {
   LiquidEngineSpec engine;
   int engine_count = 1;
-  double throttle = 1.0;  ///< fraction of rated vacuum thrust [-], in (0, 1.2]
+  double throttle = 1.0;  ///< fraction of rated vacuum thrust [-], in kThrottle
+
+  static constexpr ValueRange kEngineCount = ranges::kCount;
+  /// Up to 120 % of rated thrust: the upper end of what throttleable engines are rated for
+  /// (approximation, because the thesis gives no throttle range; RS-25 flew 104.5-109 %).
+  static constexpr ValueRange kThrottle{0.0, 1.2, true, false};
+  /// The first field outside its range: the engine's (engine.violation(), fields named as the
+  /// engine's), engine_count, throttle; or none.
+  std::optional<FieldViolation> violation() const;
 
   /// Total thrust at ambient pressure p_a [Pa]: count * (throttle*T_vac - p_a*A_e), >= 0.
   /// The thesis's Eq. 4.6 subtracts the ambient-pressure loss p_a*A_e; throttling lowers chamber
@@ -55,6 +70,14 @@ struct SolidMotorSpec {
   double nozzle_exit_area_m2 = 0.0;  ///< nozzle exit area per motor [m^2]
   double inert_mass_kg = 0.0;        ///< burnt-out motor mass dropped at separation [kg]
   double diameter_m = 0.0;           ///< case diameter (adds to the reference area) [m]
+
+  static constexpr ValueRange kVacuumIsp = ranges::kPositive;
+  static constexpr ValueRange kNozzleExitArea = ranges::kNonNegative;
+  static constexpr ValueRange kInertMass = ranges::kNonNegative;
+  static constexpr ValueRange kDiameter = ranges::kPositive;
+  /// The first field outside its range (vacuum_isp_s, nozzle_exit_area_m2, inert_mass_kg,
+  /// diameter_m), or none. The thrust curve is checked where it is read (a CSV table).
+  std::optional<FieldViolation> violation() const;
 };
 
 /// Thrust and mass flow of a booster set at one instant.
@@ -71,6 +94,13 @@ struct BoosterSet {
   int count = 0;
   double thrust_factor = 1.0;    ///< k [-]
   double burn_time_scale = 1.0;  ///< s [-]
+
+  static constexpr ValueRange kCount = ranges::kCount;
+  static constexpr ValueRange kThrustFactor = ranges::kPositive;
+  static constexpr ValueRange kBurnTimeScale = ranges::kPositive;
+  /// The first field outside its range: the motor's (fields named as the motor's), count,
+  /// thrust_factor, burn_time_scale; or none.
+  std::optional<FieldViolation> violation() const;
 
   /// Time since ignition at which the motors are exhausted [s].
   double burn_time_s() const;

@@ -17,6 +17,35 @@ void CoreStage::set_propellant_mass(double propellant_kg) {
   if (inert_fraction) inert_mass_kg = inert_mass_from_fraction_kg(*inert_fraction, propellant_kg);
 }
 
+std::optional<FieldViolation> CoreStage::violation() const {
+  if (auto v = engines.violation()) return v;
+  if (auto v = range_violation("propellant_mass_kg", propellant_mass_kg, kPropellantMass)) return v;
+  if (inert_fraction) {
+    if (auto v = range_violation("inert_fraction", *inert_fraction, kInertFraction)) return v;
+  }
+  return range_violation("inert_mass_kg", inert_mass_kg, kInertMass);
+}
+
+std::optional<FieldViolation> Vehicle::violation() const {
+  if (boosters) {
+    if (auto v = prefixed("boosters", boosters->violation())) return v;
+  }
+  if (stage1) {
+    if (auto v = prefixed("stage1", stage1->violation())) return v;
+  }
+  if (stage2) {
+    if (auto v = prefixed("stage2", stage2->violation())) return v;
+  }
+  if (auto v = range_violation("payload_mass_kg", payload_mass_kg, kPayloadMass)) return v;
+  if (auto v = range_violation("shroud_mass_kg", shroud_mass_kg, kShroudMass)) return v;
+  if (auto v = range_violation("core_diameter_m", core_diameter_m, kCoreDiameter)) return v;
+  if (!(final_stage_inert_mass_kg() + payload_mass_kg > 0)) {
+    return FieldViolation{"payload_mass_kg", payload_mass_kg,
+                          "> 0 when the last stage's inert mass is 0 (the vehicle would burn out with no mass left)"};
+  }
+  return std::nullopt;
+}
+
 double Vehicle::glow_kg() const {
   double m = payload_mass_kg + shroud_mass_kg;
   if (boosters) m += boosters->loaded_mass_kg();

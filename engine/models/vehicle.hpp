@@ -17,6 +17,13 @@ struct CoreStage {
   /// If set, inert mass follows the propellant: m_i = eps m_p / (1 - eps) (thesis §7.2.2).
   std::optional<double> inert_fraction;
 
+  static constexpr ValueRange kPropellantMass = ranges::kPositive;
+  static constexpr ValueRange kInertMass = ranges::kNonNegative;
+  static constexpr ValueRange kInertFraction = ranges::kFractionOpen;
+  /// The first field outside its range: the engines' (engine_count, throttle, the engine's
+  /// vacuum_thrust_n, ...), propellant_mass_kg, inert_fraction, inert_mass_kg; or none.
+  std::optional<FieldViolation> violation() const;
+
   /// Sets the propellant and, if the inert mass is given as a fraction, the inert mass with it.
   void set_propellant_mass(double propellant_kg);
 
@@ -35,6 +42,16 @@ struct Vehicle {
   double payload_mass_kg = 0.0;
   double shroud_mass_kg = 0.0;      ///< jettisoned when aerodynamic heating has fallen off
   double core_diameter_m = 0.0;     ///< core cross-section for the reference area [m]
+
+  static constexpr ValueRange kPayloadMass = ranges::kNonNegative;
+  static constexpr ValueRange kShroudMass = ranges::kNonNegative;
+  static constexpr ValueRange kCoreDiameter = ranges::kPositive;
+  /// The first rule broken, with the field's path from here ("stage1.throttle",
+  /// "boosters.count", "payload_mass_kg"): each element's own ranges, then the payload, shroud and
+  /// core diameter, then the final mass: a vehicle whose last element has no inert mass needs a
+  /// payload (it would burn out with no mass left). A vehicle without propulsion is an unpowered
+  /// body (its payload is its mass). None when every rule holds.
+  std::optional<FieldViolation> violation() const;
 
   /// Gross lift-off weight (mass) [kg]: propellant + inert + payload + shroud + booster masses
   /// (thesis §7.2.3).

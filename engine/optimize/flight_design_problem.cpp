@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 
@@ -19,6 +20,21 @@ double (*column_getter(const std::string& name))(const FlightResult&) {
 
 }  // namespace
 
+std::optional<FieldViolation> FlightDesignSpec::violation() const {
+  if (auto v = range_violation("target_fraction", target_fraction, kTargetFraction)) return v;
+  for (const DesignDimension& d : variables.dimensions()) {
+    const std::string field = "variables." + quoted_key(d.parameter.key());
+    const Interval* bounds = std::get_if<Interval>(&d.domain);
+    if (!bounds) return FieldViolation{field, NAN, "{ min = ..., max = ... }: a continuous variable"};
+    if (!d.parameter.admits(bounds->min)) return FieldViolation{field + ".min", bounds->min, d.parameter.constraint()};
+    if (!d.parameter.admits(bounds->max)) return FieldViolation{field + ".max", bounds->max, d.parameter.constraint()};
+    if (!(bounds->min < bounds->max)) {
+      return FieldViolation{field + ".max", bounds->max, "> min = " + number_text(bounds->min)};
+    }
+  }
+  return std::nullopt;
+}
+
 std::string to_string(const DesignObjective& objective) {
   switch (objective.sense) {
     case ObjectiveSense::None: return "none";
@@ -32,9 +48,7 @@ FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spe
     : base_(std::move(base)), spec_(std::move(spec)) {
   const DesignObjective& obj = spec_.objective;
   if (obj.sense != ObjectiveSense::None) {
-    for (std::size_t i = 0; i < spec_.variables.size(); ++i) {
-      if (spec_.variables[i].parameter.key == obj.quantity) objective_variable_ = static_cast<int>(i);
-    }
+    if (const auto i = spec_.variables.index_of(obj.quantity)) objective_variable_ = static_cast<int>(*i);
     if (objective_variable_ < 0) objective_column_ = column_getter(obj.quantity);
     if (objective_variable_ < 0 && !objective_column_) {
       throw ConfigError("objective quantity \"" + obj.quantity +
@@ -46,17 +60,17 @@ FlightDesignProblem::FlightDesignProblem(FlightConfig base, FlightDesignSpec spe
     if (!get) throw ConfigError("constraint \"" + b.column + "\" is not a result column");
     bound_columns_.push_back(get);
   }
-  for (const DesignVariable& v : spec_.variables) {
-    nlp_.lower.push_back(v.min);
-    nlp_.upper.push_back(v.max);
+  for (const DesignDimension& d : spec_.variables.dimensions()) {
+    const Interval& bounds = std::get<Interval>(d.domain);
+    nlp_.lower.push_back(bounds.min);
+    nlp_.upper.push_back(bounds.max);
   }
   nlp_.equality_count = 3;
   nlp_.inequality_count = 3 + 2 * spec_.constraints.size();
   nlp_.equality_tolerance = spec_.target_fraction;
   // Objective scale: the quantity's magnitude at the base design, so f ~ 1.
   if (obj.sense != ObjectiveSense::None) {
-    std::vector<double> x0;
-    for (const DesignVariable& v : spec_.variables) x0.push_back(v.parameter.value_in(base_));
+    const DesignPoint x0 = spec_.variables.point_in(base_);
     const double at_base = objective_variable_ >= 0 ? x0[std::size_t(objective_variable_)]
                                                     : objective_column_(fly(base_));
     objective_scale_ = std::isfinite(at_base) && std::abs(at_base) > 0 ? std::abs(at_base) : 1.0;
@@ -74,7 +88,7 @@ NlpValues FlightDesignProblem::record(std::span<const double> x, const FlightRes
 
 FlightConfig FlightDesignProblem::config_at(std::span<const double> x) const {
   FlightConfig c = base_;
-  for (std::size_t i = 0; i < spec_.variables.size(); ++i) spec_.variables[i].parameter.apply(c, x[i]);
+  spec_.variables.configure(c, x);
   return c;
 }
 

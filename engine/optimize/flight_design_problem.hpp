@@ -1,7 +1,7 @@
 #pragma once
 /// A launch-vehicle design as an NlpProblem (the thesis's Chapter 7 question: the lightest vehicle
 /// that reaches the target orbit inside the structural limits):
-///   x        the continuous design variables, each a key of the design-parameter registry with bounds
+///   x        the continuous design variables: a design space of intervals (engine/design/design_space.hpp)
 ///   f        the objective quantity (a result column such as glow_kg, or a design variable such
 ///            as vehicle.payload_mass_kg) divided by its magnitude at the base design, negated to maximize
 ///   h (= 0)  altitude, inertial speed (vs circular at the target) and inertial flight-path-angle
@@ -19,14 +19,9 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/optimize/nlp_problem.hpp"
-#include "engine/design/design_parameters.hpp"
+#include "engine/design/design_space.hpp"
 
 namespace theo {
-
-struct DesignVariable {
-  DesignParameter parameter;
-  double min = 0.0, max = 0.0;  ///< bounds in the parameter's study units, min < max
-};
 
 /// A bound on one result column (engine/flight/flight_result_columns.hpp), SI units.
 struct ResultBound {
@@ -49,8 +44,15 @@ struct FlightDesignSpec {
   DesignObjective objective;
   /// Targets are met when each miss is within this fraction of its [tolerances] band.
   double target_fraction = 0.01;
-  std::vector<DesignVariable> variables;  ///< continuous variables (integers are fixed in the base)
+  /// The continuous variables: every dimension an Interval (integers are fixed in the base).
+  DesignSpace variables;
   std::vector<ResultBound> constraints;
+
+  static constexpr ValueRange kTargetFraction = ranges::kFractionOpen;
+  /// The first rule broken (target_fraction in (0, 1); every dimension an interval, min < max,
+  /// both ends admitted by its parameter), the field named "target_fraction" or
+  /// "variables.<key>.min" / ".max"; or none.
+  std::optional<FieldViolation> violation() const;
 };
 
 class FlightDesignProblem {

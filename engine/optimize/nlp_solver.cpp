@@ -1,5 +1,6 @@
 #include "engine/optimize/nlp_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/config_error.hpp"
@@ -13,24 +14,33 @@ std::unique_ptr<NlpSolver> make_auglag_solver(const NlpOptions& options);
 
 std::vector<std::string> nlp_algorithms() { return {"slsqp", "auglag"}; }
 
-void NlpOptions::validate() const {
-  const auto fail = [](const std::string& field, const std::string& value, const std::string& why) {
-    throw ConfigError(field + " = " + value + ": " + why);
-  };
-  bool known = false;
+namespace {
+
+std::string algorithm_list() {
   std::string list;
-  for (const auto& a : nlp_algorithms()) {
-    known = known || a == algorithm;
-    list += (list.empty() ? "" : ", ") + a;
+  for (const auto& a : nlp_algorithms()) list += (list.empty() ? "" : ", ") + a;
+  return list;
+}
+
+}  // namespace
+
+std::optional<FieldViolation> NlpOptions::violation() const {
+  const auto known = nlp_algorithms();
+  if (std::find(known.begin(), known.end(), algorithm) == known.end()) {
+    return FieldViolation{"algorithm", NAN, "one of " + algorithm_list()};
   }
-  if (!known) fail("algorithm", "\"" + algorithm + "\"", "expected one of " + list);
-  if (max_evaluations < 1) fail("max_evaluations", std::to_string(max_evaluations), "must be >= 1");
-  const auto positive = [&](const char* field, double v, double hi) {
-    if (!(v > 0 && v < hi)) fail(field, number_text(v), "must be in (0, " + number_text(hi) + ")");
-  };
-  positive("x_tolerance", x_tolerance, 1.0);
-  positive("gradient_step", gradient_step, 0.5);
-  positive("inequality_tolerance", inequality_tolerance, 1.0);
+  if (auto v = range_violation("max_evaluations", double(max_evaluations), kMaxEvaluations)) return v;
+  if (auto v = range_violation("x_tolerance", x_tolerance, kXTolerance)) return v;
+  if (auto v = range_violation("gradient_step", gradient_step, kGradientStep)) return v;
+  return range_violation("inequality_tolerance", inequality_tolerance, kInequalityTolerance);
+}
+
+void NlpOptions::validate() const {
+  const auto v = violation();
+  if (v && v->field == "algorithm") {
+    throw ConfigError("algorithm = \"" + algorithm + "\": expected one of " + algorithm_list());
+  }
+  throw_if_violated(v);
 }
 
 const char* to_string(NlpTermination t) {

@@ -8,9 +8,11 @@
 #include <atomic>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/core/field_violation.hpp"
 #include "engine/optimize/nlp_problem.hpp"
 
 namespace theo {
@@ -29,6 +31,13 @@ struct NlpOptions {
   /// Raised by SIGINT / SIGTERM (null: never): no new evaluation starts, the solve ends
   /// `Interrupted` with what it has (evaluations already started are finished).
   const std::atomic<bool>* stop = nullptr;
+  static constexpr ValueRange kMaxEvaluations = ranges::kCount;
+  static constexpr ValueRange kXTolerance = ranges::kFractionOpen;
+  static constexpr ValueRange kGradientStep{0.0, 0.5, true, true};
+  static constexpr ValueRange kInequalityTolerance = ranges::kFractionOpen;
+  /// The first field outside its range: algorithm (not one of nlp_algorithms(); value NaN),
+  /// max_evaluations, x_tolerance, gradient_step, inequality_tolerance; or none.
+  std::optional<FieldViolation> violation() const;
   /// Throws ConfigError naming the field, its value and the constraint.
   void validate() const;
 };

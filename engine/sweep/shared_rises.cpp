@@ -3,15 +3,14 @@
 #include <bit>
 
 #include "engine/flight/flight.hpp"
-#include "engine/design/design_parameters.hpp"
 
 namespace theo {
 
-SharedRises::SharedRises(const SweepGrid& grid) {
+SharedRises::SharedRises(const DesignSpace& space) {
   std::size_t pitch_cases = 1, other_cases = 1;
-  for (std::size_t k = 0; k < grid.axes().size(); ++k) {
-    const std::size_t n = grid.axes()[k].values.size();
-    if (is_pitch_program_key(grid.axes()[k].name)) {
+  for (std::size_t k = 0; k < space.size(); ++k) {
+    const std::size_t n = space.grid().axes()[k].values.size();
+    if (space.dimensions()[k].parameter.first_changed() == FirstChanged::PitchProgram) {
       pitch_cases *= n;
     } else {
       other_axes_.push_back(k);

@@ -1,6 +1,7 @@
 #pragma once
-/// A sweep task's SharedRise per vehicle: the cases of a grid that agree on every axis but the
-/// pitch-program ones (engine/design/design_parameters.hpp, is_pitch_program_key) fly the same
+/// A sweep task's SharedRise per vehicle: the cases of a grid that agree on every axis but those
+/// whose parameter first changes the pitch program (engine/design/design_parameters.hpp,
+/// FirstChanged::PitchProgram) fly the same
 /// vertical rise, so each task flies it once per such combination and every case on from its
 /// last breakpoint before the case's first pitch event. Results are fly()'s bit for bit, so
 /// which task flies which case changes nothing.
@@ -13,7 +14,7 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/flight/shared_rise.hpp"
-#include "engine/design/sweep_grid.hpp"
+#include "engine/design/design_space.hpp"
 
 namespace theo {
 
@@ -23,15 +24,16 @@ inline constexpr std::size_t kMaxSharedRises = 1024;
 
 class SharedRises {
  public:
-  /// Shares where `grid` has a pitch-program axis of more than one value and at most
-  /// kMaxSharedRises combinations of its other axes; otherwise every case is flown on its own.
-  explicit SharedRises(const SweepGrid& grid);
+  /// Shares where the grid of `space` (every dimension a sweep axis) has a pitch-program axis of
+  /// more than one value and at most kMaxSharedRises combinations of its other axes; otherwise
+  /// every case is flown on its own.
+  explicit SharedRises(const DesignSpace& space);
 
   /// fly(config) for the case whose axis values are `values` (config already configured with them).
   FlightResult fly(const FlightConfig& config, const std::vector<double>& values);
 
  private:
-  std::vector<std::size_t> other_axes_;  ///< the axes that are not pitch-program keys
+  std::vector<std::size_t> other_axes_;  ///< the axes that change the flight from ignition
   bool sharing_ = false;
   /// By the bit patterns of the values on other_axes_ (so 0 and -0 are different vehicles).
   std::map<std::vector<std::uint64_t>, std::unique_ptr<SharedRise>> rises_;

@@ -13,15 +13,8 @@
 
 namespace theo {
 
-FlightConfig case_config(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
-                         std::uint64_t case_index) {
-  FlightConfig cfg = base;
-  configure(cfg, grid.values(case_index));
-  return cfg;
-}
-
-std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
-                        const SweepRunOptions& options, const std::function<void(const SweepBlock&)>& sink) {
+std::uint64_t run_sweep(const FlightConfig& base, const DesignSpace& space, const SweepRunOptions& options,
+                        const std::function<void(const SweepBlock&)>& sink) {
   if (options.end <= options.begin) return options.begin;
   const std::size_t chunk = std::max<std::size_t>(1, options.chunk_cases);
   const std::size_t tokens = options.max_blocks_in_flight > 0
@@ -31,7 +24,8 @@ std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const C
   std::uint64_t delivered = options.begin;
   // Each worker's vertical rises, kept across its chunks (results do not depend on which worker
   // flies a case: SharedRise gives fly()'s bits).
-  oneapi::tbb::enumerable_thread_specific<SharedRises> rises([&grid] { return SharedRises(grid); });
+  oneapi::tbb::enumerable_thread_specific<SharedRises> rises([&space] { return SharedRises(space); });
+  const SweepGrid& grid = space.grid();
 
   oneapi::tbb::parallel_pipeline(
       tokens,
@@ -57,7 +51,7 @@ std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const C
                 SharedRises& shared = rises.local();
                 for (std::size_t i = 0; i < block->results.size(); ++i) {
                   const std::vector<double> values = grid.values(block->first_case + i);
-                  configure(cfg, values);
+                  space.configure(cfg, values);
                   block->results[i] = shared.fly(cfg, values);
                 }
                 return block;

@@ -8,15 +8,11 @@
 #include <functional>
 #include <vector>
 
+#include "engine/design/design_space.hpp"
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
-#include "engine/design/sweep_grid.hpp"
 
 namespace theo {
-
-/// Sets the swept parameters of `config` to `values` (one per grid axis, in axis order). Must set
-/// every swept field absolutely (not relative to the current value): configs are reused.
-using CaseConfigurer = std::function<void(FlightConfig& config, const std::vector<double>& values)>;
 
 struct SweepBlock {
   std::uint64_t first_case = 0;        ///< index of results[0]
@@ -30,14 +26,11 @@ struct SweepRunOptions {
   const std::atomic<bool>* stop = nullptr;  ///< when set, no new chunk starts (clean interrupt)
 };
 
-/// Flies cases [begin, end) of `grid` on the current oneTBB arena (limit threads with
-/// tbb::global_control). Calls `sink` serially, in index order. Returns the index one past the
-/// last case handed to the sink (== end unless stopped or the sink threw).
-std::uint64_t run_sweep(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
-                        const SweepRunOptions& options, const std::function<void(const SweepBlock&)>& sink);
-
-/// The configuration of one case (for re-flying a row).
-FlightConfig case_config(const FlightConfig& base, const SweepGrid& grid, const CaseConfigurer& configure,
-                         std::uint64_t case_index);
+/// Flies cases [begin, end) of the grid of `space` (every dimension a sweep axis) on the current
+/// oneTBB arena (limit threads with tbb::global_control). Calls `sink` serially, in index order.
+/// Returns the index one past the last case handed to the sink (== end unless stopped or the sink
+/// threw).
+std::uint64_t run_sweep(const FlightConfig& base, const DesignSpace& space, const SweepRunOptions& options,
+                        const std::function<void(const SweepBlock&)>& sink);
 
 }  // namespace theo

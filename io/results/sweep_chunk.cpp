@@ -61,10 +61,10 @@ std::uint64_t sweep_chunk_count(std::uint64_t case_count) {
   return (case_count + kSweepChunkRows - 1) / kSweepChunkRows;
 }
 
-std::optional<EncodedChunk> fly_sweep_chunk(const FlightConfig& base, const SweepGrid& grid,
-                                            const CaseConfigurer& configure, std::uint64_t index,
+std::optional<EncodedChunk> fly_sweep_chunk(const FlightConfig& base, const DesignSpace& space, std::uint64_t index,
                                             std::size_t task_cases, const std::atomic<bool>* stop,
                                             std::uint64_t count_from) {
+  const SweepGrid& grid = space.grid();
   EncodedChunk chunk;
   chunk.index = index;
   const std::uint64_t begin = chunk.first_row();
@@ -77,7 +77,7 @@ std::optional<EncodedChunk> fly_sweep_chunk(const FlightConfig& base, const Swee
   opt.end = end;
   opt.chunk_cases = task_cases;
   opt.stop = stop;
-  const std::uint64_t done = run_sweep(base, grid, configure, opt, [&](const SweepBlock& b) {
+  const std::uint64_t done = run_sweep(base, space, opt, [&](const SweepBlock& b) {
     append_sweep_rows(raw, grid, b.first_case, b.results);
     for (std::size_t i = 0; i < b.results.size(); ++i) {
       chunk.successes += b.first_case + i >= count_from && b.results[i].target_class == TargetClass::Success;

@@ -46,12 +46,11 @@ struct EncodedChunk {
 /// Number of chunks of a grid of `case_count` cases.
 std::uint64_t sweep_chunk_count(std::uint64_t case_count);
 
-/// Flies chunk `index` of `grid` with run_sweep (tasks of `task_cases` cases on the current oneTBB
+/// Flies chunk `index` of the grid of `space` with run_sweep (tasks of `task_cases` cases on the current oneTBB
 /// arena) and encodes it; successes are counted from case `count_from` on (rows before it were
 /// committed by an earlier run and are flown again only to rebuild the chunk). Empty when `stop`
 /// was raised before the chunk was complete.
-std::optional<EncodedChunk> fly_sweep_chunk(const FlightConfig& base, const SweepGrid& grid,
-                                            const CaseConfigurer& configure, std::uint64_t index,
+std::optional<EncodedChunk> fly_sweep_chunk(const FlightConfig& base, const DesignSpace& space, std::uint64_t index,
                                             std::size_t task_cases, const std::atomic<bool>* stop,
                                             std::uint64_t count_from = 0);
 

@@ -120,9 +120,9 @@ FilterSelection write_sweep_filter(const std::filesystem::path& source, const st
     const SweepSpec spec = read_sweep_spec(study);
     for (const auto& [name, index] : {std::pair{"best_miss", sel.best_miss}, std::pair{"min_glow", sel.min_glow}}) {
       if (!index) continue;
-      const FlightConfig cfg = case_config(study.flight, spec.grid, spec.configure, *index);
+      const FlightConfig cfg = spec.space.case_config(study.flight, *index);
       FlightHistory history;
-      history.interval_s = study.history_interval_s;
+      history.interval_s = study.output.history_interval_s;
       const FlightResult r = fly(cfg, &history);
       write_flight_group(top, name, history, r);
       hdf5::Group::open(top, name).set_attribute("case_index", static_cast<std::int64_t>(*index));

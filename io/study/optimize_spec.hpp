@@ -28,23 +28,21 @@
 
 namespace theo {
 
-/// An integer design variable: each value is a separate (outer-loop) combination.
-struct IntegerDesignVariable {
-  DesignParameter parameter;
-  std::vector<double> values;
-};
-
 struct OptimizeSpec {
-  FlightDesignSpec design;                     ///< objective, targets, continuous variables, bounds
-  std::vector<IntegerDesignVariable> integers; ///< enumerated, first key outermost
+  FlightDesignSpec design;   ///< objective, targets, continuous variables (intervals), bounds
+  /// The integer variables, each an IntegerChoices dimension: every combination (first key
+  /// outermost) is a problem of its own.
+  DesignSpace integers;
   NlpOptions solver;
-  std::size_t seeds = 4;                       ///< seeds optimized per integer combination
-  std::optional<SweepSpec> seed_sweep;         ///< axes over continuous variables
+  std::size_t seeds = 4;                ///< seeds optimized per integer combination
+  std::optional<SweepSpec> seed_sweep;  ///< sweep axes over continuous variables, within their bounds
 
-  /// Number of integer combinations (1 when there are no integer variables).
-  std::size_t combination_count() const;
-  /// The integer values of combination `k` (first variable outermost).
-  std::vector<double> combination(std::size_t k) const;
+  static constexpr ValueRange kSeeds = ranges::kCount;
+  /// The first rule broken, the field named by its path from [optimize] ("target_fraction",
+  /// "max_evaluations", "variables.<key>.max", "seed_sweep.<key>", "seeds"): the design spec's,
+  /// the solver's, the seed count, and every seed-sweep axis a continuous variable with its
+  /// values inside the variable's bounds. None when every rule holds.
+  std::optional<FieldViolation> violation() const;
 };
 
 /// Reads the study's `[optimize]` table; throws ConfigError (file, key path, value, expectation).

@@ -14,7 +14,6 @@
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
-#include "engine/design/design_parameters.hpp"
 #include "io/study/atmosphere_csv.hpp"
 #include "io/study/catalog.hpp"
 #include "io/study/csv_table.hpp"
@@ -26,56 +25,41 @@ namespace {
 
 constexpr double kDeg = units::kRadPerDeg;
 
-/// A study key that names a configuration field differently (its edge units: "flight_path_angle_deg"
-/// for the field "flight_path_angle_rad").
-struct KeyForField {
-  std::string_view field;
-  const char* key;
+/// Study keys that state a field in other units than the type holds it (the type's SI path, the
+/// study's key path): each type's `violation()` names its field, the loader names the key.
+constexpr KeyRename kEdgeKeys[] = {
+    {"launch_site.geocentric_latitude_rad", "launch_site.geocentric_latitude_deg"},
+    {"launch_site.longitude_rad", "launch_site.longitude_deg"},
+    {"launch_site.azimuth_rad", "launch_site.azimuth_deg"},
+    {"initial_state.geodetic_latitude_rad", "initial_state.geodetic_latitude_deg"},
+    {"initial_state.longitude_rad", "initial_state.longitude_deg"},
+    {"tolerances.flight_path_angle_rad", "tolerances.flight_path_angle_deg"},
+    {"tolerances.partial_fpa_min_rad", "tolerances.partial_fpa_min_deg"},
+    {"tolerances.partial_fpa_max_rad", "tolerances.partial_fpa_max_deg"},
+    {"limits.max_dynamic_pressure_pa", "limits.max_dynamic_pressure_psf"},
+    {"limits.max_angle_of_attack_rad", "limits.max_angle_of_attack_deg"},
+    {"limits.max_q_alpha_pa_rad", "limits.max_q_alpha_deg_psf"},
+    {"integrator.fixed_step_s", "integrator.step_s"},
+    {"max_flight_time_s", "integrator.max_flight_time_s"},
+    {"shroud.jettison_heating_w_m2", "shroud.jettison_heating_btu_ft2_s"},
+    {"*.rate_rad_s", "*.rate_deg_s"},
+};
+/// An unpowered body states its mass and reference area (read_unpowered_body).
+constexpr KeyRename kUnpoweredKeys[] = {
+    {"vehicle.payload_mass_kg", "vehicle.mass_kg"},
+    {"vehicle.core_diameter_m", "vehicle.reference_area_m2"},
 };
 
-/// Fails at the study key of the field `v` names (the field's own name unless `renamed`), with the
-/// type's constraint: the configuration type states its ranges once, in its `violation()`.
-void fail_on_violation(const TomlSection& s, const std::optional<FieldViolation>& v,
-                       std::initializer_list<KeyForField> renamed = {}) {
-  if (!v) return;
-  std::string key = v->field;
-  for (const KeyForField& r : renamed) {
-    if (r.field == v->field) key = r.key;
-  }
-  s.fail(key, std::string("must be ") + v->constraint);
-}
-
-/// Fails at the key a FlightConfig-level violation names by its path ("integrator.relative_tolerance_after_boosters"
-/// is that key of `root`'s [integrator] section, which exists: the value came from it).
-void fail_on_config_violation(const TomlSection& root, const std::optional<FieldViolation>& v) {
-  if (!v) return;
-  const std::string field = v->field;
-  const std::size_t dot = field.find('.');
-  root.section(field.substr(0, dot)).fail(field.substr(dot + 1), std::string("must be ") + v->constraint);
-}
-
-/// `key` of `s` (a design key: sweepable and optimizable), checked against the design-parameter
-/// registry's rule for its key path, the one statement of its bounds; `fallback` (the struct's
-/// default) when the study leaves it out.
-double design_number(const TomlSection& s, const std::string& key, std::optional<double> fallback = std::nullopt) {
-  const DesignParameter rule = design_parameter_rule(s.key_path(key));
-  if (fallback && !s.has(key)) {
-    s.ignore(key);
-    return *fallback;
-  }
-  const double v = rule.integer ? double(s.integer_at_least(key, std::numeric_limits<long>::min())) : s.number(key);
-  if (!rule.admits(v)) s.fail(key, "must be " + rule.constraint());
-  return v;
-}
-
 /// `key` of `s` in edge units (psf, deg, BTU/ft^2/s) times `si_per_unit`, or `default_si` (the
-/// struct's default, kept bit for bit) when the study leaves it out; `ok(value)` must hold in edge
-/// units where given (fields whose type has a `violation()` are checked by it instead).
-double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si,
-                   bool (*ok)(double) = nullptr, const char* what = nullptr) {
+/// struct's default, kept bit for bit) when the study leaves it out.
+double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si) {
   s.ignore(key);
-  if (!s.has(key)) return default_si;
-  return (ok ? s.number_where(key, ok, what) : s.number(key)) * si_per_unit;
+  return s.has(key) ? s.number(key) * si_per_unit : default_si;
+}
+
+/// An integer key (a count): a TOML integer; its range is the type's.
+int integer_number(const TomlSection& s, const std::string& key) {
+  return static_cast<int>(s.integer_at_least(key, std::numeric_limits<int>::min()));
 }
 
 Planet read_planet(const TomlSection& s) {
@@ -100,8 +84,6 @@ InitialState read_initial_state(const TomlSection& s) {
   st.velocity_north_m_s = s.number("velocity_north_m_s");
   st.velocity_east_m_s = s.number("velocity_east_m_s");
   st.velocity_down_m_s = s.number("velocity_down_m_s");
-  fail_on_violation(s, st.violation(),
-                    {{"geodetic_latitude_rad", "geodetic_latitude_deg"}, {"longitude_rad", "longitude_deg"}});
   s.finish();
   return st;
 }
@@ -171,18 +153,18 @@ LiquidEngineSpec engine_with_overrides(const TomlSection& s, const Catalog& cat)
     s.fail("engine", "not in the engine catalog " + cat.engines_file.string());
   }
   LiquidEngineSpec e = it->second;
-  e.vacuum_thrust_n = s.number_where("vacuum_thrust_n", e.vacuum_thrust_n, is_positive, "> 0");
-  e.vacuum_isp_s = s.number_where("vacuum_isp_s", e.vacuum_isp_s, is_positive, "> 0");
-  e.nozzle_exit_area_m2 = s.number_where("nozzle_exit_area_m2", e.nozzle_exit_area_m2, is_non_negative, ">= 0");
+  e.vacuum_thrust_n = s.number("vacuum_thrust_n", e.vacuum_thrust_n);
+  e.vacuum_isp_s = s.number("vacuum_isp_s", e.vacuum_isp_s);
+  e.nozzle_exit_area_m2 = s.number("nozzle_exit_area_m2", e.nozzle_exit_area_m2);
   return e;
 }
 
 CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
   CoreStage st;
   st.engines.engine = engine_with_overrides(s, cat);
-  st.engines.engine_count = static_cast<int>(design_number(s, "engine_count"));
-  st.engines.throttle = design_number(s, "throttle", st.engines.throttle);
-  const double propellant = design_number(s, "propellant_mass_kg");
+  st.engines.engine_count = integer_number(s, "engine_count");
+  st.engines.throttle = s.number("throttle", st.engines.throttle);
+  const double propellant = s.number("propellant_mass_kg");
   if (s.has("inert_mass_kg") && s.has("inert_fraction")) {
     s.fail("inert_mass_kg", "give exactly one of inert_mass_kg or inert_fraction");
   }
@@ -190,9 +172,9 @@ CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
     s.fail("inert_mass_kg", "missing: give exactly one of inert_mass_kg or inert_fraction");
   }
   if (s.has("inert_fraction")) {
-    st.inert_fraction = s.number_where("inert_fraction", is_fraction_open, "in (0, 1)");
+    st.inert_fraction = s.number("inert_fraction");
   } else {
-    st.inert_mass_kg = design_number(s, "inert_mass_kg");
+    st.inert_mass_kg = s.number("inert_mass_kg");
   }
   st.set_propellant_mass(propellant);
   s.finish();
@@ -205,28 +187,27 @@ BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
   if (it == cat.boosters.end()) s.fail("motor", "not in the booster catalog " + cat.boosters_file.string());
   BoosterSet b;
   b.motor = it->second;
-  b.count = static_cast<int>(design_number(s, "count"));
-  b.thrust_factor = design_number(s, "thrust_factor", b.thrust_factor);
-  b.burn_time_scale = design_number(s, "burn_time_scale", b.burn_time_scale);
-  b.motor.vacuum_isp_s = s.number_where("vacuum_isp_s", b.motor.vacuum_isp_s, is_positive, "> 0");
-  b.motor.nozzle_exit_area_m2 =
-      s.number_where("nozzle_exit_area_m2", b.motor.nozzle_exit_area_m2, is_non_negative, ">= 0");
-  b.motor.inert_mass_kg = s.number_where("inert_mass_kg", b.motor.inert_mass_kg, is_non_negative, ">= 0");
-  b.motor.diameter_m = s.number_where("diameter_m", b.motor.diameter_m, is_positive, "> 0");
+  b.count = integer_number(s, "count");
+  b.thrust_factor = s.number("thrust_factor", b.thrust_factor);
+  b.burn_time_scale = s.number("burn_time_scale", b.burn_time_scale);
+  b.motor.vacuum_isp_s = s.number("vacuum_isp_s", b.motor.vacuum_isp_s);
+  b.motor.nozzle_exit_area_m2 = s.number("nozzle_exit_area_m2", b.motor.nozzle_exit_area_m2);
+  b.motor.inert_mass_kg = s.number("inert_mass_kg", b.motor.inert_mass_kg);
+  b.motor.diameter_m = s.number("diameter_m", b.motor.diameter_m);
   s.finish();
   return b;
 }
 
 /// An unpowered body (`unpowered = true`): mass and reference area only, stored as an all-payload
-/// vehicle whose core cross-section is the reference area.
+/// vehicle whose core cross-section is the reference area (kUnpoweredKeys maps its rules back).
 Vehicle read_unpowered_body(const TomlSection& s) {
   for (const char* key : {"payload_mass_kg", "shroud_mass_kg", "core_diameter_m", "boosters", "stage1", "stage2"}) {
     if (s.has(key)) s.fail(key, "not allowed with unpowered = true (give mass_kg and reference_area_m2)");
   }
   Vehicle v;
-  v.payload_mass_kg = s.number_where("mass_kg", is_positive, "> 0");
-  const double area_m2 = s.number_where("reference_area_m2", is_positive, "> 0");
-  v.core_diameter_m = std::sqrt(4.0 * area_m2 / units::kPi);
+  v.payload_mass_kg = s.number("mass_kg");
+  const double area_m2 = s.number("reference_area_m2");
+  v.core_diameter_m = area_m2 > 0 ? std::sqrt(4.0 * area_m2 / units::kPi) : area_m2;
   s.finish();
   return v;
 }
@@ -234,13 +215,9 @@ Vehicle read_unpowered_body(const TomlSection& s) {
 Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
   if (s.boolean("unpowered", false)) return read_unpowered_body(s);
   Vehicle v;
-  v.payload_mass_kg = design_number(s, "payload_mass_kg");
-  const auto require_final_mass = [&] {
-    if (v.final_stage_inert_mass_kg() + v.payload_mass_kg > 0) return;
-    s.fail("payload_mass_kg", "must be > 0 when the last stage's inert mass is 0 (the vehicle would burn out with no mass left)");
-  };
-  v.shroud_mass_kg = design_number(s, "shroud_mass_kg");
-  v.core_diameter_m = s.number_where("core_diameter_m", is_positive, "> 0");
+  v.payload_mass_kg = s.number("payload_mass_kg");
+  v.shroud_mass_kg = s.number("shroud_mass_kg");
+  v.core_diameter_m = s.number("core_diameter_m");
   if (auto b = s.optional_section("boosters")) v.boosters = read_boosters(*b, cat);
   if (auto st = s.optional_section("stage1")) v.stage1 = read_stage(*st, cat);
   if (auto st = s.optional_section("stage2")) v.stage2 = read_stage(*st, cat);
@@ -249,7 +226,6 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
                       ": vehicle: needs at least one of boosters, stage1, stage2 (or unpowered = true "
                       "for a body without propulsion)");
   }
-  require_final_mass();
   s.finish();
   return v;
 }
@@ -258,13 +234,13 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
 /// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes).
 PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
   PitchEvent e;
-  e.start_s = design_number(s, "start_s");
+  e.start_s = s.number("start_s");
   if (may_run_until_burnout) e.until_burnout = s.boolean("until_burnout", false);
   if (e.until_burnout && s.has("duration_s")) {
     s.fail("duration_s", "give duration_s or until_burnout = true, not both");
   }
-  if (!e.until_burnout) e.duration_s = design_number(s, "duration_s");
-  e.rate_rad_s = design_number(s, "rate_deg_s") * kDeg;
+  if (!e.until_burnout) e.duration_s = s.number("duration_s");
+  e.rate_rad_s = s.number("rate_deg_s") * kDeg;
   s.finish();
   return e;
 }
@@ -272,17 +248,7 @@ PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
 PitchProgram read_pitch(const TomlSection& s) {
   PitchProgram p;
   p.primary = read_pitch_event(s.section("primary"), false);
-  const std::vector<TomlSection> secondary = s.section_array("secondary");
-  for (const TomlSection& e : secondary) p.secondary.push_back(read_pitch_event(e, true));
-  if (const int i = p.first_overlap(); i >= 0) {
-    const std::string previous = i == 0 ? s.key_path("primary") : s.key_path("secondary[" + std::to_string(i - 1) + "]");
-    const PitchEvent& before = i == 0 ? p.primary : p.secondary[i - 1];
-    const std::string end = before.until_burnout ? "runs until burnout"
-                                                 : "ends at " + number_text(before.end_s()) + " s";
-    throw ConfigError(s.file().string() + ": " + secondary[i].key_path("start_s") + " = " +
-                      number_text(p.secondary[i].start_s) + ": must be >= the end of " + previous + " (" +
-                      end + "): events may not overlap");
-  }
+  for (const TomlSection& e : s.section_array("secondary")) p.secondary.push_back(read_pitch_event(e, true));
   s.finish();
   return p;
 }
@@ -292,7 +258,7 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   if (!s) return o;
   const std::string method = s->choice("method", {"adaptive", "rk4"}, "adaptive");
   o.method = method == "adaptive" ? IntegratorMethod::DormandPrince45 : IntegratorMethod::FixedRk4;
-  // Defaults from the struct; ranges from IntegratorOptions::validate (one place for each).
+  // Defaults from the struct; ranges from IntegratorOptions::violation (one place for each).
   o.relative_tolerance = s->number("relative_tolerance", o.relative_tolerance);
   if (s->has("relative_tolerance_after_boosters")) {
     o.relative_tolerance_after_boosters = s->number("relative_tolerance_after_boosters");
@@ -303,54 +269,9 @@ IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& m
   o.fixed_step_s = s->number("step_s", o.fixed_step_s);
   o.max_step_s = s->number("max_step_s", o.max_step_s);
   o.low_order_forced_steps = s->boolean("low_order_forced_steps", o.low_order_forced_steps);
-  max_time_s = s->number_where("max_flight_time_s", max_time_s, is_positive, "> 0");
-  fail_on_violation(*s, o.violation(), {{"fixed_step_s", "step_s"}});
+  max_time_s = s->number("max_flight_time_s", max_time_s);
   s->finish();
   return o;
-}
-
-/// One step of a key path: a table key, optionally followed by an array index ("secondary[3]").
-struct KeySegment {
-  std::string key;
-  std::optional<std::size_t> index;
-};
-
-/// Splits a key path as TOML writes it: dotted keys, a key with dots in double quotes
-/// (`sweep.axes."pitch.primary.rate_deg_s"`), an array element as `key[i]`. Calls `bad(why)` (which
-/// must throw) on a malformed path.
-std::vector<KeySegment> split_key_path(const std::string& path, const std::function<void(const std::string&)>& bad) {
-  std::vector<KeySegment> out;
-  std::size_t pos = 0;
-  while (true) {
-    KeySegment seg;
-    if (pos < path.size() && path[pos] == '"') {
-      const std::size_t close = path.find('"', pos + 1);
-      if (close == std::string::npos) bad("unterminated quoted key");
-      seg.key = path.substr(pos + 1, close - pos - 1);
-      pos = close + 1;
-    } else {
-      const std::size_t stop = path.find_first_of(".[", pos);
-      seg.key = path.substr(pos, stop == std::string::npos ? std::string::npos : stop - pos);
-      pos = stop == std::string::npos ? path.size() : stop;
-    }
-    if (seg.key.empty()) bad("empty key in path");
-    if (pos < path.size() && path[pos] == '[') {
-      const std::size_t close = path.find(']', pos);
-      std::size_t i = 0;
-      const char* first = path.data() + pos + 1;
-      const char* last = close == std::string::npos ? first : path.data() + close;
-      const auto res = std::from_chars(first, last, i);
-      if (close == std::string::npos || res.ec != std::errc() || res.ptr != last) {
-        bad("malformed index in '" + path.substr(pos) + "'");
-      }
-      seg.index = i;
-      pos = close + 1;
-    }
-    out.push_back(std::move(seg));
-    if (pos == path.size()) return out;
-    if (path[pos] != '.') bad("expected '.' after '" + out.back().key + "'");
-    ++pos;
-  }
 }
 
 }  // namespace
@@ -443,17 +364,14 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     const TomlSection site = root.section("launch_site");
     fc.site.geocentric_latitude_rad = site.number("geocentric_latitude_deg") * kDeg;
     fc.site.longitude_rad = site.number("longitude_deg") * kDeg;
-    fc.site.azimuth_rad = design_number(site, "azimuth_deg") * kDeg;
-    fail_on_violation(site, fc.site.violation(),
-                      {{"geocentric_latitude_rad", "geocentric_latitude_deg"}, {"longitude_rad", "longitude_deg"},
-                       {"azimuth_rad", "azimuth_deg"}});
+    fc.site.azimuth_rad = site.number("azimuth_deg") * kDeg;
     site.finish();
     if (unpowered) vehicle_s.fail("unpowered", "an unpowered body cannot lift off: give an [initial_state]");
     fc.pitch = read_pitch(root.section("pitch"));
   }
 
   if (const auto target = unpowered ? root.optional_section("target") : root.section("target")) {
-    fc.target.altitude_m = design_number(*target, "altitude_m");
+    fc.target.altitude_m = target->number("altitude_m");
     target->finish();
   }
 
@@ -464,10 +382,6 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     t.flight_path_angle_rad = edge_number(*tol, "flight_path_angle_deg", kDeg, t.flight_path_angle_rad);
     t.partial_fpa_min_rad = edge_number(*tol, "partial_fpa_min_deg", kDeg, t.partial_fpa_min_rad);
     t.partial_fpa_max_rad = edge_number(*tol, "partial_fpa_max_deg", kDeg, t.partial_fpa_max_rad);
-    fail_on_violation(*tol, t.violation(),
-                      {{"flight_path_angle_rad", "flight_path_angle_deg"},
-                       {"partial_fpa_min_rad", "partial_fpa_min_deg"},
-                       {"partial_fpa_max_rad", "partial_fpa_max_deg"}});
     tol->finish();
   }
   if (auto lim = root.optional_section("limits")) {
@@ -478,10 +392,6 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     l.angle_of_attack_ceiling_m = lim->number("angle_of_attack_ceiling_m", l.angle_of_attack_ceiling_m);
     l.max_q_alpha_pa_rad =
         edge_number(*lim, "max_q_alpha_deg_psf", units::kPascalPerPsf * kDeg, l.max_q_alpha_pa_rad);
-    fail_on_violation(*lim, l.violation(),
-                      {{"max_dynamic_pressure_pa", "max_dynamic_pressure_psf"},
-                       {"max_angle_of_attack_rad", "max_angle_of_attack_deg"},
-                       {"max_q_alpha_pa_rad", "max_q_alpha_deg_psf"}});
     lim->finish();
   }
   fc.aerodynamics = read_aerodynamics(root.section("aerodynamics"));
@@ -489,26 +399,22 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   const std::optional<TomlSection> integrator_s = root.optional_section("integrator");
   fc.integrator = read_integrator(integrator_s, fc.max_flight_time_s);
   if (auto sh = root.optional_section("shroud")) {
-    fc.shroud_jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
-                                                  fc.shroud_jettison_heating_w_m2, is_positive, "> 0");
-    fc.heating_k_factor = sh->number_where("heating_k_factor", fc.heating_k_factor, is_positive, "> 0");
+    fc.shroud.jettison_heating_w_m2 = edge_number(*sh, "jettison_heating_btu_ft2_s", units::kWattPerM2PerBtuPerFt2S,
+                                                  fc.shroud.jettison_heating_w_m2);
+    fc.shroud.heating_k_factor = sh->number("heating_k_factor", fc.shroud.heating_k_factor);
     sh->finish();
   }
   if (auto out = root.optional_section("output")) {
-    // Bounded so a history stays finite and small: t + interval must advance t, and a flight of
-    // max_flight_time_s gives at most kMaxHistorySamples samples (~40 doubles each).
-    constexpr double kMinHistoryInterval_s = 1e-3;
-    constexpr double kMaxHistorySamples = 1e7;
-    st.history_interval_s = out->number_where("history_interval_s", st.history_interval_s, is_positive, "> 0");
-    if (st.history_interval_s < kMinHistoryInterval_s || fc.max_flight_time_s / st.history_interval_s > kMaxHistorySamples) {
-      out->fail("history_interval_s", "must be >= 1e-3 s and >= integrator.max_flight_time_s / 1e7");
-    }
+    st.output.history_interval_s = out->number("history_interval_s", st.output.history_interval_s);
     out->finish();
   }
   root.optional_section("sweep");     // read by the sweep engine (io/study/sweep_spec.hpp)
   root.optional_section("optimize");  // read by the optimizer (io/study/optimize_spec.hpp)
-  fail_on_config_violation(root, fc.violation());
   root.finish();
+  // Every value read: the types state their rules, the study maps a broken one to its key.
+  if (unpowered) root.fail_on(prefixed("vehicle", fc.vehicle.violation()), kUnpoweredKeys);
+  root.fail_on(fc.violation(), kEdgeKeys);
+  root.fail_on(prefixed("output", st.output.violation(fc.max_flight_time_s)));
   return st;
 }
 

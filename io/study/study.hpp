@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/flight/flight_config.hpp"
+#include "engine/flight/flight_history.hpp"
 
 namespace theo {
 
@@ -20,7 +21,7 @@ struct Study {
   std::string name;
   std::string description;
   FlightConfig flight;
-  double history_interval_s = 1.0;  ///< [output] history_interval_s
+  OutputOptions output;    ///< [output]
 };
 
 /// Reads and validates `file`. A study may name a base study (`[study] base = "other.toml"`,

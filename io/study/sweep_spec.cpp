@@ -1,11 +1,7 @@
 #include "io/study/sweep_spec.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <functional>
-#include <map>
-#include <regex>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
@@ -14,54 +10,9 @@
 
 namespace theo {
 
-namespace {
-
-/// Up to this many combinations of the pitch axes are checked for overlapping events up front;
-/// beyond it the check would take longer than it saves (flights report any overlap as they fly).
-constexpr std::uint64_t kMaxPitchCombinationsChecked = 5000000;
-
-/// Pitch events must stay ordered and disjoint for every combination of the pitch axes.
-void check_pitch_combinations(const FlightConfig& base, const std::vector<SweepAxis>& axes,
-                              const std::vector<DesignParameter>& params, const std::filesystem::path& file) {
-  std::vector<std::size_t> pitch_axes;
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    if (is_pitch_program_key(axes[k].name)) pitch_axes.push_back(k);
-  }
-  std::uint64_t combos = 1;
-  for (std::size_t k : pitch_axes) {
-    // Checked before multiplying: the product of the axis sizes may exceed 64 bits (the grid
-    // itself then refuses it), and a wrapped product would check an arbitrary subset.
-    const std::uint64_t n = axes[k].values.size();
-    if (combos > kMaxPitchCombinationsChecked / n) return;
-    combos *= n;
-  }
-  if (combos > kMaxPitchCombinationsChecked) return;
-  FlightConfig cfg = base;
-  for (std::uint64_t c = 0; c < combos; ++c) {
-    std::uint64_t rest = c;
-    std::string where;
-    for (std::size_t j = pitch_axes.size(); j-- > 0;) {
-      const SweepAxis& a = axes[pitch_axes[j]];
-      const double v = a.values[rest % a.values.size()];
-      rest /= a.values.size();
-      params[pitch_axes[j]].apply(cfg, v);
-      where += " " + a.name + " = " + number_text(v);
-    }
-    if (const int i = cfg.pitch.first_overlap(); i >= 0) {
-      const double end = i == 0 ? cfg.pitch.primary.end_s() : cfg.pitch.secondary[i - 1].end_s();
-      throw ConfigError(file.string() + ": sweep.axes: pitch events overlap for" + where +
-                        ": a secondary event starts at " + number_text(cfg.pitch.secondary[i].start_s) +
-                        " s before the previous one ends at " + number_text(end) + " s");
-    }
-  }
-}
-
-}  // namespace
-
 SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, const TomlSection& axes_s) {
   SweepSpec spec;
-  std::vector<SweepAxis> axes;
-  std::vector<DesignParameter> params;
+  std::vector<DesignDimension> axes;
   // Axes in the order the file states them (toml::table is sorted by key; keys keep their source
   // position). Keys added by --set have no position and come last, in key order.
   std::vector<std::pair<const toml::key*, const toml::node*>> ordered;
@@ -81,12 +32,11 @@ SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, con
     };
     const std::string canonical = canonical_design_key(key);
     for (const auto& a : axes) {
-      if (a.name == canonical) fail("duplicate axis (" + canonical + " is already swept)");
+      if (a.parameter.key() == canonical) fail("duplicate axis (" + canonical + " is already swept)");
     }
-    DesignParameter p = find_design_parameter(canonical, study.flight, study.file.string() + ": " + path);
-    SweepAxis axis;
-    axis.name = canonical;  // files and tools name axes by their study key path
-    axis.units = p.units;
+    // Files and tools name axes by their canonical study key path.
+    const DesignParameter p = find_design_parameter(canonical, study.flight, study.file.string() + ": " + path);
+    GridValues axis;
     if (node.is_number()) {
       axis.values = {axes_s.number(key)};
     } else if (node.is_table()) {
@@ -114,19 +64,17 @@ SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, con
       const std::string text = number_text(v);
       if (!p.admits(v)) fail("value " + text + " must be " + p.constraint());
     }
-    axes.push_back(std::move(axis));
-    params.push_back(std::move(p));
+    axes.push_back({p, std::move(axis)});
   }
   if (axes.empty()) axes_s.fail("", "no axes: give at least one swept parameter");
-  check_pitch_combinations(study.flight, axes, params, study.file);
   try {
-    spec.grid = SweepGrid(std::move(axes));
+    spec.space = DesignSpace(std::move(axes));
   } catch (const ConfigError& e) {
-    throw ConfigError(study.file.string() + ": sweep.axes: " + e.what());
+    throw ConfigError(study.file.string() + ": " + axes_s.key_path("") + ": " + e.what());
   }
-  spec.configure = [params](FlightConfig& cfg, const std::vector<double>& values) {
-    for (std::size_t k = 0; k < values.size(); ++k) params[k].apply(cfg, values[k]);
-  };
+  if (const auto overlap = spec.space.pitch_overlap(study.flight)) {
+    throw ConfigError(study.file.string() + ": " + axes_s.key_path("") + ": " + *overlap);
+  }
   return spec;
 }
 

@@ -17,17 +17,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/design/sweep_grid.hpp"
-#include "engine/sweep/sweep_runner.hpp"
+#include "engine/design/design_space.hpp"
 #include "io/study/study.hpp"
 #include "io/study/toml_section.hpp"
 
 namespace theo {
 
 struct SweepSpec {
-  SweepGrid grid;
-  CaseConfigurer configure;          ///< applies one case's axis values to a FlightConfig
+  DesignSpace space;                    ///< every dimension a sweep axis, in the file's order
   std::uint64_t case_limit = 10000000;  ///< refuse bigger grids unless confirmed
+  const SweepGrid& grid() const { return space.grid(); }
 };
 
 /// Reads the study's `[sweep]` table; throws ConfigError (file, key path, value, expectation).

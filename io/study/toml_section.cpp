@@ -5,11 +5,47 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
 
 namespace theo {
+
+std::vector<KeySegment> split_key_path(const std::string& path, const std::function<void(const std::string&)>& bad) {
+  std::vector<KeySegment> out;
+  std::size_t pos = 0;
+  while (true) {
+    KeySegment seg;
+    if (pos < path.size() && path[pos] == '"') {
+      const std::size_t close = path.find('"', pos + 1);
+      if (close == std::string::npos) bad("unterminated quoted key");
+      seg.key = path.substr(pos + 1, close - pos - 1);
+      pos = close + 1;
+    } else {
+      const std::size_t stop = path.find_first_of(".[", pos);
+      seg.key = path.substr(pos, stop == std::string::npos ? std::string::npos : stop - pos);
+      pos = stop == std::string::npos ? path.size() : stop;
+    }
+    if (seg.key.empty()) bad("empty key in path");
+    if (pos < path.size() && path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      std::size_t i = 0;
+      const char* first = path.data() + pos + 1;
+      const char* last = close == std::string::npos ? first : path.data() + close;
+      const auto res = std::from_chars(first, last, i);
+      if (close == std::string::npos || res.ec != std::errc() || res.ptr != last) {
+        bad("malformed index in '" + path.substr(pos) + "'");
+      }
+      seg.index = i;
+      pos = close + 1;
+    }
+    out.push_back(std::move(seg));
+    if (pos == path.size()) return out;
+    if (path[pos] != '.') bad("expected '.' after '" + out.back().key + "'");
+    ++pos;
+  }
+}
 
 bool is_positive(double v) { return v > 0.0; }
 bool is_non_negative(double v) { return v >= 0.0; }
@@ -160,6 +196,55 @@ std::vector<TomlSection> TomlSection::section_array(const std::string& key) cons
     out.emplace_back(*t, file_, key_path(key) + "[" + std::to_string(i) + "]");
   }
   return out;
+}
+
+void TomlSection::fail_on(const std::optional<FieldViolation>& violation, std::span<const KeyRename> renames) const {
+  if (!violation) return;
+  std::string path = violation->field;
+  for (const KeyRename& r : renames) {
+    // "*.rate_rad_s" renames that last segment wherever it is; anything else is a whole path.
+    const bool suffix = r.from.starts_with("*");
+    const std::string_view from = suffix ? r.from.substr(1) : r.from;
+    if (suffix ? path.ends_with(from) : path == from) {
+      path = path.substr(0, path.size() - from.size()) + std::string(suffix ? r.to.substr(1) : r.to);
+      break;
+    }
+  }
+  const std::string message = "must be " + violation->constraint;
+  const auto bad = [&](const std::string& why) {
+    throw std::logic_error("TomlSection::fail_on: field path \"" + path + "\": " + why);
+  };
+  const std::vector<KeySegment> segments = split_key_path(path, bad);
+  const toml::table* table = &table_;
+  std::string section_path = path_;
+  const auto joined = [](const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; };
+  const auto segment_text = [](const KeySegment& s) {
+    std::string text = s.key;
+    if (s.index) text.append("[").append(std::to_string(*s.index)).append("]");
+    return text;
+  };
+  for (std::size_t n = 0; n + 1 < segments.size(); ++n) {
+    const KeySegment& seg = segments[n];
+    const toml::node* node = table->get(seg.key);
+    const toml::table* next = nullptr;
+    if (node && seg.index) {
+      const toml::array* arr = node->as_array();
+      if (arr && *seg.index < arr->size()) next = (*arr)[*seg.index].as_table();
+    } else if (node) {
+      next = node->as_table();
+    }
+    if (!next) {  // not stated in the study: name the rest of the path from here
+      std::string rest;
+      for (std::size_t m = n; m < segments.size(); ++m) rest = joined(rest, segment_text(segments[m]));
+      throw ConfigError(file_.string() + ": " + joined(section_path, rest) + ": " + message);
+    }
+    table = next;
+    section_path = joined(section_path, segment_text(seg));
+  }
+  const TomlSection at(*table, file_, section_path);
+  const KeySegment& last = segments.back();
+  if (last.index) at.fail(last.key, message + " (element " + std::to_string(*last.index) + ")");
+  at.fail(last.key, message);
 }
 
 void TomlSection::finish() const {

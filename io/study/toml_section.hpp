@@ -4,13 +4,36 @@
 /// and what was expected (`studies/x.toml: vehicle.stage1.propellant_mass_kg = -5: must be > 0`);
 /// `finish()` rejects keys that were never read (typos are errors, not silent defaults).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
 
+#include "engine/core/field_violation.hpp"
+
 namespace theo {
+
+/// One step of a key path: a table key, optionally followed by an array index ("secondary[3]").
+struct KeySegment {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+/// Splits a key path as TOML writes it: dotted keys, a key with dots in double quotes
+/// (`sweep.axes."pitch.primary.rate_deg_s"`), an array element as `key[i]`. Calls `bad(why)` (which
+/// must throw) on a malformed path.
+std::vector<KeySegment> split_key_path(const std::string& path, const std::function<void(const std::string&)>& bad);
+
+/// A key path renamed where a study states a field in other units than the type holds it: `from`
+/// is the type's path ("limits.max_dynamic_pressure_pa"), `to` the study's key path
+/// ("limits.max_dynamic_pressure_psf"), both from the section a violation is mapped in; with a
+/// leading "*" both are a last segment renamed wherever it is ("*.rate_rad_s" to "*.rate_deg_s").
+struct KeyRename {
+  std::string_view from, to;
+};
 
 class TomlSection {
  public:
@@ -55,6 +78,13 @@ class TomlSection {
 
   /// Throws ConfigError "<file>: <path.key> = <value>: <message>".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// Maps a type's violation to the study: fails at the key its field path names from this section
+  /// (TOML path syntax: "stage1.throttle", "secondary[2].start_s", `variables."a.b".max`; the path
+  /// renamed first by the first matching `renames` entry) with "must be <constraint>", naming the
+  /// file and the value as written. Where the study does not state the key (a default broke a rule
+  /// across fields), fails at the deepest section it has, naming the rest of the path. No-op
+  /// without a violation.
+  void fail_on(const std::optional<FieldViolation>& violation, std::span<const KeyRename> renames = {}) const;
 
  private:
   const toml::node& require(const std::string& key) const;

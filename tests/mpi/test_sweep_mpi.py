@@ -146,7 +146,7 @@ def test_bad_input(ref_bundled):
     missing = path("no_such_study.toml")
     r = run(mpirun(2) + [THEO] + sweep_args(BUNDLED, out, (), "--threads", "1") + [":"] +
             ["-np", "1", THEO] + sweep_args(missing, out, (), "--threads", "1"), expect=2, timeout=120)
-    assert r.stderr.count(f"theo: rank 2: error: {missing}") == 1 and "the other ranks fly its cases" in r.stderr, r.stderr
+    assert r.stderr.count(f"theo: rank 2: error: {missing}") == 1 and "the other ranks do its tasks" in r.stderr, r.stderr
     same_file(out, ref_bundled, "bundled with rank 2 failed")
     print("(d) bad input on rank 0: exit 2, one message; a failed rank 2: reported once, file complete")
 

@@ -1,7 +1,7 @@
 # tools/cli/: the `theo` command-line program (CLI11). Its commands live in a library so tests can
 # call them; main.cpp wires them to the application layer and, under an MPI launcher, the MPI ranks.
 add_library(theo_cli_lib STATIC
-  cli_format.cpp cli_interrupt.cpp cli_outputs.cpp cli_progress.cpp cli_python_plot.cpp cli_sweep_plane.cpp
+  cli_format.cpp cli_outputs.cpp cli_progress.cpp cli_python_plot.cpp cli_sweep_plane.cpp
   cli_tolerance_options.cpp cmd_atmosphere.cpp cmd_budget.cpp cmd_fly.cpp cmd_intersect.cpp cmd_optimize.cpp
   cmd_plot.cpp cmd_stage.cpp cmd_surface.cpp cmd_sweep.cpp)
 target_include_directories(theo_cli_lib PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -1,25 +1,13 @@
 #include "tools/cli/cli_progress.hpp"
 
+#include "engine/core/number_text.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 
 namespace theo::cli {
-
-std::string format_duration(double s) {
-  if (!std::isfinite(s)) return "?";
-  const long t = std::lround(s);
-  char buf[32];
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm%02lds", t / 3600, (t / 60) % 60, t % 60);
-  } else if (t >= 60) {
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.1fs", s);
-  }
-  return buf;
-}
 
 Progress::Progress(std::uint64_t total, std::uint64_t already_done)
     : total_(total), start_done_(already_done), tty_(isatty(STDERR_FILENO) == 1),
@@ -36,8 +24,8 @@ void Progress::update(std::uint64_t done, std::uint64_t successes, bool force) {
   std::fprintf(stderr, "%s%llu / %llu cases (%.1f%%), %.0f traj/s, %llu successful, elapsed %s, ETA %s%s",
                tty_ ? "\r" : "", static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
                total_ ? 100.0 * double(done) / double(total_) : 100.0, rate,
-               static_cast<unsigned long long>(successes), format_duration(elapsed).c_str(),
-               format_duration(eta).c_str(), tty_ ? "   " : "\n");
+               static_cast<unsigned long long>(successes), duration_text(elapsed).c_str(),
+               duration_text(eta).c_str(), tty_ ? "   " : "\n");
   std::fflush(stderr);
 }
 

@@ -21,7 +21,5 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-/// "1h02m03s" style duration.
-std::string format_duration(double seconds);
 
 }  // namespace theo::cli

@@ -137,15 +137,15 @@ int run_fly(const FlyArgs& a) {
   Study st = fly_study(a);
   if (a.case_index >= 0) {
     const SweepSpec spec = read_sweep_spec(st);
-    if (static_cast<std::uint64_t>(a.case_index) >= spec.grid.case_count()) {
+    if (static_cast<std::uint64_t>(a.case_index) >= spec.grid().case_count()) {
       throw ConfigError("--case " + std::to_string(a.case_index) + ": the grid has " +
-                        std::to_string(spec.grid.case_count()) + " cases (0 .. " +
-                        std::to_string(spec.grid.case_count() - 1) + ")");
+                        std::to_string(spec.grid().case_count()) + " cases (0 .. " +
+                        std::to_string(spec.grid().case_count() - 1) + ")");
     }
-    st.flight = case_config(st.flight, spec.grid, spec.configure, static_cast<std::uint64_t>(a.case_index));
+    st.flight = spec.space.case_config(st.flight, static_cast<std::uint64_t>(a.case_index));
   }
   FlightHistory history;
-  history.interval_s = st.history_interval_s;
+  history.interval_s = st.output.history_interval_s;
   const bool want_history = !a.hdf5.empty() || !a.csv.empty();
   const FlightResult r = fly(st.flight, want_history ? &history : nullptr);
   if (a.json) {

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "engine/sweep/case_ranking.hpp"
@@ -28,42 +29,22 @@
 #include "io/study/sweep_spec.hpp"
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_format.hpp"
-#include "tools/cli/cli_interrupt.hpp"
 #include "tools/cli/cli_progress.hpp"
-#include "tools/run/sweep_ranks.hpp"
+#include "tools/run/sweep_study.hpp"
 #include "tools/cli/cli_tolerance_options.hpp"
 
 namespace theo::cli {
 
 namespace {
 
-struct SweepArgs {
-  std::string study, output;
-  std::vector<std::string> sets;
-  int threads = 0;
-  bool resume = false, overwrite = false, yes = false;
-  std::size_t chunk = 64;
-};
-
-/// Times a few cases spread over the grid on one thread: seconds per case.
-double sample_seconds_per_case(const Study& st, const SweepSpec& spec) {
-  const std::uint64_t n = spec.grid.case_count();
-  const std::uint64_t samples = std::min<std::uint64_t>(n, 12);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::uint64_t k = 0; k < samples; ++k) {
-    fly(case_config(st.flight, spec.grid, spec.configure, (n - 1) * k / std::max<std::uint64_t>(1, samples - 1)));
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(samples);
-}
-
-std::string options_text(const SweepArgs& a, int threads) {
+std::string options_text(const run::SweepRequest& a, int threads) {
   std::ostringstream os;
-  os << "threads=" << threads << " chunk_cases=" << a.chunk << " resume=" << (a.resume ? "yes" : "no")
+  os << "threads=" << threads << " chunk_cases=" << a.task_cases << " resume=" << (a.resume ? "yes" : "no")
      << " overwrite=" << (a.overwrite ? "yes" : "no") << " yes=" << (a.yes ? "yes" : "no");
   return os.str();
 }
 
-std::string given_text(const SweepArgs& a) {
+std::string given_text(const run::SweepRequest& a) {
   std::ostringstream os;
   os << "study=" << a.study << " output=" << a.output;
   if (a.threads > 0) os << " --threads " << a.threads;
@@ -86,7 +67,7 @@ std::string shell_word(const std::string& w) {
 }
 
 /// The command that continues this sweep: the same study, output and overrides, with --resume.
-std::string resume_command(const SweepArgs& a) {
+std::string resume_command(const run::SweepRequest& a) {
   std::string c = "theo sweep " + shell_word(a.study) + " -o " + shell_word(a.output);
   for (const std::string& s : a.sets) c += " --set " + shell_word(s);
   if (a.yes) c += " --yes";
@@ -166,83 +147,59 @@ void print_lightest(const std::filesystem::path& path, bool within_limits, std::
   t.print(std::cout);
 }
 
-int run_sweep_command(const SweepArgs& a, run::SweepRanks* ranks) {
-  const Study st = load_study(a.study, a.sets);
-  const SweepSpec spec = read_sweep_spec(st);
-  const std::uint64_t n = spec.grid.case_count();
-  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
-  const bool distributed = ranks && ranks->size() > 1;
-  const run::SweepJob job{st.flight, spec.grid, spec.configure, a.chunk, threads, interrupt_flag()};
-  if (distributed && ranks->rank() != 0) {
-    const InterruptHandlers handlers;
-    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
-    return ranks->follow(job);
+/// Under MPI: each rank's chunks and cases, and rank 0's writing.
+void print_ranks(const run::SweepSummary& s) {
+  for (std::size_t r = 0; r < s.ranks.size(); ++r) {
+    const run::SweepRankRecord& k = s.ranks[r];
+    std::cout << "  rank " << r << " on " << (k.info.host.empty() ? "?" : k.info.host) << ": " << k.info.threads
+              << " threads, " << k.chunks << " chunks, " << k.cases << " cases" << (r == 0 ? " (and the writer)" : "")
+              << (k.info.failed ? ", failed" : "") << "\n";
   }
-  std::cout << "sweep of study " << st.name << " (" << st.file.string() << ")\n" << spec.grid.describe();
-  if (n > spec.case_limit && !a.yes) {
-    throw ConfigError(st.file.string() + ": sweep: " + std::to_string(n) + " cases exceed sweep.case_limit = " +
-                      std::to_string(spec.case_limit) + ": raise the limit or confirm with --yes");
+  std::uint64_t received_cases = 0, chunks = 0;
+  for (std::size_t r = 0; r < s.ranks.size(); ++r) {
+    chunks += s.ranks[r].chunks;
+    if (r > 0) received_cases += s.ranks[r].cases;
   }
-  SweepOutput output(a.output, a.resume, a.overwrite, {a.study});  // locked until the command ends
-  if (output.live_path() != output.target()) {
-    std::cout << (a.resume ? "resuming " : "writing ") << output.live_path().string() << "; " << a.output
-              << " keeps its old results until this sweep is complete\n";
-  }
-  SweepWriter writer = a.resume ? SweepWriter::resume(output.live_path(), st, spec.grid)
-                                : SweepWriter::create(output.live_path(), st, spec.grid, given_text(a),
-                                                      options_text(a, threads), threads);
-  const std::uint64_t start = writer.committed_rows();
-  const double per_case = sample_seconds_per_case(st, spec);
-  std::size_t row_bytes = 0;
-  for (const auto& c : sweep_columns(spec.grid)) row_bytes += c.type == hdf5::ElementType::int8 ? 1 : 8;
-  const int all_threads = threads * (distributed ? ranks->size() : 1);  // as if every rank had as many
-  if (distributed) std::cout << "ranks " << ranks->size() << " (MPI), ";
-  std::cout << "threads " << threads << "; estimated time " << format_duration(per_case * double(n - start) / all_threads)
-            << " for " << (n - start) << " cases (" << fixed(1.0 / per_case, 0) << " traj/s per thread); output "
-            << fixed(double(row_bytes) * double(n) / 1e6, 1) << " MB before compression\n";
-  if (start > 0) std::cout << "resuming after " << start << " committed cases\n";
-  std::cout.flush();
+  const double wall = std::max(s.wall_s, 1e-9);
+  std::cout << "  writer (rank 0): received " << fixed(double(s.received_bytes) / 1e6, 2) << " MB from the other ranks ("
+            << (received_cases ? fixed(double(s.received_bytes) / double(received_cases), 1) : "-")
+            << " bytes per case); writing " << fixed(100.0 * s.write_s / wall, 1) << "% of wall time, "
+            << (chunks ? fixed(1e3 * s.write_s / double(chunks), 2) : "-") << " ms per chunk of " << kSweepChunkRows
+            << " cases\n";
+}
 
-  std::optional<InterruptHandlers> handlers(std::in_place);
-  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
-  Progress progress(n, start);
-  std::uint64_t successes = 0;
-  SweepRunOptions opt;
-  opt.begin = start;
-  opt.end = n;
-  opt.chunk_cases = a.chunk;
-  opt.stop = interrupt_flag();
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t done =
-      distributed ? ranks->lead(job, writer, [&](std::uint64_t rows, std::uint64_t ok) { progress.update(rows, successes = ok); })
-                  : run_sweep(st.flight, spec.grid, spec.configure, opt, [&](const SweepBlock& b) {
-                      writer.append(b);
-                      for (const FlightResult& r : b.results) successes += r.target_class == TargetClass::Success;
-                      progress.update(b.first_case + b.results.size(), successes);
-                    });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  progress.update(done, successes, true);
-  progress.finish();
-  handlers.reset();
-  const double write_s = writer.write_seconds();
-  writer.finish();
-  if (distributed) ranks->record(output.live_path());  // before completion copies the live file
-  std::cout << "flew " << (done - start) << " cases in " << format_duration(wall) << " ("
-            << fixed(double(done - start) / std::max(wall, 1e-9), 0) << " traj/s, writing " << fixed(100 * write_s / std::max(wall, 1e-9), 1)
-            << "% of wall time)\n";
-  if (distributed) ranks->print_summary(std::cout, wall);
-  if (done < n) {
-    std::cout << "interrupted after " << done << " of " << n << " cases; everything written is valid. Continue with:\n"
+int run_sweep_command(run::SweepRequest a, run::TaskRanks* ranks) {
+  run::LocalTasks here;
+  run::TaskRanks& tasks = ranks && ranks->size() > 1 ? *ranks : here;
+  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  a.options_given = given_text(a);
+  a.options_used = options_text(a, threads);
+  std::optional<Progress> progress;
+  int rc = 0;
+  const auto report = [&](std::uint64_t rows, std::uint64_t total, std::uint64_t ok, bool last) {
+    if (!progress) progress.emplace(total, rows);  // the first call: the rows committed before
+    progress->update(rows, ok, last);
+    if (last) progress->finish();
+  };
+  const auto summary = run::run_sweep_study(a, tasks, std::cout, report, rc);
+  if (!summary) return rc;
+  const std::uint64_t n = summary->spec.grid().case_count();
+  const double wall = summary->wall_s;
+  std::cout << "flew " << (summary->done - summary->start) << " cases in " << duration_text(wall) << " ("
+            << fixed(double(summary->done - summary->start) / std::max(wall, 1e-9), 0) << " traj/s, writing "
+            << fixed(100 * summary->write_s / std::max(wall, 1e-9), 1) << "% of wall time)\n";
+  if (!summary->ranks.empty()) print_ranks(*summary);
+  if (!summary->selection) {
+    std::cout << "interrupted after " << summary->done << " of " << n << " cases; everything written is valid. Continue with:\n"
               << "  " << resume_command(a) << "\n";
-    return 130;
+    return rc;
   }
-  const FilterSelection sel = output.complete(st.flight.tolerances, wall);
-  print_top(a.output, sel);
+  print_top(a.output, *summary->selection);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::cout << "peak resident memory " << fixed(double(usage.ru_maxrss) / 1024.0, 1) << " MB\n";
   std::cout << "results: " << a.output << " (/cases every case, /filter successful cases, /top re-flown histories)\n";
-  return 0;
+  return rc;
 }
 
 /// Rows `theo filter --within-limits` lists without --top.
@@ -354,8 +311,8 @@ int run_export_command(const ExportArgs& a) {
 
 }  // namespace
 
-void register_sweep(CLI::App& app, Action& action, run::SweepRanks* ranks) {
-  auto a = std::make_shared<SweepArgs>();
+void register_sweep(CLI::App& app, Action& action, run::TaskRanks* ranks) {
+  auto a = std::make_shared<run::SweepRequest>();
   CLI::App* cmd = app.add_subcommand("sweep", "Fly every case of the study's [sweep] grid into an HDF5 file");
   cmd->add_option("study", a->study, "study file (TOML) with a [sweep] table")->required();
   cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
@@ -364,7 +321,9 @@ void register_sweep(CLI::App& app, Action& action, run::SweepRanks* ranks) {
   cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
   cmd->add_flag("--yes", a->yes, "confirm a grid larger than sweep.case_limit");
   cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
-  cmd->add_option("--chunk", a->chunk, "cases per parallel task")->check(CLI::Range(1, 100000));
+  cmd->add_option("--chunk", a->task_cases, "cases per parallel task within a process (default " +
+                                             std::to_string(run::kDefaultSweepTaskCases) + ")")
+      ->check(CLI::Range(1, 100000));
   cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_sweep_command(*a, ranks); }; });
 
   auto fa = std::make_shared<FilterArgs>();

@@ -8,7 +8,7 @@
 #include "tools/cli/cli_commands.hpp"
 #include "theo/version.hpp"
 #if THEO_WITH_MPI
-#include "tools/mpi/mpi_sweep_ranks.hpp"
+#include "tools/mpi/mpi_session.hpp"
 #include "tools/mpi/mpi_task_ranks.hpp"
 #endif
 
@@ -17,12 +17,9 @@ int main(int argc, char** argv) {
 #if THEO_WITH_MPI
   // Under mpirun/srun: MPI for the whole process (before parsing: MPI_Init may edit argv).
   theo::mpi::Session mpi(argc, argv);
-  theo::mpi::MpiSweepRanks mpi_ranks(mpi);
   theo::mpi::MpiTaskRanks mpi_tasks(mpi);
-  theo::run::SweepRanks* ranks = mpi.size() > 1 ? &mpi_ranks : nullptr;
   theo::run::TaskRanks* tasks = mpi.size() > 1 ? &mpi_tasks : nullptr;
 #else
-  theo::run::SweepRanks* ranks = nullptr;
   theo::run::TaskRanks* tasks = nullptr;
 #endif
   CLI::App app{"THEO: launch-vehicle ascent trajectories and design-space sweeps"};
@@ -36,7 +33,7 @@ int main(int argc, char** argv) {
   theo::cli::register_surface(app, action);
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
-  theo::cli::register_sweep(app, action, ranks);
+  theo::cli::register_sweep(app, action, tasks);
   theo::cli::register_optimize(app, action, tasks);
   try {
     app.parse(argc, argv);
@@ -61,8 +58,9 @@ int main(int argc, char** argv) {
   if (error.empty()) return rc;
 #if THEO_WITH_MPI
   // A failure on one rank must not leave the others waiting; rank 0 reports for all.
-  if (ranks && app.got_subcommand("sweep") && !mpi_ranks.settle_failure(error)) return rc;
-  if (tasks && app.got_subcommand("optimize") && !mpi_tasks.settle_failure(error)) return rc;
+  if (tasks && (app.got_subcommand("sweep") || app.got_subcommand("optimize")) && !mpi_tasks.settle_failure(error)) {
+    return rc;
+  }
 #endif
   std::cerr << "theo: " << error << "\n";
   return rc;

@@ -10,7 +10,7 @@ namespace theo::mpi {
 
 namespace {
 
-/// Sleep between tests of a pending request: short against a chunk's flight (~0.1-1 s), long
+/// Sleep between tests of a pending request: short against a task (a sweep chunk ~0.1-1 s), long
 /// enough that a waiting rank takes no core from the flying threads.
 constexpr std::chrono::microseconds kPollSleep{200};
 
@@ -22,49 +22,7 @@ void wait_sleeping(MPI_Request& request) {
   }
 }
 
-void put(std::vector<std::uint8_t>& out, std::uint64_t v) {
-  const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-  out.insert(out.end(), p, p + sizeof v);
-}
-
 }  // namespace
-
-std::vector<std::uint8_t> pack_chunk(const EncodedChunk& chunk) {
-  std::vector<std::uint8_t> out;
-  out.reserve(8 * (4 + chunk.columns.size()) + chunk.encoded_bytes());
-  put(out, chunk.index);
-  put(out, chunk.rows);
-  put(out, chunk.successes);
-  put(out, chunk.columns.size());
-  for (const auto& c : chunk.columns) put(out, c.size());
-  for (const auto& c : chunk.columns) out.insert(out.end(), c.begin(), c.end());
-  return out;
-}
-
-EncodedChunk unpack_chunk(const std::vector<std::uint8_t>& bytes, std::size_t expected_columns) {
-  std::size_t at = 0;
-  const auto get = [&]() {
-    if (at + 8 > bytes.size()) throw std::runtime_error("chunk message truncated");
-    std::uint64_t v;
-    std::memcpy(&v, bytes.data() + at, sizeof v);
-    at += sizeof v;
-    return v;
-  };
-  EncodedChunk c;
-  c.index = get();
-  c.rows = get();
-  c.successes = get();
-  if (get() != expected_columns) throw std::runtime_error("chunk message: wrong column count");
-  std::vector<std::uint64_t> sizes(expected_columns);
-  for (auto& s : sizes) s = get();
-  for (std::uint64_t s : sizes) {
-    if (at + s > bytes.size()) throw std::runtime_error("chunk message truncated");
-    c.columns.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                           bytes.begin() + static_cast<std::ptrdiff_t>(at + s));
-    at += s;
-  }
-  return c;
-}
 
 bool try_receive(Message& out, int source) {
   int flag = 0;

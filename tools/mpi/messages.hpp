@@ -1,43 +1,23 @@
 #pragma once
-/// The messages of a distributed sweep (tools/mpi/mpi_sweep_ranks.hpp), on MPI_COMM_WORLD:
-///
-///   follower -> rank 0   kRequest  "host\nthreads"        first message: ready for a chunk
-///                        kChunk    an encoded chunk       done; also asks for the next one
-///                        kAbandon  chunk index (int64)    interrupted before the chunk was complete:
-///                                                         this rank ends, the chunk goes to another
-///                        kFailed   error text             this rank cannot go on
-///   rank 0 -> follower   kAssign   int64: a chunk index, or kStop / kCancel
-///
-/// Every follower message gets exactly one kAssign in reply, and a follower ends on kStop or
-/// kCancel, so rank 0 knows when every rank is done. Waits sleep between tests instead of spinning:
-/// ranks share cores with the flying threads.
+/// The MPI messages of the task farm (tools/mpi/mpi_task_ranks.hpp, which lists what each tag
+/// carries), on MPI_COMM_WORLD, and the sleeping sends and receives they go through: ranks share
+/// cores with the flying threads, so waits sleep between tests instead of spinning.
 #include <mpi.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "io/results/sweep_chunk.hpp"
-
 namespace theo::mpi {
 
-/// kResult, kPartial, kTask, kHalt and the piece tags (kShare ... kPieceDone) belong to the task
-/// farm of `theo optimize` (tools/mpi/mpi_task_ranks.hpp), which uses the other tags and kAssign values
-/// the same way.
 enum Tag : int {
-  kRequest = 1, kChunk = 2, kAbandon = 3, kFailed = 4, kResult = 5, kPartial = 6,
+  kRequest = 1, kAbandon = 3, kFailed = 4, kResult = 5, kPartial = 6,
   kAssign = 10, kTask = 11, kHalt = 12, kShare = 13, kSplit = 14, kPiece = 15, kPieceDone = 16, kKept = 17,
 };
-/// kAssign values that are not chunk indices.
+/// kAssign values: the phase is over.
 inline constexpr std::int64_t kStop = -1;         ///< no more work: end normally
 inline constexpr std::int64_t kCancel = -2;       ///< rank 0 failed (it reports why): end with exit 2
 inline constexpr std::int64_t kInterrupted = -3;  ///< the run was interrupted: end with exit 130
-
-/// An EncodedChunk as one byte message: index, rows, successes, column count, column sizes (uint64
-/// each), then the column bytes.
-std::vector<std::uint8_t> pack_chunk(const EncodedChunk& chunk);
-/// The inverse; throws std::runtime_error on a malformed message.
-EncodedChunk unpack_chunk(const std::vector<std::uint8_t>& bytes, std::size_t expected_columns);
 
 /// A message received whole (any source, any tag).
 struct Message {

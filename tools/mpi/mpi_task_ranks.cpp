@@ -49,6 +49,7 @@ class PollSleep {
 struct TaskOutput {
   std::uint64_t index = 0;
   run::TaskBytes bytes;
+  int rank = 0;  ///< the rank that did it
 };
 
 run::TaskBytes indexed(std::uint64_t index, const run::TaskBytes& bytes) {
@@ -128,7 +129,7 @@ struct Part {
 
 void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskBytes>& inputs,
                         const run::TaskWork& work, const run::PieceWork& pieces, const std::atomic<bool>* stop,
-                        const run::TaskDone& done) {
+                        const run::TaskDone& done, run::Completion order) {
   state_ = State::leading;
   pieces_ = pieces;
   const std::size_t n = inputs.size();
@@ -144,8 +145,16 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
   for (std::size_t r = 1; r < ranks_.size(); ++r) {
     if (ranks_[r].gone) followers[r] = Follower::ended;  // ended in an earlier phase
   }
-  std::vector<run::TaskBytes> partial(n);  // outputs of ranks interrupted on their own
+  std::vector<TaskOutput> partial(n);  // outputs of ranks interrupted on their own
   std::vector<bool> partial_kept(n, false), delivered(n, false);
+  std::size_t next_delivery = 0;  // index_order: the task whose output done() gets next
+  // The next finished output done() may have (index_order: only the next index's).
+  const auto next_ready = [&]() -> std::optional<TaskOutput> {
+    if (order == run::Completion::any_order) return queue.pop_any();
+    auto out = queue.pop_ready(next_delivery);
+    if (out) ++next_delivery;
+    return out;
+  };
 
   // Rank 0 works too, on its own thread (no MPI calls there), with this rank's oneTBB threads.
   std::exception_ptr worker_error;
@@ -157,7 +166,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
         run::TaskBytes out = work(*index, inputs[*index], queue.halted_flag());
         worker_busy = false;
         ++ranks_[0].tasks[p];
-        queue.complete({*index, std::move(out)});
+        queue.complete({*index, std::move(out), 0});
       }
     } catch (...) {
       worker_error = std::current_exception();
@@ -289,6 +298,7 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
           answer(m.source);
         } else if (m.tag == kResult || m.tag == kPartial) {
           TaskOutput out = unindexed(m.bytes);
+          out.rank = m.source;
           if (!was_working || out.index != working[r]) {
             throw std::runtime_error("rank " + std::to_string(r) + " sent task " + std::to_string(out.index) +
                                      " it was not given");
@@ -297,9 +307,10 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
             ++rec.tasks[p];
             queue.complete(std::move(out));
           } else {  // interrupted on its own: another rank does the task whole
-            partial[out.index] = std::move(out.bytes);
-            partial_kept[out.index] = true;
-            queue.give_back(out.index);
+            const std::uint64_t index = out.index;
+            partial[index] = std::move(out);
+            partial_kept[index] = true;
+            queue.give_back(index);
           }
           if (m.tag == kResult) {
             answer(m.source);
@@ -324,10 +335,10 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
         if (followers[static_cast<std::size_t>(r)] == Follower::idle) answer(r);
       }
       while (!error) {
-        auto out = queue.pop_any();
+        auto out = next_ready();
         if (!out) break;
         delivered[out->index] = true;
-        done(out->index, std::move(out->bytes));
+        done(out->index, std::move(out->bytes), out->rank);
         busy = true;
       }
     } catch (...) {
@@ -349,13 +360,20 @@ void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskByt
     state_ = State::settled;
     std::rethrow_exception(error);
   }
-  while (auto out = queue.pop_any()) {
+  // What is left, and a task only an interrupted rank worked on (the run stopped before another
+  // rank completed it); in index order up to the first task that has neither.
+  for (;;) {
+    auto out = next_ready();
+    if (!out && order == run::Completion::index_order && next_delivery < n && partial_kept[next_delivery]) {
+      out = std::move(partial[next_delivery]);
+      partial_kept[next_delivery++] = false;
+    }
+    if (!out) break;
     delivered[out->index] = true;
-    done(out->index, std::move(out->bytes));
+    done(out->index, std::move(out->bytes), out->rank);
   }
-  // A task only an interrupted rank worked on (the run stopped before another rank completed it).
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!delivered[i] && partial_kept[i]) done(i, std::move(partial[i]));
+  for (std::size_t i = 0; i < n && order == run::Completion::any_order; ++i) {
+    if (!delivered[i] && partial_kept[i]) done(i, std::move(partial[i].bytes), partial[i].rank);
   }
   state_ = State::before;
 }
@@ -513,6 +531,12 @@ void MpiTaskRanks::print_summary(std::ostream& out) const {
     for (std::size_t p = 0; p < phases_.size(); ++p) out << ", " << phases_[p] << " " << k.tasks[p];
     out << ", gradient flights " << k.pieces << (r == 0 ? " (and the writer)" : "") << (k.failed ? ", failed" : "") << "\n";
   }
+}
+
+std::vector<run::RankInfo> MpiTaskRanks::rank_info() const {
+  std::vector<run::RankInfo> info;
+  for (const RankRecord& r : ranks_) info.push_back({r.host, r.threads, r.failed});
+  return info;
 }
 
 std::string MpiTaskRanks::hosts() const {

@@ -56,11 +56,13 @@ class MpiTaskRanks final : public run::TaskRanks {
   int size() const override { return session_.size(); }
   int rank() const override { return session_.rank(); }
   void lead(const std::string& phase, const std::vector<run::TaskBytes>& inputs, const run::TaskWork& work,
-            const run::PieceWork& pieces, const std::atomic<bool>* stop, const run::TaskDone& done) override;
+            const run::PieceWork& pieces, const std::atomic<bool>* stop, const run::TaskDone& done,
+            run::Completion order = run::Completion::any_order) override;
   int follow(const run::TaskWork& work, const run::PieceWork& pieces, const std::atomic<bool>* stop) override;
   std::vector<run::TaskBytes> share(const std::vector<run::TaskBytes>& pieces, double min_spread_s) override;
   void print_summary(std::ostream& out) const override;
   std::string hosts() const override;
+  std::vector<run::RankInfo> rank_info() const override;
 
   /// The command failed on this rank with `message`: makes sure no rank waits for it forever.
   /// Rank 0 between phases cancels every rank still alive (each sends one message first); another

@@ -1,5 +1,5 @@
 #pragma once
-/// Rank 0's book of the work items of a distributed run (sweep chunks, optimizer tasks): which are
+/// Rank 0's book of the tasks of a distributed run (sweep chunks, optimizer tasks): which are
 /// still to hand out (in index order, after any handed back by an interrupted or failed rank), how
 /// many are out, and the finished items waiting to be collected. Shared by rank 0's coordinating
 /// thread (MPI, the writer) and its working thread; every member is thread-safe.
@@ -11,7 +11,6 @@
 #include <optional>
 #include <set>
 
-#include "io/results/sweep_chunk.hpp"
 
 namespace theo::mpi {
 
@@ -113,8 +112,5 @@ class WorkQueue {
   std::atomic<bool> halted_{false};
   std::map<std::uint64_t, Item> ready_;
 };
-
-/// The chunks of a distributed sweep (tools/mpi/mpi_sweep_ranks.hpp), written in index order.
-using ChunkQueue = WorkQueue<EncodedChunk>;
 
 }  // namespace theo::mpi

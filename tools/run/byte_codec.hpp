@@ -23,8 +23,10 @@ class ByteWriter {
   }
   template <class T>
   void put_vector(const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(values.size());
-    for (const T& v : values) put(v);
+    const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
+    bytes_.insert(bytes_.end(), p, p + values.size() * sizeof(T));
   }
   void put_text(std::string_view text) {
     put<std::uint64_t>(text.size());
@@ -49,8 +51,9 @@ class ByteReader {
   }
   template <class T>
   std::vector<T> get_vector() {
+    static_assert(std::is_trivially_copyable_v<T>);
     std::vector<T> values(count(sizeof(T)));
-    for (T& v : values) v = get<T>();
+    if (!values.empty()) std::memcpy(values.data(), take(values.size() * sizeof(T)), values.size() * sizeof(T));
     return values;
   }
   std::string get_text() {

@@ -1,12 +1,12 @@
 #pragma once
-/// The processes one `theo optimize` runs its independent tasks on: the seed sweep's blocks of
-/// cases, then the local optimizations (one per seed). Under an MPI launcher with more than one
-/// rank the MPI layer provides them (tools/mpi/mpi_task_ranks.hpp): rank 0 hands the tasks out one at a
-/// time to whichever rank is free, itself included, and collects the outputs. Otherwise
-/// LocalTasks runs them in this process, in parallel with oneTBB. A task may hand out pieces of
-/// itself (a run's finite-difference flights, `share`): under MPI ranks without a task of their
-/// own do them. A task's and a piece's output depend on their input alone, so the outputs are the
-/// same bytes for any rank and thread count.
+/// The processes a run does its independent tasks on: a sweep's chunks of cases (written in index
+/// order), `theo optimize`'s seed-sweep blocks and local optimizations (one per seed). Under an MPI
+/// launcher with more than one rank the MPI layer provides them (tools/mpi/mpi_task_ranks.hpp):
+/// rank 0 hands the tasks out one at a time to whichever rank is free, itself included, and
+/// collects the outputs. Otherwise LocalTasks runs them in this process, in parallel with oneTBB. A
+/// task may hand out pieces of itself (a run's finite-difference flights, `share`): under MPI ranks
+/// without a task of their own do them. A task's and a piece's output depend on their input alone,
+/// so the outputs are the same bytes for any rank and thread count.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -23,8 +23,21 @@ using TaskBytes = std::vector<std::uint8_t>;
 using TaskWork = std::function<TaskBytes(std::size_t index, const TaskBytes& input, const std::atomic<bool>* stop)>;
 /// One piece of a task (`share`): its input gives its output.
 using PieceWork = std::function<TaskBytes(const TaskBytes& input)>;
-/// Receives a task's output on rank 0.
-using TaskDone = std::function<void(std::size_t index, TaskBytes output)>;
+/// Receives a task's output on rank 0, and the rank that did it.
+using TaskDone = std::function<void(std::size_t index, TaskBytes output, int rank)>;
+
+/// The order in which `done` receives the outputs of a lead.
+enum class Completion {
+  any_order,    ///< as the tasks finish
+  index_order,  ///< by task index (a sweep's chunks, written in order): an output waits for those before it
+};
+
+/// What rank 0 knows of one rank of the run.
+struct RankInfo {
+  std::string host;
+  int threads = 0;
+  bool failed = false;  ///< it reported an error; the others did its tasks
+};
 
 /// Default of `theo optimize --spread-min-ms` [s]: under MPI a gradient's flights are spread over
 /// other ranks only if the part given away would take this long. A spread costs a round trip
@@ -39,12 +52,13 @@ class TaskRanks {
   virtual int size() const = 0;
   virtual int rank() const = 0;
   /// Rank 0: runs task i on inputs[i] for every i (`phase` names them in the summary, e.g.
-  /// "runs"). Calls `done(i, output)` once for each task that ran, serially, in completion order;
+  /// "runs"). Calls `done(i, output, rank)` once for each task that ran, serially, in `order`;
   /// once `stop` is raised no task starts, tasks running end early (their output is the partial
-  /// one), and a task that never started gets no call. `pieces` does the pieces the tasks `share`
-  /// (empty: they share none).
+  /// one), and a task that never started gets no call (with index_order: nor any after it).
+  /// `pieces` does the pieces the tasks `share` (empty: they share none).
   virtual void lead(const std::string& phase, const std::vector<TaskBytes>& inputs, const TaskWork& work,
-                    const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done) = 0;
+                    const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done,
+                    Completion order = Completion::any_order) = 0;
   /// Every other rank, once for each lead of rank 0 and in the same order (with the same
   /// `pieces`): runs the tasks and pieces rank 0 hands out until it says stop. Returns 0 (go on),
   /// 130 (interrupted: end) or 2 (rank 0 failed and reports why: end).
@@ -59,6 +73,8 @@ class TaskRanks {
   virtual void print_summary(std::ostream& out) const = 0;
   /// Rank 0: the same as a root attribute text, one line per rank ("" for one process).
   virtual std::string hosts() const = 0;
+  /// Rank 0, after a lead: each rank's host and threads.
+  virtual std::vector<RankInfo> rank_info() const = 0;
 };
 
 /// This process alone: the tasks in parallel on the current oneTBB arena.
@@ -67,12 +83,14 @@ class LocalTasks final : public TaskRanks {
   int size() const override { return 1; }
   int rank() const override { return 0; }
   void lead(const std::string& phase, const std::vector<TaskBytes>& inputs, const TaskWork& work,
-            const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done) override;
+            const PieceWork& pieces, const std::atomic<bool>* stop, const TaskDone& done,
+            Completion order = Completion::any_order) override;
   int follow(const TaskWork&, const PieceWork&, const std::atomic<bool>*) override { return 0; }
   /// The pieces in parallel on the current oneTBB arena.
   std::vector<TaskBytes> share(const std::vector<TaskBytes>& pieces, double min_spread_s) override;
   void print_summary(std::ostream&) const override {}
   std::string hosts() const override { return {}; }
+  std::vector<RankInfo> rank_info() const override { return {}; }
 
  private:
   PieceWork pieces_;  ///< the current lead's

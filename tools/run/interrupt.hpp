@@ -5,7 +5,7 @@
 /// abandons what is running, keeps what is complete and exits 130.
 #include <atomic>
 
-namespace theo::cli {
+namespace theo::run {
 
 /// Raised by SIGINT / SIGTERM while an InterruptHandlers lives; lowered when one is created.
 const std::atomic<bool>* interrupt_flag();
@@ -18,4 +18,4 @@ class InterruptHandlers {
   InterruptHandlers& operator=(const InterruptHandlers&) = delete;
 };
 
-}  // namespace theo::cli
+}  // namespace theo::run

@@ -1,8 +1,8 @@
-#include "tools/cli/cli_interrupt.hpp"
+#include "tools/run/interrupt.hpp"
 
 #include <csignal>
 
-namespace theo::cli {
+namespace theo::run {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
@@ -22,4 +22,4 @@ InterruptHandlers::~InterruptHandlers() {
   std::signal(SIGTERM, SIG_DFL);
 }
 
-}  // namespace theo::cli
+}  // namespace theo::run

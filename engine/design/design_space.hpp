@@ -1,0 +1,86 @@
+#pragma once
+/// A design space: the dimensions a study varies, each a design parameter (the registry,
+/// design_parameters.hpp) with a domain: a sweep axis (a list of values), an integer enumeration
+/// (each value an optimization of its own), or continuous bounds (an optimizer variable); the
+/// dispersions of a Monte Carlo run are the next kind. A design point is one value per dimension,
+/// in the space's order and the parameters' study units. `configure` is the one place design
+/// values are written into a configuration: sweeps, their shared rises, the optimizer, its seed
+/// sweep and its integer combinations all go through it. Immutable and thread-safe.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/design/design_parameters.hpp"
+#include "engine/design/sweep_grid.hpp"
+
+namespace theo {
+
+/// A sweep axis: the values in sweep order.
+struct GridValues {
+  std::vector<double> values;
+};
+/// Integers enumerated one by one (an optimizer's outer loop).
+struct IntegerChoices {
+  std::vector<double> values;
+};
+/// Continuous bounds, min < max.
+struct Interval {
+  double min = 0.0, max = 0.0;
+};
+
+struct DesignDimension {
+  DesignParameter parameter;
+  std::variant<GridValues, IntegerChoices, Interval> domain;
+};
+
+/// One value per dimension of a DesignSpace, in its order (study units).
+using DesignPoint = std::vector<double>;
+
+class DesignSpace {
+ public:
+  DesignSpace() = default;
+  /// The dimensions in order; their sweep axes make the grid (first outermost). The caller has
+  /// checked each value against its parameter (the study loader names file and key).
+  explicit DesignSpace(std::vector<DesignDimension> dimensions);
+
+  const std::vector<DesignDimension>& dimensions() const { return dims_; }
+  std::size_t size() const { return dims_.size(); }
+  /// The index of the dimension of canonical key `key`, if there is one.
+  std::optional<std::size_t> index_of(std::string_view key) const;
+
+  /// Sets each dimension's parameter in `config` to point[k] (study units), absolutely: a
+  /// configuration may be reused from point to point.
+  void configure(FlightConfig& config, std::span<const double> point) const;
+  /// The point `config` is at: each dimension's value in it.
+  DesignPoint point_in(const FlightConfig& config) const;
+
+  /// The grid of the dimensions that are sweep axes (every dimension of a sweep's space).
+  const SweepGrid& grid() const { return grid_; }
+  /// Point `case_index` of the grid (every dimension a sweep axis).
+  DesignPoint grid_point(std::uint64_t case_index) const { return grid_.values(case_index); }
+  /// `base` configured at grid point `case_index` (for re-flying a row).
+  FlightConfig case_config(const FlightConfig& base, std::uint64_t case_index) const;
+
+  /// Combinations of the integer dimensions (1 without any), and combination `k`: their values in
+  /// dimension order, the first outermost.
+  std::size_t combination_count() const;
+  std::vector<double> combination(std::size_t k) const;
+
+  /// Whether some point of the space breaks the pitch program's order rule (events in time
+  /// order and disjoint) on `base`, which keeps it: the text "pitch events overlap for KEY = V ...:
+  /// <the rule's message>" naming the values that do, or nothing. Exact for a space of any size:
+  /// the rule compares each event with the one before it, whose start, duration and the next start
+  /// are separate dimensions (or fixed), so the worst case of each pair is a point of the space
+  /// (an interval's worst end, or the axis value that overlaps most).
+  std::optional<std::string> pitch_overlap(const FlightConfig& base) const;
+
+ private:
+  std::vector<DesignDimension> dims_;
+  SweepGrid grid_;
+};
+
+}  // namespace theo

@@ -1,0 +1,400 @@
+#include "tools/run/optimize_study.hpp"
+
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "engine/core/config_error.hpp"
+#include "engine/core/number_text.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/optimize/seed_ranking.hpp"
+#include "engine/sweep/sweep_runner.hpp"
+#include "io/files/atomic_output.hpp"
+#include "io/results/sweep_file.hpp"
+#include "tools/run/interrupt.hpp"
+#include "tools/run/optimize_tasks.hpp"
+
+namespace theo::run {
+
+namespace {
+
+/// Cases per task of the seed sweep (a block one rank flies; 240 cases: 4 blocks), and per
+/// oneTBB task within a block: small, because seed sweeps are small.
+constexpr std::uint64_t kSeedSweepTaskCases = 64;
+constexpr std::size_t kSeedSweepChunkCases = 16;
+
+/// One integer combination: its fixed values and the design problem over the continuous variables.
+struct Combination {
+  std::vector<double> integer_values;
+  std::unique_ptr<FlightDesignProblem> problem;
+};
+
+struct Seed {
+  std::size_t combination = 0;
+  std::vector<double> x;
+  std::string origin;
+};
+
+SeedCandidate candidate(std::uint64_t row, const FlightResult& r) {
+  return {row, r.status == FlightStatus::Burnout, r.normalized_miss, r.limits_ok(), r.glow_kg};
+}
+
+/// The continuous point of seed-sweep case `i` on `base`: the base's values, the swept ones set.
+DesignPoint seed_point(const OptimizeSpec& spec, const FlightConfig& base, std::uint64_t i) {
+  DesignPoint x = spec.design.variables.point_in(base);
+  const DesignSpace& swept = spec.seed_sweep->space;
+  const DesignPoint values = swept.grid_point(i);
+  for (std::size_t k = 0; k < swept.size(); ++k) {
+    x[*spec.design.variables.index_of(swept.dimensions()[k].parameter.key())] = values[k];
+  }
+  return x;
+}
+
+/// Flies one block of seed-sweep cases (a task on any rank): its flights in case order, fewer
+/// when `stop` was raised.
+TaskBytes fly_seed_sweep_block(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                               const TaskBytes& input, const std::atomic<bool>* stop) {
+  const SeedSweepTask task = decode_seed_sweep_task(input);
+  std::vector<FlightResult> results;
+  SweepRunOptions opt;
+  opt.begin = task.begin;
+  opt.end = task.end;
+  opt.chunk_cases = kSeedSweepChunkCases;
+  opt.stop = stop;
+  run_sweep(combos.at(task.combination).problem->base(), spec.seed_sweep->space, opt,
+            [&](const SweepBlock& b) { results.insert(results.end(), b.results.begin(), b.results.end()); });
+  return encode_flights(results);
+}
+
+/// Runs the seed sweep on each combination (in memory, recorded; its blocks are tasks flown by
+/// `fly_block`), returns its best `top` cases; empty when interrupted before every case was flown.
+std::optional<std::vector<Seed>> seeds_from_sweep(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                                                  std::size_t top, OptimizationRecord& rec, TaskRanks& tasks,
+                                                  const TaskWork& fly_block, std::ostream& out) {
+  const SweepGrid& grid = spec.seed_sweep->grid();
+  out << "seed sweep: " << grid.case_count() << " cases x " << combos.size() << " combination(s)\n" << grid.describe();
+  out.flush();
+  std::vector<SeedSweepTask> blocks;
+  std::vector<TaskBytes> inputs;
+  for (std::uint64_t k = 0; k < combos.size(); ++k) {
+    for (std::uint64_t b = 0; b < grid.case_count(); b += kSeedSweepTaskCases) {
+      blocks.push_back({k, b, std::min(grid.case_count(), b + kSeedSweepTaskCases)});
+      inputs.push_back(encode_seed_sweep_task(blocks.back()));
+    }
+  }
+  std::vector<std::vector<FlightResult>> flown(blocks.size());
+  tasks.lead("seed sweep blocks", inputs, fly_block, {}, interrupt_flag(),
+             [&](std::size_t i, TaskBytes bytes, int) { flown[i] = decode_flights(bytes); });
+  std::uint64_t cases = 0;
+  for (const auto& f : flown) cases += f.size();
+  if (cases < grid.case_count() * combos.size()) {
+    out << "interrupted during the seed sweep (" << cases << " of " << grid.case_count() * combos.size()
+        << " cases flown), before any optimization: nothing written\n";
+    return std::nullopt;
+  }
+  std::vector<Seed> seeds;
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    const FlightConfig& base = combos[k].problem->base();
+    std::vector<FlightResult> results;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      if (blocks[i].combination == k) results.insert(results.end(), flown[i].begin(), flown[i].end());
+    }
+    std::vector<SeedCandidate> cands;
+    std::size_t successes = 0;
+    const std::size_t first_row = rec.seed_sweep.size();
+    for (std::uint64_t i = 0; i < results.size(); ++i) {
+      std::vector<double> vars = seed_point(spec, base, i);
+      vars.insert(vars.end(), combos[k].integer_values.begin(), combos[k].integer_values.end());
+      rec.seed_sweep.push_back({vars, results[i]});
+      cands.push_back(candidate(i, results[i]));
+      successes += results[i].target_class == TargetClass::Success;
+    }
+    for (std::uint64_t row : best_seed_rows(cands, top)) {
+      const auto& vars = rec.seed_sweep[first_row + row].variables;
+      seeds.push_back({k, std::vector<double>(vars.begin(), vars.begin() + long(spec.design.variables.size())),
+                       "seed sweep case " + std::to_string(row)});
+    }
+    out << "  " << (combos[k].integer_values.empty() ? "" : combination_text(spec, combos[k].integer_values) + ": ")
+        << successes << " successful of " << results.size() << "; best " << std::min(top, cands.size())
+        << " cases seed the optimizer\n";
+  }
+  return seeds;
+}
+
+/// The best `top` rows of a sweep file per combination (rows whose integer columns match it).
+std::vector<Seed> seeds_from_file(const std::string& path, const OptimizeSpec& spec,
+                                  const std::vector<Combination>& combos, std::size_t top, std::ostream& out) {
+  hdf5::File f = hdf5::File::open(path, hdf5::FileMode::read_only);
+  require_sweep_file(f, path + ": --seeds");
+  const std::vector<std::string> names = sweep_column_names(f);
+  const auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  std::vector<std::string> wanted{"status", "normalized_miss", "glow_kg", "dynamic_pressure_ok", "alpha_ok", "q_alpha_ok"};
+  std::vector<std::string> missing;
+  for (const DesignDimension& d : spec.design.variables.dimensions()) {
+    (has(d.parameter.key()) ? wanted : missing).push_back(d.parameter.key());
+  }
+  for (const DesignDimension& d : spec.integers.dimensions()) {
+    if (has(d.parameter.key())) wanted.push_back(d.parameter.key());
+  }
+  const SweepRows rows = read_sweep_rows(f, wanted, 0, sweep_row_count(f));
+  if (!missing.empty()) {
+    std::string m;
+    for (const auto& k : missing) m += " " + k;
+    out << "--seeds " << path << ": no column for" << m << ": those start at the study's values\n";
+  }
+  if (f.contains("grid")) {  // swept there, fixed here: the seed takes the study's value
+    std::istringstream order(hdf5::Group::open(f, "grid").attribute<std::string>("axis_order"));
+    std::string axis, held;
+    while (std::getline(order, axis)) {
+      if (!spec.design.variables.index_of(axis) && !spec.integers.index_of(axis)) held += " " + axis;
+    }
+    if (!held.empty()) out << "--seeds " << path << ": axes not optimized here, held at the study's values:" << held << "\n";
+  }
+  const auto& integer_dims = spec.integers.dimensions();
+  std::vector<Seed> seeds;
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    std::vector<SeedCandidate> cands;
+    for (std::uint64_t i = 0; i < rows.rows(); ++i) {
+      bool match = true;
+      for (std::size_t j = 0; j < integer_dims.size(); ++j) {
+        if (has(integer_dims[j].parameter.key())) {
+          match = match && rows.column(integer_dims[j].parameter.key())[i] == combos[k].integer_values[j];
+        }
+      }
+      if (!match) continue;
+      const auto v = [&](const char* n) { return rows.column(n)[i]; };
+      cands.push_back({i, v("status") == 0, v("normalized_miss"),
+                       within_limits(v("dynamic_pressure_ok") != 0, v("alpha_ok") != 0, v("q_alpha_ok") != 0),
+                       v("glow_kg")});
+    }
+    const DesignPoint at_study = spec.design.variables.point_in(combos[k].problem->base());
+    for (std::uint64_t row : best_seed_rows(cands, top)) {
+      Seed s{k, at_study, path + " row " + std::to_string(row)};
+      const auto& dims = spec.design.variables.dimensions();
+      for (std::size_t i = 0; i < dims.size(); ++i) {
+        const Interval& bounds = std::get<Interval>(dims[i].domain);
+        if (has(dims[i].parameter.key())) {
+          s.x[i] = std::clamp(rows.column(dims[i].parameter.key())[row], bounds.min, bounds.max);
+        }
+      }
+      seeds.push_back(std::move(s));
+    }
+  }
+  if (seeds.empty()) throw ConfigError(path + ": --seeds: no case reached burnout (for any combination)");
+  return seeds;
+}
+
+/// One finite-difference flight (a piece of a run, on any rank): the input is a RunTask's bytes
+/// (combination, design point), the output the flight's (encode_flights of one).
+TaskBytes fly_design_point(const std::vector<Combination>& combos, const TaskBytes& input) {
+  const RunTask point = decode_run_task(input);
+  return encode_flights({fly(combos.at(point.combination).problem->config_at(point.x0))});
+}
+
+/// One run (a task on any rank): the solve from its seed, its flights and objective; each
+/// gradient's neighbours are shared out through `tasks` (fly_design_point). Ends `interrupted` at
+/// its next trajectory once `stop` is raised.
+TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combination>& combos, TaskRanks& tasks,
+                             double min_spread_s, const TaskBytes& input, const std::atomic<bool>* stop) {
+  const RunTask task = decode_run_task(input);
+  const FlightDesignProblem& problem = *combos.at(task.combination).problem;
+  NlpOptions options = spec.solver;
+  options.stop = stop;
+  NlpProblem nlp = problem.nlp();
+  nlp.evaluate_batch = [&](const std::vector<std::vector<double>>& xs) {
+    std::vector<TaskBytes> points;
+    for (const auto& x : xs) points.push_back(encode_run_task({task.combination, x}));
+    const std::vector<TaskBytes> flown = tasks.share(points, min_spread_s);
+    std::vector<NlpValues> values;
+    for (std::size_t i = 0; i < xs.size(); ++i) values.push_back(problem.record(xs[i], decode_flights(flown[i]).at(0)));
+    return values;
+  };
+  OptimizationRun run;
+  run.summary = make_nlp_solver(options)->solve(nlp, task.x0);
+  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
+  run.objective = run.summary.evaluated.empty() ? NAN
+                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
+  return encode_run_outcome(run);
+}
+
+/// A run interrupted before it started: its seed, no trajectory.
+NlpSummary not_started(const std::vector<double>& x0) {
+  NlpSummary s;
+  s.termination = NlpTermination::Interrupted;
+  s.message = "interrupted before it started";
+  s.x = x0;
+  s.values.defined = false;
+  s.violation = INFINITY;
+  return s;
+}
+
+/// Best run: feasible with the best objective, else the smallest violation.
+std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, ObjectiveSense sense) {
+  std::optional<std::size_t> best;
+  const auto better = [&](const OptimizationRun& a, const OptimizationRun& b) {
+    if (a.summary.feasible != b.summary.feasible) return a.summary.feasible;
+    if (!a.summary.feasible) return a.summary.violation < b.summary.violation;
+    return sense == ObjectiveSense::Maximize ? a.objective > b.objective : a.objective < b.objective;
+  };
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (!runs[r].summary.values.defined) continue;  // seed undefined, or interrupted before a flight
+    if (!best || better(runs[r], runs[*best])) best = r;
+  }
+  return best;
+}
+
+/// The integer combinations of `spec`, each with its design problem (every rank builds the same).
+std::vector<Combination> combinations(const Study& st, const OptimizeSpec& spec) {
+  std::vector<Combination> combos;
+  for (std::size_t k = 0; k < spec.integers.combination_count(); ++k) {
+    Combination c{spec.integers.combination(k), nullptr};
+    FlightConfig base = st.flight;
+    spec.integers.configure(base, c.integer_values);
+    c.problem = std::make_unique<FlightDesignProblem>(std::move(base), spec.design);
+    combos.push_back(std::move(c));
+  }
+  return combos;
+}
+
+/// The record's description of the problem and the command (filled with runs later).
+OptimizationRecord new_record(const OptimizeRequest& request, const OptimizeSpec& spec, int threads) {
+  OptimizationRecord rec;
+  for (const auto* space : {&spec.design.variables, &spec.integers}) {
+    for (const DesignDimension& d : space->dimensions()) {
+      rec.variables.push_back({d.parameter.key(), std::string(d.parameter.units()), space == &spec.integers});
+    }
+  }
+  rec.objective = to_string(spec.design.objective);
+  rec.algorithm = spec.solver.algorithm;
+  rec.target_fraction = spec.design.target_fraction;
+  rec.threads = threads;
+  rec.options_given = request.options_given;
+  return rec;
+}
+
+}  // namespace
+
+std::string combination_text(const OptimizeSpec& spec, const std::vector<double>& values) {
+  std::string s;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    s += (s.empty() ? "" : ", ") + spec.integers.dimensions()[j].parameter.key() + " = " + number_text(values[j]);
+  }
+  return s;
+}
+
+std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request, TaskRanks& tasks, std::ostream& out,
+                                                  std::ostream& progress, int& exit_code) {
+  const auto t0 = std::chrono::steady_clock::now();
+  exit_code = 0;
+  Study st = load_study(request.study, request.sets);
+  OptimizeSpec spec = read_optimize_spec(st);
+  const bool distributed = tasks.size() > 1;
+  const int threads = request.threads > 0 ? request.threads : oneapi::tbb::info::default_concurrency();
+  const bool seed_sweep = !request.study_seed && request.seeds_file.empty() && spec.seed_sweep;
+  const std::atomic<bool>* stop = interrupt_flag();
+  std::vector<Combination> combos;
+  const TaskWork fly_block = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return fly_seed_sweep_block(spec, combos, in, halt);
+  };
+  const TaskWork optimize_run = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return optimize_from_seed(spec, combos, tasks, request.spread_min_s, in, halt);
+  };
+  const PieceWork fly_point = [&](const TaskBytes& in) { return fly_design_point(combos, in); };
+  if (tasks.rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
+    const InterruptHandlers handlers;
+    oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+    combos = combinations(st, spec);
+    exit_code = seed_sweep ? tasks.follow(fly_block, {}, stop) : 0;
+    if (exit_code == 0) exit_code = tasks.follow(optimize_run, fly_point, stop);
+    return std::nullopt;
+  }
+  // Checked and locked before flying (io/files/atomic_output.hpp); the file is written only at the end.
+  AtomicOutput output(request.output, {request.overwrite, {request.study, request.seeds_file}, "-o"});
+  oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
+  const std::size_t top = request.top > 0 ? request.top : spec.seeds;
+  combos = combinations(st, spec);
+
+  OptimizationRecord rec = new_record(request, spec, threads);
+  out << "optimize study " << st.name << " (" << st.file.string() << "): " << rec.objective << ", "
+      << spec.design.variables.size() << " continuous variable(s), " << combos.size()
+      << " integer combination(s), algorithm " << spec.solver.algorithm << ", "
+      << (distributed ? "ranks " + std::to_string(tasks.size()) + " (MPI), " : std::string()) << "threads " << threads
+      << (distributed ? " per rank" : "") << "\n";
+  std::optional<InterruptHandlers> handlers(std::in_place);
+  std::vector<Seed> seeds;
+  if (seed_sweep) {
+    rec.seed_source = "seed sweep";
+    auto swept = seeds_from_sweep(spec, combos, top, rec, tasks, fly_block, out);
+    if (!swept) {  // interrupted: nothing written (the AtomicOutput removes its temporary file)
+      exit_code = 130;
+      return std::nullopt;
+    }
+    seeds = std::move(*swept);
+  } else if (!request.seeds_file.empty()) {
+    rec.seed_source = "file " + request.seeds_file;
+    seeds = seeds_from_file(request.seeds_file, spec, combos, top, out);
+  } else {
+    rec.seed_source = "study";
+    for (std::size_t k = 0; k < combos.size(); ++k) {
+      seeds.push_back({k, spec.design.variables.point_in(combos[k].problem->base()), "study"});
+    }
+  }
+  if (seeds.empty()) throw ConfigError(st.file.string() + ": optimize.seed_sweep: no case reached burnout: widen the sweep");
+  out << "optimizing " << seeds.size() << " seed(s), up to " << spec.solver.max_evaluations << " trajectories each\n";
+  out.flush();
+
+  rec.runs.resize(seeds.size());
+  std::vector<TaskBytes> inputs;
+  std::vector<bool> ran(seeds.size(), false);
+  for (std::size_t r = 0; r < seeds.size(); ++r) {
+    OptimizationRun& run = rec.runs[r];
+    run.integer_values = combos[seeds[r].combination].integer_values;
+    run.seed_origin = seeds[r].origin;
+    run.x0 = seeds[r].x;
+    inputs.push_back(encode_run_task({seeds[r].combination, run.x0}));
+  }
+  std::size_t finished = 0;
+  tasks.lead("runs", inputs, optimize_run, fly_point, stop, [&](std::size_t r, TaskBytes bytes, int) {
+    OptimizationRun& run = rec.runs[r];
+    decode_run_outcome(bytes, run);
+    ran[r] = true;
+    progress << "  run " << r << " done (" << ++finished << "/" << seeds.size()
+             << "): " << to_string(run.summary.termination) << ", " << run.summary.evaluations << " trajectories\n";
+  });
+  handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
+  bool interrupted = false;  // some run was cut short (a signal after the last run finished cuts none)
+  for (std::size_t r = 0; r < seeds.size(); ++r) {
+    if (!ran[r]) {
+      rec.runs[r].summary = not_started(rec.runs[r].x0);
+      rec.runs[r].objective = NAN;
+    }
+    interrupted = interrupted || rec.runs[r].summary.termination == NlpTermination::Interrupted;
+  }
+
+  rec.best_run = best_run(rec.runs, spec.design.objective.sense);
+  FlightConfig best_base = st.flight;
+  if (rec.best_run) {
+    const OptimizationRun& best = rec.runs[*rec.best_run];
+    const FlightDesignProblem& problem = *combos[seeds[*rec.best_run].combination].problem;
+    rec.best_history.interval_s = st.output.history_interval_s;
+    rec.best_result = fly(problem.config_at(best.summary.x), &rec.best_history);
+    best_base = problem.base();
+  }
+  if (distributed) {
+    rec.mpi_ranks = tasks.size();
+    rec.mpi_hosts = tasks.hosts();
+  }
+  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_optimization_file(output.temp_path(), st, rec);
+  output.commit();
+  exit_code = interrupted ? 130 : 0;
+  return OptimizeSummary{std::move(st), std::move(spec), std::move(rec), std::move(best_base), threads, tasks.size(),
+                         interrupted};
+}
+
+}  // namespace theo::run
