@@ -9,6 +9,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The layers' static libraries are linked into `theo` and into the modules it loads (shared
+# objects), so all code is position-independent; symbols are hidden (each module exports only its
+# entry point), which keeps calls within a module direct, as in an executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # CI (scripts/run.sh test) turns warnings into errors, so the build stays warning-free on the
 # Debian 12 toolchain; off by default, so a newer compiler's new warnings do not stop a user's build.
@@ -43,6 +49,10 @@ include(GNUInstallDirs)
 set(THEO_PLOT_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/theo/plot)
 file(RELATIVE_PATH THEO_PLOT_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${THEO_PLOT_INSTALL_DIR})
+# The modules theo loads when a command needs them (tools/cli/program_modules.hpp): PREFIX/lib/theo.
+set(THEO_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/theo)
+file(RELATIVE_PATH THEO_MODULE_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${THEO_MODULE_INSTALL_DIR})
 
 # The layers, each its own targets with explicit sources; dependencies point one way:
 #   engine -> io -> tools/run (the application layer) -> {tools/mpi, tools/cli}.
@@ -50,21 +60,17 @@ add_subdirectory(engine)
 add_subdirectory(io)
 add_subdirectory(tools/run)
 add_subdirectory(tools/cli)
-# tools/mpi/: sweeps and optimizations over MPI ranks, on by default where MPI is installed; the same
-# binary runs without mpirun (main initializes MPI only under an MPI launcher).
+# tools/mpi/: sweeps and optimizations over MPI ranks, on by default where MPI is installed; the
+# same theo runs without mpirun (it loads the MPI module only under an MPI launcher).
 find_package(MPI COMPONENTS C)
-option(THEO_WITH_MPI "Build the MPI layer (tools/mpi/) into theo" ${MPI_C_FOUND})
+option(THEO_WITH_MPI "Build the MPI module (tools/mpi/)" ${MPI_C_FOUND})
 if(THEO_WITH_MPI)
   add_subdirectory(tools/mpi)
-endif()
-
-add_executable(theo tools/cli/main.cpp)
-target_link_libraries(theo PRIVATE theo_cli_lib)
-if(THEO_WITH_MPI)
-  target_link_libraries(theo PRIVATE theo_mpi)
-  target_compile_definitions(theo PRIVATE THEO_WITH_MPI=1)
+  add_dependencies(theo theo_mpi)
+  install(TARGETS theo_mpi LIBRARY DESTINATION ${THEO_MODULE_INSTALL_DIR})
 endif()
 install(TARGETS theo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS theo_files_module LIBRARY DESTINATION ${THEO_MODULE_INSTALL_DIR})
 file(GLOB THEO_PLOT_SCRIPTS CONFIGURE_DEPENDS tools/plot/*.py)
 install(FILES ${THEO_PLOT_SCRIPTS} DESTINATION ${THEO_PLOT_INSTALL_DIR})
 
@@ -73,7 +79,7 @@ file(GLOB THEO_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(src ${THEO_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE theo_cli_lib)
+  target_link_libraries(${name} PRIVATE theo_cli_files_linked)
 endforeach()
 
 # tests/: Catch2 v2, each TEST_CASE registered with ctest.
@@ -81,7 +87,7 @@ enable_testing()
 include(Catch)
 file(GLOB THEO_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(theo_tests ${THEO_TEST_SOURCES})
-target_link_libraries(theo_tests PRIVATE theo_cli_lib Catch2::Catch2)
+target_link_libraries(theo_tests PRIVATE theo_cli_files_linked Catch2::Catch2)
 target_compile_definitions(theo_tests PRIVATE
   THEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" THEO_BINARY="$<TARGET_FILE:theo>")
 add_dependencies(theo_tests theo)

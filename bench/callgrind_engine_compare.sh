@@ -21,7 +21,10 @@ count() {  # label binary extra-args...
   local label=$1 theo=$2; shift 2
   local flight='theo::fly*'
   # (not grep -q: it would close nm's pipe early, and pipefail would count that as no match)
-  if nm -C "$theo" | grep 'theo::SharedRises::fly' >/dev/null; then flight='theo::SharedRises::fly*'; fi
+  # (the engine is in theo, or, since the file commands became a module, in libtheo_files.so beside it)
+  local objects=("$theo")
+  [ -f "$(dirname "$theo")/libtheo_files.so" ] && objects+=("$(dirname "$theo")/libtheo_files.so")
+  if nm -C "${objects[@]}" | grep 'theo::SharedRises::fly' >/dev/null; then flight='theo::SharedRises::fly*'; fi
   valgrind --tool=callgrind --callgrind-out-file="$out/$label.cg" --toggle-collect="$flight" \
     "$theo" sweep "$study" -o "$out/$label.h5" --overwrite --yes --threads 1 "${slice[@]}" "$@" \
     >"$out/$label.log" 2>"$out/$label.err"

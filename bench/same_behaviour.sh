@@ -9,7 +9,9 @@
 #   - `theo optimize` of every study with an [optimize] table (studies/optimize/, the configuration
 #     library): every dataset (/evaluations, /runs, /best) and the attributes that describe the
 #     answer (best_run, best_feasible, trajectories, seed_source, objective, the /best group's);
-#   - `theo fly --json` of every shipped study: the printed record, text for text.
+#   - `theo fly --json` of every shipped study: the printed record, value for value (each number
+#     read back as a double; the text of a number may differ, e.g. 17 digits against the shortest
+#     text that reads back the same), or the error message when it refuses the study.
 # Exit 0 when everything is identical; the differences are listed otherwise.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -82,9 +84,21 @@ done
 
 for study in studies/validation/*.toml studies/nesc/*.toml studies/configurations/*.toml studies/optimize/*.toml \
              studies/sweeps/*.toml; do
-  a=$("$old" fly "$old_studies/${study#studies/}" --json 2>&1 || true)
-  b=$("$new" fly "$study" --json 2>&1 || true)
-  if [ "$a" == "$b" ]; then echo "fly $study: IDENTICAL"; else echo "fly $study: DIFFER"; rc=1; fi
+  "$old" fly "$old_studies/${study#studies/}" --json >"$out/fly.old" 2>&1 || true
+  "$new" fly "$study" --json >"$out/fly.new" 2>&1 || true
+  /usr/bin/python3 - "$out/fly.old" "$out/fly.new" "$study" <<'PY' || rc=1
+import json, sys
+def record(path):
+    text = open(path).read()
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text  # an error message
+a, b = record(sys.argv[1]), record(sys.argv[2])
+same = a == b
+print(f"fly {sys.argv[3]}: " + ("IDENTICAL" if same else "DIFFER"))
+sys.exit(0 if same else 1)
+PY
 done
 echo "$([ $rc -eq 0 ] && echo "SAME BEHAVIOUR" || echo "BEHAVIOUR CHANGED")"
 exit $rc

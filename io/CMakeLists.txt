@@ -22,3 +22,7 @@ add_library(theo_results STATIC
 target_include_directories(theo_results PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(theo_results PUBLIC theo_study theo_hdf5)
 add_dependencies(theo_results theo_version)
+
+# The flight history as CSV: results without HDF5 (what `theo fly --csv` writes with no module loaded).
+add_library(theo_results_csv STATIC results/history_csv.cpp)
+target_link_libraries(theo_results_csv PUBLIC theo_flight)

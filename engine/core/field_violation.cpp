@@ -5,13 +5,12 @@
 
 namespace theo {
 
-std::optional<FieldViolation> range_violation(std::string_view field, double value, const ValueRange& range) {
-  if (range.admits(value)) return std::nullopt;
+FieldViolation out_of_range(std::string_view field, double value, const ValueRange& range) {
   return FieldViolation{std::string(field), value, range.text()};
 }
 
-std::optional<FieldViolation> prefixed(std::string_view prefix, std::optional<FieldViolation> v) {
-  if (v) v->field = std::string(prefix) + "." + v->field;
+FieldViolation prefixed(std::string_view prefix, FieldViolation v) {
+  v.field = std::string(prefix) + "." + v.field;
   return v;
 }
 

@@ -17,12 +17,23 @@ struct FieldViolation {
   std::string constraint;  ///< "in [1e-14, 1e-2]", "> 0", "in (0, 90] deg", ...
 };
 
-/// A violation of `range` by `field` = `value`, or none.
-std::optional<FieldViolation> range_violation(std::string_view field, double value, const ValueRange& range);
+/// The violation of `range` by `field` = `value` (out of line: the rare case).
+FieldViolation out_of_range(std::string_view field, double value, const ValueRange& range);
+
+/// A violation of `range` by `field` = `value`, or none. Inline: every flight checks its
+/// configuration (FlightConfig::violation), a few dozen ranges, and passes.
+inline std::optional<FieldViolation> range_violation(std::string_view field, double value, const ValueRange& range) {
+  if (range.admits(value)) [[likely]] return std::nullopt;
+  return out_of_range(field, value, range);
+}
 
 /// `v` with its field path prefixed by `prefix` ("vehicle" + "stage1.throttle" gives
 /// "vehicle.stage1.throttle").
-std::optional<FieldViolation> prefixed(std::string_view prefix, std::optional<FieldViolation> v);
+FieldViolation prefixed(std::string_view prefix, FieldViolation v);
+inline std::optional<FieldViolation> prefixed(std::string_view prefix, std::optional<FieldViolation> v) {
+  if (!v) [[likely]] return v;
+  return prefixed(prefix, std::move(*v));
+}
 
 /// `key` as one segment of a field path: in double quotes when it holds dots (a design key such as
 /// "vehicle.stage1.propellant_mass_kg" naming a variable), as TOML writes such a key.

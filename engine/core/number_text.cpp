@@ -20,6 +20,12 @@ std::string fixed_text(double value, int decimals) {
   return buf;
 }
 
+std::string significant_text(double value, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+  return buf;
+}
+
 std::string json_number(double value) { return std::isfinite(value) ? number_text(value) : "null"; }
 
 std::string duration_text(double s) {

@@ -574,6 +574,7 @@ EciState start_state(const FlightConfig& c) {
 }
 
 FlightResult fly(const FlightConfig& config, FlightHistory* history) {
+  config.validate();
   detail::FlightRun run(config, history);
   return run.run();
 }

@@ -3,7 +3,10 @@
 /// initial_state) to final-stage burnout, ground impact or the time limit, locating
 /// every event exactly: lift-off (thrust = apparent weight), pitch-event edges, thrust-curve
 /// breakpoints, booster separation, staging, shroud jettison (heating falls to its threshold),
-/// ground impact. Never throws for physical outcomes: they end the flight with a status.
+/// ground impact. Never throws for physical outcomes: they end the flight with a status. A
+/// configuration that breaks a rule of its types (FlightConfig::violation: a range, the pitch
+/// events' order, ...) is refused with ConfigError before anything is flown, wherever it was
+/// built (a study, a sweep case, the optimizer, a test or a benchmark).
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_history.hpp"
 #include "engine/flight/flight_result.hpp"

@@ -33,6 +33,7 @@ constexpr std::size_t kMaxPitchStartStates = 32;
 }  // namespace
 
 FlightResult SharedRise::fly(const FlightConfig& config) {
+  config.validate();
   // A flight from a state in the air has no pitch program, so no rise to share.
   if (config.initial_state) return theo::fly(config);
   const double first_pitch_s = config.pitch.primary.start_s;  // events are in time order, primary first

@@ -24,7 +24,8 @@ class SharedRise {
 
   /// fly(config), bit for bit, for a `config` equal to the constructor's in everything but the
   /// pitch program (the caller's promise; a sweep knows it from its axes). Flies the shared rise
-  /// on as far as this flight's first pitch event needs. Not thread-safe: one per task.
+  /// on as far as this flight's first pitch event needs. Not thread-safe: one per task. Throws
+  /// ConfigError for a configuration that breaks a rule of its types, as fly() does.
   FlightResult fly(const FlightConfig& config);
 
   /// Flights flown on from a kept state of the rise so far, not alone (for tests).

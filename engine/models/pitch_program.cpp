@@ -44,7 +44,7 @@ std::optional<FieldViolation> PitchProgram::violation() const {
     return FieldViolation{"primary.until_burnout", 1.0, "false: only a secondary event may run until burnout"};
   }
   for (std::size_t i = 0; i < secondary.size(); ++i) {
-    if (auto v = prefixed("secondary[" + std::to_string(i) + "]", secondary[i].violation())) return v;
+    if (auto v = secondary[i].violation()) return prefixed("secondary[" + std::to_string(i) + "]", std::move(v));
   }
   const int i = first_overlap();
   if (i < 0) return std::nullopt;

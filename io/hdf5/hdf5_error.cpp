@@ -41,7 +41,7 @@ std::string reason(const std::string& desc) {
 }  // namespace
 
 H5Error::H5Error(std::string file, std::string object, std::string operation, std::string detail)
-    : std::runtime_error(compose(file, object, operation, detail)),
+    : InputError(compose(file, object, operation, detail)),
       file_(std::move(file)),
       object_(std::move(object)),
       operation_(std::move(operation)),

@@ -6,9 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/config_error.hpp"
+
 namespace theo::hdf5 {
 
-class H5Error : public std::runtime_error {
+class H5Error : public InputError {
  public:
   /// `file`: path as given by the caller; `object`: HDF5 path ("/cases/altitude_m", "/" for the
   /// file itself); `operation`: what failed, without "failed"; `detail`: HDF5's reason, may be empty.

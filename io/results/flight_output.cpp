@@ -1,5 +1,7 @@
 #include "io/results/flight_output.hpp"
 
+#include "engine/core/number_text.hpp"
+
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -59,29 +61,6 @@ void write_flight_hdf5(const std::filesystem::path& path, const Study& study,
   write_provenance(f, study);
   write_flight_group(f, "flight", history, result);
   f.close();
-}
-
-void write_history_csv(const std::filesystem::path& path, const FlightHistory& history) {
-  std::ofstream out(path);
-  if (!out) throw ConfigError(path.string() + ": cannot open for writing");
-  out << "# THEO flight time history. Units:";
-  for (const HistoryColumn& c : history_columns()) out << ' ' << c.name << '[' << c.units << ']';
-  out << "\n";
-  bool first = true;
-  for (const HistoryColumn& c : history_columns()) {
-    out << (first ? "" : ",") << c.name;
-    first = false;
-  }
-  out << "\n" << std::setprecision(17);
-  for (const FlightSample& s : history.samples) {
-    first = true;
-    for (const HistoryColumn& c : history_columns()) {
-      out << (first ? "" : ",") << s.*c.member;
-      first = false;
-    }
-    out << "\n";
-  }
-  if (!out) throw ConfigError(path.string() + ": write failed (disk full?)");
 }
 
 }  // namespace theo

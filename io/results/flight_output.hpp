@@ -1,6 +1,6 @@
 #pragma once
 /// Writers for one flown trajectory: the time history and burnout record to HDF5 (the modern
-/// mav.out) and the time history to CSV. Column names, units and descriptions come from
+/// mav.out; the CSV history is io/results/history_csv.hpp). Column names, units and descriptions come from
 /// engine/flight/flight_history.hpp and engine/flight/flight_result_columns.hpp.
 #include <array>
 #include <filesystem>
@@ -22,9 +22,6 @@ void write_flight_group(const hdf5::Location& file, const std::string& group_pat
 void write_flight_hdf5(const std::filesystem::path& path, const Study& study,
                        const FlightHistory& history, const FlightResult& result);
 
-/// Writes the history as CSV with a header of `name [units]`-free column names (units in a
-/// leading `#` comment line per column).
-void write_history_csv(const std::filesystem::path& path, const FlightHistory& history);
 
 /// The root attributes (SI) holding the structural limits a file's flights were checked against,
 /// in StructuralLimits' field order: written by write_provenance, required by `theo plot`.

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "io/files/atomic_output.hpp"
@@ -51,15 +52,16 @@ std::string utc_now() {
   return ts.str();
 }
 
+/// The grid as text, 17 significant digits a value: the `grid` attribute and the part of the
+/// fingerprint a resume matches (the format of every file since format_version 1).
 std::string grid_text(const SweepGrid& grid) {
-  std::ostringstream os;
-  os << std::setprecision(17);
+  std::string text;
   for (const SweepAxis& a : grid.axes()) {
-    os << a.name << " [" << a.units << "]:";
-    for (double v : a.values) os << ' ' << v;
-    os << '\n';
+    text.append(a.name).append(" [").append(a.units).append("]:");
+    for (double v : a.values) text.append(" ").append(significant_text(v, 17));
+    text.append("\n");
   }
-  return os.str();
+  return text;
 }
 
 }  // namespace

@@ -1,16 +1,12 @@
 #pragma once
-/// Small text-output helpers shared by the `theo` commands: aligned tables, fixed-point numbers
-/// (NaN printed as "-"), JSON scalars (NaN/inf as null).
+/// Small text-output helpers shared by the `theo` commands: aligned tables and JSON strings. Numbers
+/// are written by engine/core/number_text.hpp (the one formatter).
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace theo::cli {
 
-/// `v` with `digits` decimals, or "-" when not finite.
-std::string fixed(double v, int digits);
-/// JSON number (17 significant digits) or null.
-std::string json_number(double v);
 /// JSON string literal with escapes.
 std::string json_string(const std::string& s);
 

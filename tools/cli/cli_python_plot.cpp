@@ -1,4 +1,5 @@
 #include "tools/cli/cli_python_plot.hpp"
+#include "tools/cli/program_modules.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -15,13 +16,6 @@ namespace {
 constexpr const char* kPython = "/usr/bin/python3";
 
 namespace fs = std::filesystem;
-
-/// The directory of the running executable (/proc/self/exe), or "" if it cannot be read.
-fs::path executable_directory() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : exe.parent_path();
-}
 
 /// Where the plot scripts are (the order of tools/cli/cli_python_plot.hpp) and, for messages, how
 /// that place was chosen.

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/core/units.hpp"
@@ -20,7 +21,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string list_values(const FileAxis& axis) {
   std::string out;
-  for (double v : axis.values) out += (out.empty() ? "" : ", ") + exact_number(v);
+  for (double v : axis.values) out += (out.empty() ? "" : ", ") + number_text(v);
   return out;
 }
 
@@ -63,34 +64,13 @@ TargetRange plane_target(const std::vector<double>& values, const std::string& w
   }
   if (n == 0) throw ConfigError("no case of the plane records " + what);
   if (hi - lo > 0.01 * std::max(std::abs(hi), std::abs(lo))) {
-    throw ConfigError(what + " varies by more than 1 % over the plane (" + exact_number(lo) + " .. " +
-                      exact_number(hi) + "): fix the axis that changes it");
+    throw ConfigError(what + " varies by more than 1 % over the plane (" + number_text(lo) + " .. " +
+                      number_text(hi) + "): fix the axis that changes it");
   }
   return {sum / double(n), lo, hi};
 }
 
 }  // namespace
-
-std::string exact_number(double v) {
-  char buf[64];
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
-  // The fewest significant digits that round-trip, written without an exponent when the
-  // magnitude allows (1500000 rather than 1.5e+06; 0.1 rather than 0.10000000000000001).
-  int digits = 1;
-  for (; digits < 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  const double magnitude = std::abs(v);
-  if (v == 0.0 || (magnitude >= 1e-6 && magnitude < 1e16)) {
-    const int exponent = v == 0.0 ? 0 : int(std::floor(std::log10(magnitude)));
-    const int decimals = std::max(0, digits - 1 - exponent);
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    if (std::strtod(buf, nullptr) == v) return buf;
-  }
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
 
 std::string axis_label(const FileAxis& axis) {
   return axis.units.empty() || axis.units == "1" ? axis.name : axis.name + " [" + axis.units + "]";
@@ -178,7 +158,7 @@ std::size_t resolve_value(const FileAxis& axis, double value, const std::string&
   for (std::size_t k = 0; k < axis.values.size(); ++k) {
     if (std::abs(axis.values[k] - value) <= tolerance) return k;
   }
-  throw ConfigError(option + " " + axis.name + "=" + exact_number(value) + ": not a value of the axis (" +
+  throw ConfigError(option + " " + axis.name + "=" + number_text(value) + ": not a value of the axis (" +
                     "available: " + list_values(axis) + (axis.units.empty() ? "" : " " + axis.units) + ")");
 }
 
@@ -314,7 +294,7 @@ std::string describe_fixed(const SweepPlaneFile& file, const std::vector<std::si
   std::string out;
   for (std::size_t k = 0; k < file.axes.size(); ++k) {
     if (fixed[k] == SIZE_MAX) continue;
-    out += (out.empty() ? "" : ", ") + file.axes[k].name + " = " + exact_number(file.axes[k].values[fixed[k]]) +
+    out += (out.empty() ? "" : ", ") + file.axes[k].name + " = " + number_text(file.axes[k].values[fixed[k]]) +
            (file.axes[k].units.empty() || file.axes[k].units == "1" ? "" : " " + file.axes[k].units);
   }
   return out.empty() ? "(none)" : out;

@@ -83,8 +83,6 @@ Plane extract_plane(const SweepPlaneFile& file, std::size_t x, std::size_t y,
 /// "name = value units" for each fixed multi- or single-valued axis, for report headers.
 std::string describe_fixed(const SweepPlaneFile& file, const std::vector<std::size_t>& fixed);
 
-/// "%.17g".
-std::string exact_number(double v);
 /// "name [units]".
 std::string axis_label(const FileAxis& axis);
 

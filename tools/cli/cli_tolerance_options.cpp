@@ -47,7 +47,7 @@ void add_tolerance_options(CLI::App& cmd, ToleranceOverrides& into) {
       ->check(tolerance_check([](SuccessTolerances& t, double x) { t.velocity_fraction = x; }));
   cmd.add_option("--fpa-tol-deg", into.fpa_deg,
                  "inertial flight-path-angle tolerance [deg] (thesis: " +
-                     fixed(thesis.flight_path_angle_rad * units::kDegPerRad, 1) + ")")
+                     fixed_text(thesis.flight_path_angle_rad * units::kDegPerRad, 1) + ")")
       ->check(tolerance_check([](SuccessTolerances& t, double x) { t.flight_path_angle_rad = x * units::kRadPerDeg; }));
 }
 

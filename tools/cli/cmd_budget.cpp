@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/number_text.hpp"
 #include "engine/analysis/half_stage_budget.hpp"
 #include "engine/analysis/velocity_budget.hpp"
 #include "engine/core/config_error.hpp"
@@ -86,12 +87,6 @@ void fill_from_study(BudgetOptions& o) {
   }
 }
 
-std::string number(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 void require_pair(const std::vector<double>& values, const std::string& option,
                   const std::string& meaning) {
   if (values.size() != 2) {
@@ -121,8 +116,8 @@ void emit_outputs(const BudgetOptions& o, const std::string& csv,
 
 std::string csv_header(const BudgetOptions& o, const std::string& kind) {
   return "# " + kind + " written by theo " + std::string(kEngineVersion) +
-         "\n# total_delta_v_m_s=" + number(o.delta_v_m_s) + " payload_kg=" + number(o.payload_kg) +
-         " g0_m_s2=" + number(o.g0_m_s2) + "\n";
+         "\n# total_delta_v_m_s=" + number_text(o.delta_v_m_s) + " payload_kg=" + number_text(o.payload_kg) +
+         " g0_m_s2=" + number_text(o.g0_m_s2) + "\n";
 }
 
 void print_stage_row(const char* name, double fraction, const StageMasses& s) {
@@ -158,8 +153,8 @@ int run_two_stage(const BudgetOptions& o) {
   const CurvePoint* grid_best = nullptr;
   std::string csv = csv_header(o, "Two-stage GLOW(f1) velocity-budget curve") + "f1,f2,glow_kg\n";
   for (const auto& point : curve) {
-    csv += number(point.f1) + "," + number(1.0 - point.f1) + "," +
-           (point.glow_kg ? number(*point.glow_kg) : "") + "\n";
+    csv += number_text(point.f1) + "," + number_text(1.0 - point.f1) + "," +
+           (point.glow_kg ? number_text(*point.glow_kg) : "") + "\n";
     if (point.glow_kg && (!grid_best || *point.glow_kg < *grid_best->glow_kg)) grid_best = &point;
   }
 
@@ -178,11 +173,11 @@ int run_two_stage(const BudgetOptions& o) {
   }
   std::printf("Flat band (GLOW <= %.4g x minimum): f1 in [%.6f, %.6f], width %.6f\n",
               1.0 + band.tolerance, band.lo, band.hi, band.width());
-  std::vector<std::string> marks{"--minimum", number(minimum.argument) + "," + number(minimum.value)};
+  std::vector<std::string> marks{"--minimum", number_text(minimum.argument) + "," + number_text(minimum.value)};
   if (o.f1) {
     print_two_stage_point(budget, *o.f1);
     if (const auto glow = two_stage_glow_kg(budget, *o.f1)) {
-      marks.insert(marks.end(), {"--point", number(*o.f1) + "," + number(*glow)});
+      marks.insert(marks.end(), {"--point", number_text(*o.f1) + "," + number_text(*glow)});
     }
   }
   emit_outputs(o, csv, marks);
@@ -226,8 +221,8 @@ int run_half_stage(const BudgetOptions& o) {
   std::string csv =
       csv_header(o, "2.5-stage GLOW(f_A, f_B) velocity-budget surface") + "f_a,f_b,f_c,glow_kg\n";
   for (const auto& p : half_stage_surface(budget, o.steps)) {
-    csv += number(p.f_a) + "," + number(p.f_b) + "," + number(std::max(0.0, 1.0 - p.f_a - p.f_b)) +
-           "," + (p.glow_kg ? number(*p.glow_kg) : "") + "\n";
+    csv += number_text(p.f_a) + "," + number_text(p.f_b) + "," + number_text(std::max(0.0, 1.0 - p.f_a - p.f_b)) +
+           "," + (p.glow_kg ? number_text(*p.glow_kg) : "") + "\n";
   }
   const double v_e_a = phase_a_exhaust_velocity_m_s(budget);
   std::printf("2.5-stage velocity budget (thesis Eq. 6.11, 6.13, 6.14): dV_total = %.3f m/s, "
@@ -237,12 +232,12 @@ int run_half_stage(const BudgetOptions& o) {
   print_half_stage_point(budget, minimum.f_a, minimum.f_b);
   std::printf("Minimum GLOW (grid %d steps, refined): %.3f kg at f_A = %.6f, f_B = %.6f, f_C = %.6f\n",
               o.steps, minimum.glow_kg, minimum.f_a, minimum.f_b, 1.0 - minimum.f_a - minimum.f_b);
-  std::vector<std::string> marks{"--minimum", number(minimum.f_a) + "," + number(minimum.f_b) +
-                                                  "," + number(minimum.glow_kg)};
+  std::vector<std::string> marks{"--minimum", number_text(minimum.f_a) + "," + number_text(minimum.f_b) +
+                                                  "," + number_text(minimum.glow_kg)};
   if (o.f_a || o.f_b) {
     if (!o.f_a || !o.f_b) throw ConfigError("--fa and --fb must be given together");
     if (*o.f_a + *o.f_b > 1.0) {
-      throw ConfigError("--fa " + number(*o.f_a) + " + --fb " + number(*o.f_b) +
+      throw ConfigError("--fa " + number_text(*o.f_a) + " + --fb " + number_text(*o.f_b) +
                         " exceeds 1 (f_C = 1 - f_A - f_B must be >= 0)");
     }
     print_half_stage_point(budget, *o.f_a, *o.f_b);
@@ -258,8 +253,8 @@ int run_half_stage(const BudgetOptions& o) {
                 v.f_a, v.f_b, 1.0 - v.f_a - v.f_b, v.delta_v_m_s, v.glow_kg);
     if (v.surface_glow_kg) {
       std::printf("  budget surface at the vehicle's (f_A, f_B): GLOW = %.3f kg\n", *v.surface_glow_kg);
-      marks.insert(marks.end(), {"--point", number(v.f_a) + "," + number(v.f_b) + "," +
-                                                number(*v.surface_glow_kg)});
+      marks.insert(marks.end(), {"--point", number_text(v.f_a) + "," + number_text(v.f_b) + "," +
+                                                number_text(*v.surface_glow_kg)});
     } else {
       std::printf("  budget surface at the vehicle's (f_A, f_B): infeasible\n");
     }

@@ -1,4 +1,6 @@
 /// `theo fly STUDY.toml [--set key=value ...] [--json] [-o flight.h5] [--csv flight.csv] [--overwrite]`
+/// Reading a sweep file (--from) and writing the HDF5 history (-o) are file commands
+/// (tools/cli/file_commands.hpp): a flight that needs neither never loads HDF5.
 /// Outputs follow io/files/atomic_output.hpp: written beside, renamed into place; an existing file is
 /// replaced only with --overwrite; an input (the study, --from) is never written.
 #include <cmath>
@@ -8,17 +10,18 @@
 #include <optional>
 #include <sstream>
 
+#include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "engine/core/units.hpp"
 #include "io/files/atomic_output.hpp"
-#include "io/results/flight_output.hpp"
+#include "io/results/history_csv.hpp"
 #include "engine/core/config_error.hpp"
 #include "io/study/study.hpp"
-#include "io/results/sweep_file.hpp"
 #include "io/study/sweep_spec.hpp"
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_format.hpp"
+#include "tools/cli/file_commands.hpp"
 
 namespace theo::cli {
 
@@ -43,60 +46,60 @@ void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
      << ", limits " << (r.limits_ok() ? "ok" : "VIOLATED") << "\n\n";
   Table t;
   t.row("quantity", "value", "units", "note");
-  t.row("burnout time", fixed(r.time_s, 3), "s", "");
-  t.row("altitude", fixed(r.altitude_m, 1), "m", "target " + fixed(r.target_altitude_m, 1) +
-        ", miss " + fixed(r.altitude_miss_m, 1));
-  t.row("inertial speed", fixed(r.inertial_speed_m_s, 3), "m/s", "circular " + fixed(r.target_speed_m_s, 3) +
-        ", miss " + fixed(r.speed_miss_m_s, 3));
-  t.row("inertial flight-path angle", fixed(r.inertial_fpa_rad * deg, 4), "deg", "target 0");
-  t.row("relative speed", fixed(r.relative_speed_m_s, 3), "m/s", "");
-  t.row("relative flight-path angle", fixed(r.relative_fpa_rad * deg, 4), "deg", "");
-  t.row("velocity azimuth", fixed(r.relative_azimuth_rad * deg, 3), "deg", "compass heading");
-  t.row("latitude / longitude", fixed(r.latitude_rad * deg, 4) + " / " + fixed(r.longitude_rad * deg, 4),
+  t.row("burnout time", fixed_text(r.time_s, 3), "s", "");
+  t.row("altitude", fixed_text(r.altitude_m, 1), "m", "target " + fixed_text(r.target_altitude_m, 1) +
+        ", miss " + fixed_text(r.altitude_miss_m, 1));
+  t.row("inertial speed", fixed_text(r.inertial_speed_m_s, 3), "m/s", "circular " + fixed_text(r.target_speed_m_s, 3) +
+        ", miss " + fixed_text(r.speed_miss_m_s, 3));
+  t.row("inertial flight-path angle", fixed_text(r.inertial_fpa_rad * deg, 4), "deg", "target 0");
+  t.row("relative speed", fixed_text(r.relative_speed_m_s, 3), "m/s", "");
+  t.row("relative flight-path angle", fixed_text(r.relative_fpa_rad * deg, 4), "deg", "");
+  t.row("velocity azimuth", fixed_text(r.relative_azimuth_rad * deg, 3), "deg", "compass heading");
+  t.row("latitude / longitude", fixed_text(r.latitude_rad * deg, 4) + " / " + fixed_text(r.longitude_rad * deg, 4),
         "deg", "geocentric");
-  t.row("geodetic latitude / altitude", fixed(r.geodetic_latitude_rad * deg, 4) + " / " +
-        fixed(r.geodetic_altitude_m, 1), "deg / m", "ellipsoid normal (as other tools report)");
-  t.row("burnout mass", fixed(r.mass_kg, 1), "kg", "");
-  t.row("GLOW", fixed(r.glow_kg, 1), "kg", "");
-  t.row("normalized miss", fixed(r.normalized_miss, 4), "-", "RSS of miss / tolerance");
-  t.row("perigee / apogee altitude", fixed(r.perigee_altitude_m / 1000, 3) + " / " +
-        fixed(r.apogee_altitude_m / 1000, 3), "km", "above equatorial radius");
-  t.row("eccentricity / inclination", fixed(r.eccentricity, 6) + " / " + fixed(r.inclination_rad * deg, 4),
+  t.row("geodetic latitude / altitude", fixed_text(r.geodetic_latitude_rad * deg, 4) + " / " +
+        fixed_text(r.geodetic_altitude_m, 1), "deg / m", "ellipsoid normal (as other tools report)");
+  t.row("burnout mass", fixed_text(r.mass_kg, 1), "kg", "");
+  t.row("GLOW", fixed_text(r.glow_kg, 1), "kg", "");
+  t.row("normalized miss", fixed_text(r.normalized_miss, 4), "-", "RSS of miss / tolerance");
+  t.row("perigee / apogee altitude", fixed_text(r.perigee_altitude_m / 1000, 3) + " / " +
+        fixed_text(r.apogee_altitude_m / 1000, 3), "km", "above equatorial radius");
+  t.row("eccentricity / inclination", fixed_text(r.eccentricity, 6) + " / " + fixed_text(r.inclination_rad * deg, 4),
         "- / deg", "");
   const auto verdict = [](bool ok) { return ok ? std::string(" ok") : std::string(" EXCEEDED"); };
-  t.row("max dynamic pressure", fixed(r.max_dynamic_pressure_pa * psf, 2), "psf",
-        fixed(r.max_dynamic_pressure_pa, 1) + " Pa at " + fixed(r.max_dynamic_pressure_time_s, 3) + " s" +
+  t.row("max dynamic pressure", fixed_text(r.max_dynamic_pressure_pa * psf, 2), "psf",
+        fixed_text(r.max_dynamic_pressure_pa, 1) + " Pa at " + fixed_text(r.max_dynamic_pressure_time_s, 3) + " s" +
         verdict(r.dynamic_pressure_ok));
-  t.row("  margin to q limit", fixed(r.dynamic_pressure_margin_pa * psf, 2), "psf", "limit - max");
-  t.row("max alpha (below ceiling)", fixed(r.max_alpha_rad * deg, 3), "deg",
-        "at " + fixed(r.max_alpha_time_s, 3) + " s" + verdict(r.alpha_ok));
-  t.row("  margin to alpha limit", fixed(r.alpha_margin_rad * deg, 3), "deg", "limit - max");
-  t.row("max q*alpha", fixed(r.max_q_alpha_pa_rad * deg * psf, 1), "deg psf",
-        "at " + fixed(r.max_q_alpha_time_s, 3) + " s" + verdict(r.q_alpha_ok));
-  t.row("  margin to q*alpha limit", fixed(r.q_alpha_margin_pa_rad * deg * psf, 1), "deg psf", "limit - max");
-  t.row("max heating indicator k*q*V", fixed(r.max_heating_w_m2 * btu, 3), "BTU/ft^2/s",
-        fixed(r.max_heating_w_m2, 1) + " W/m^2 at " + fixed(r.max_heating_time_s, 2) +
+  t.row("  margin to q limit", fixed_text(r.dynamic_pressure_margin_pa * psf, 2), "psf", "limit - max");
+  t.row("max alpha (below ceiling)", fixed_text(r.max_alpha_rad * deg, 3), "deg",
+        "at " + fixed_text(r.max_alpha_time_s, 3) + " s" + verdict(r.alpha_ok));
+  t.row("  margin to alpha limit", fixed_text(r.alpha_margin_rad * deg, 3), "deg", "limit - max");
+  t.row("max q*alpha", fixed_text(r.max_q_alpha_pa_rad * deg * psf, 1), "deg psf",
+        "at " + fixed_text(r.max_q_alpha_time_s, 3) + " s" + verdict(r.q_alpha_ok));
+  t.row("  margin to q*alpha limit", fixed_text(r.q_alpha_margin_pa_rad * deg * psf, 1), "deg psf", "limit - max");
+  t.row("max heating indicator k*q*V", fixed_text(r.max_heating_w_m2 * btu, 3), "BTU/ft^2/s",
+        fixed_text(r.max_heating_w_m2, 1) + " W/m^2 at " + fixed_text(r.max_heating_time_s, 2) +
         " s; free-molecular q*V (thesis Eq. 3.5) for shroud jettison, not a wall heat flux");
-  t.row("lift-off thrust / weight", fixed(r.liftoff_thrust_to_weight, 3), "-", "at ignition, on the pad");
+  t.row("lift-off thrust / weight", fixed_text(r.liftoff_thrust_to_weight, 3), "-", "at ignition, on the pad");
   t.row("stage 1 dry before boosters", r.stage1_dry_before_boosters ? "yes" : "no", "-",
         r.stage1_dry_before_boosters
-            ? "stage 1 separates at " + fixed(r.stage_separation_s, 1) + " s; stage 2 ignites and carries the "
-              "burning boosters until they separate at " + fixed(r.booster_separation_s, 1) + " s (thesis 7.3)"
+            ? "stage 1 separates at " + fixed_text(r.stage_separation_s, 1) + " s; stage 2 ignites and carries the "
+              "burning boosters until they separate at " + fixed_text(r.booster_separation_s, 1) + " s (thesis 7.3)"
             : "");
-  t.row("worst miss / tolerance", fixed(r.worst_miss_fraction, 3), "-",
+  t.row("worst miss / tolerance", fixed_text(r.worst_miss_fraction, 3), "-",
         r.success_at_tolerance_edge ? "success AT THE EDGE of a tolerance band" : "");
-  t.row("lift-off", fixed(r.liftoff_time_s, 3), "s", "");
-  t.row("primary pitch", fixed(r.primary_pitch_start_s, 3) + " - " + fixed(r.primary_pitch_end_s, 3), "s", "");
-  t.row("booster separation", fixed(r.booster_separation_s, 3), "s", "");
-  t.row("stage separation", fixed(r.stage_separation_s, 3), "s", "");
-  t.row("shroud jettison", fixed(r.shroud_jettison_s, 3), "s", "");
-  t.row("dV orbit (circular)", fixed(r.dv_orbit_m_s, 1), "m/s", "thesis Eq. 4.13 budget");
-  t.row("dV steering loss", fixed(r.dv_steering_m_s, 1), "m/s", "");
-  t.row("dV drag loss", fixed(r.dv_drag_m_s, 1), "m/s", "");
-  t.row("dV gravity loss", fixed(r.dv_gravity_m_s, 1), "m/s", "");
-  t.row("dV rotation", fixed(r.dv_rotation_m_s, 1), "m/s", "");
-  t.row("dV required", fixed(r.dv_required_m_s, 1), "m/s", "");
-  t.row("dV propellant", fixed(r.dv_propellant_m_s, 1), "m/s", "");
+  t.row("lift-off", fixed_text(r.liftoff_time_s, 3), "s", "");
+  t.row("primary pitch", fixed_text(r.primary_pitch_start_s, 3) + " - " + fixed_text(r.primary_pitch_end_s, 3), "s", "");
+  t.row("booster separation", fixed_text(r.booster_separation_s, 3), "s", "");
+  t.row("stage separation", fixed_text(r.stage_separation_s, 3), "s", "");
+  t.row("shroud jettison", fixed_text(r.shroud_jettison_s, 3), "s", "");
+  t.row("dV orbit (circular)", fixed_text(r.dv_orbit_m_s, 1), "m/s", "thesis Eq. 4.13 budget");
+  t.row("dV steering loss", fixed_text(r.dv_steering_m_s, 1), "m/s", "");
+  t.row("dV drag loss", fixed_text(r.dv_drag_m_s, 1), "m/s", "");
+  t.row("dV gravity loss", fixed_text(r.dv_gravity_m_s, 1), "m/s", "");
+  t.row("dV rotation", fixed_text(r.dv_rotation_m_s, 1), "m/s", "");
+  t.row("dV required", fixed_text(r.dv_required_m_s, 1), "m/s", "");
+  t.row("dV propellant", fixed_text(r.dv_propellant_m_s, 1), "m/s", "");
   t.row("integration", std::to_string(r.steps) + " steps", "-", std::to_string(r.rhs_evaluations) + " rhs evaluations");
   t.print(os);
 }
@@ -118,9 +121,7 @@ Study fly_study(const FlyArgs& a) {
   if (!a.study.empty()) throw ConfigError("fly: give either a study file or --from, not both");
   if (!a.sets.empty()) throw ConfigError("fly --from: --set is not allowed: the case is flown as it was swept");
   if (a.case_index < 0) throw ConfigError("fly --from " + a.from + ": --case N is required");
-  const hdf5::File f = hdf5::File::open(a.from, hdf5::FileMode::read_only);
-  require_sweep_file(f, a.from);
-  return study_from_sweep_file(f);
+  return file_commands().study_of_sweep_file(a.from);
 }
 
 int run_fly(const FlyArgs& a) {
@@ -154,7 +155,7 @@ int run_fly(const FlyArgs& a) {
     print_summary(std::cout, st, r);
   }
   if (hdf5_out) {
-    write_flight_hdf5(hdf5_out->temp_path(), st, history, r);
+    file_commands().write_flight_file(hdf5_out->temp_path(), st, history, r);
     hdf5_out->commit();
   }
   if (csv_out) {

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/number_text.hpp"
 #include "engine/analysis/intersection_curves.hpp"
 #include "engine/analysis/poly_surface.hpp"
 #include "engine/core/config_error.hpp"
@@ -39,6 +40,7 @@
 #include "tools/cli/cli_outputs.hpp"
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_format.hpp"
+#include "tools/cli/cmd_intersect.hpp"
 #include "tools/cli/cli_python_plot.hpp"
 #include "tools/cli/cli_sweep_plane.hpp"
 #include "tools/cli/cli_tolerance_options.hpp"
@@ -52,14 +54,6 @@ using namespace theo::analysis;
 /// Thesis §6.1.3: the localized fits reach R² >= 0.987; lower values are flagged.
 constexpr double kThesisMinimumR2 = 0.987;
 
-struct IntersectOptions {
-  std::string file;
-  std::string x, y, group_by;
-  std::vector<std::string> fixes;
-  ToleranceOverrides tolerances;
-  std::string csv_path, candidates_path, plot_path;
-  bool overwrite = false;
-};
 
 const char* const kQuantity[3] = {"altitude_m", "inertial_speed_m_s", "inertial_fpa_deg"};
 
@@ -78,11 +72,7 @@ struct GroupResult {
 };
 
 /// Six significant digits for tables (the CSV keeps every digit).
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+}  // namespace
 
 int run_intersect(const IntersectOptions& o) {
   CommandOutputs outputs(o.overwrite, {o.file});
@@ -116,7 +106,7 @@ int run_intersect(const IntersectOptions& o) {
     GroupResult r;
     if (group) {
       fixed_at[*group] = gi;
-      r.label = exact_number(file.axes[*group].values[gi]);
+      r.label = number_text(file.axes[*group].values[gi]);
     }
     r.plane = extract_plane(file, x, y, fixed_at);
     const Plane& p = r.plane;
@@ -159,14 +149,14 @@ int run_intersect(const IntersectOptions& o) {
               "inertial FPA 0 deg +- %s deg\n  tolerances: %s\n"
               "  (fits and curves are of value - target per case; the case targets span altitude %s .. %s m,\n"
               "  speed %s .. %s m/s; candidate values below are the mean target + the fitted miss)\n",
-              exact_number(first.target_altitude_m).c_str(),
-              exact_number(tol.altitude_fraction * first.target_altitude_m).c_str(),
-              exact_number(100 * tol.altitude_fraction).c_str(), fixed(first.target_speed_m_s, 3).c_str(),
-              fixed(tol.velocity_fraction * first.target_speed_m_s, 3).c_str(),
-              exact_number(100 * tol.velocity_fraction).c_str(), exact_number(fpa_tol_deg).c_str(),
-              tol_source.c_str(), fixed(first.target_altitude_min_m, 1).c_str(),
-              fixed(first.target_altitude_max_m, 1).c_str(), fixed(first.target_speed_min_m_s, 3).c_str(),
-              fixed(first.target_speed_max_m_s, 3).c_str());
+              number_text(first.target_altitude_m).c_str(),
+              number_text(tol.altitude_fraction * first.target_altitude_m).c_str(),
+              number_text(100 * tol.altitude_fraction).c_str(), fixed_text(first.target_speed_m_s, 3).c_str(),
+              fixed_text(tol.velocity_fraction * first.target_speed_m_s, 3).c_str(),
+              number_text(100 * tol.velocity_fraction).c_str(), number_text(fpa_tol_deg).c_str(),
+              tol_source.c_str(), fixed_text(first.target_altitude_min_m, 1).c_str(),
+              fixed_text(first.target_altitude_max_m, 1).c_str(), fixed_text(first.target_speed_min_m_s, 3).c_str(),
+              fixed_text(first.target_speed_max_m_s, 3).c_str());
   std::printf("  fits: total degree 4 (15 terms), localized to the nodes within `ring` grid steps of a\n"
               "  target crossing (ring grown until >= 30 points); curves traced in fitted data cells only\n");
   std::vector<std::string> low_r2;
@@ -187,7 +177,7 @@ int run_intersect(const IntersectOptions& o) {
         note = "R2 below the thesis's 0.987";
         low_r2.push_back((r.label.empty() ? "" : r.label + " ") + kQuantity[q]);
       }
-      t.row(std::string("  ") + kQuantity[q], qr.fit.fit.ok ? fixed(qr.fit.fit.r_squared, 5) : "-",
+      t.row(std::string("  ") + kQuantity[q], qr.fit.fit.ok ? fixed_text(qr.fit.fit.r_squared, 5) : "-",
             qr.fit.fit.ok ? std::to_string(qr.fit.fit.points) : "-",
             qr.fit.fit.ok ? std::to_string(qr.fit.ring) : "-", std::to_string(qr.fit.crossing_edges),
             std::to_string(qr.curves.size()), std::to_string(qr.curve_points), note);
@@ -195,8 +185,8 @@ int run_intersect(const IntersectOptions& o) {
     t.print(std::cout);
     std::cout.flush();
     for (std::size_t k = 0; k < p.missing.size() && k < 10; ++k) {
-      std::printf("  missing (%s, %s): %s\n", exact_number(p.missing[k].x).c_str(),
-                  exact_number(p.missing[k].y).c_str(), p.missing[k].reason.c_str());
+      std::printf("  missing (%s, %s): %s\n", number_text(p.missing[k].x).c_str(),
+                  number_text(p.missing[k].y).c_str(), p.missing[k].reason.c_str());
     }
     if (p.missing.size() > 10) std::printf("  ... and %zu more missing\n", p.missing.size() - 10);
     total_candidates += r.search.candidates.size();
@@ -205,9 +195,9 @@ int run_intersect(const IntersectOptions& o) {
       Table c;
       c.row("    x", "y", "altitude_m", "inertial_speed_m_s", "inertial_fpa_deg", "normalized_miss");
       for (const Candidate& k : r.search.candidates) {
-        c.row("    " + short_number(k.x), short_number(k.y), fixed(p.target_altitude_m + k.predicted[0], 1),
-              fixed(p.target_speed_m_s + k.predicted[1], 3),
-              fixed(k.predicted[2], 4), fixed(k.normalized_miss, 4));
+        c.row("    " + significant_text(k.x, 6), significant_text(k.y, 6), fixed_text(p.target_altitude_m + k.predicted[0], 1),
+              fixed_text(p.target_speed_m_s + k.predicted[1], 3),
+              fixed_text(k.predicted[2], 4), fixed_text(k.normalized_miss, 4));
       }
       c.print(std::cout);
       std::cout.flush();
@@ -215,7 +205,7 @@ int run_intersect(const IntersectOptions& o) {
       const Candidate& k = *r.search.closest;
       std::printf("  no candidate; closest approach at (%s, %s): altitude %.1f m, speed %.3f m/s, FPA %.4f deg "
                   "(worst miss %.2f x tolerance)\n",
-                  short_number(k.x).c_str(), short_number(k.y).c_str(), p.target_altitude_m + k.predicted[0],
+                  significant_text(k.x, 6).c_str(), significant_text(k.y, 6).c_str(), p.target_altitude_m + k.predicted[0],
                   p.target_speed_m_s + k.predicted[1],
                   k.predicted[2], k.max_ratio());
     } else {
@@ -251,9 +241,9 @@ int run_intersect(const IntersectOptions& o) {
         for (std::size_t id = 0; id < r.q[q].curves.size(); ++id) {
           const Polyline& line = r.q[q].curves[id];
           const std::string prefix = r.label + "," + kQuantity[q] + "," + std::to_string(id) + ",";
-          for (const PlanePoint& pt : line.points) csv += prefix + exact_number(pt.x) + "," + exact_number(pt.y) + "\n";
+          for (const PlanePoint& pt : line.points) csv += prefix + number_text(pt.x) + "," + number_text(pt.y) + "\n";
           if (line.closed && !line.points.empty()) {
-            csv += prefix + exact_number(line.points[0].x) + "," + exact_number(line.points[0].y) + "\n";
+            csv += prefix + number_text(line.points[0].x) + "," + number_text(line.points[0].y) + "\n";
           }
         }
       }
@@ -266,11 +256,11 @@ int run_intersect(const IntersectOptions& o) {
                       "fpa_ratio,normalized_miss\n";
     for (const GroupResult& r : groups) {
       for (const Candidate& k : r.search.candidates) {
-        csv += r.label + "," + exact_number(k.x) + "," + exact_number(k.y);
+        csv += r.label + "," + number_text(k.x) + "," + number_text(k.y);
         const double base[3] = {r.plane.target_altitude_m, r.plane.target_speed_m_s, 0.0};
-        for (int q = 0; q < 3; ++q) csv += "," + exact_number(base[q] + k.predicted[q]);
-        for (double v : k.ratio) csv += "," + exact_number(v);
-        csv += "," + exact_number(k.normalized_miss) + "\n";
+        for (int q = 0; q < 3; ++q) csv += "," + number_text(base[q] + k.predicted[q]);
+        for (double v : k.ratio) csv += "," + number_text(v);
+        csv += "," + number_text(k.normalized_miss) + "\n";
       }
     }
     write_text_file(cands_path, csv,
@@ -281,12 +271,12 @@ int run_intersect(const IntersectOptions& o) {
     std::string csv = "group,x,y,reason\n";
     for (const GroupResult& r : groups) {
       for (const MissingNode& m : r.plane.missing) {
-        csv += r.label + "," + exact_number(m.x) + "," + exact_number(m.y) + "," + m.reason + "\n";
+        csv += r.label + "," + number_text(m.x) + "," + number_text(m.y) + "," + m.reason + "\n";
       }
     }
     write_text_file(missing_path, csv, "--plot '" + o.plot_path + "'");
     // "--option=value": a value starting with '-' (a negative number) is not taken for an option.
-    const auto range = [](const std::vector<double>& v) { return exact_number(v.front()) + "," + exact_number(v.back()); };
+    const auto range = [](const std::vector<double>& v) { return number_text(v.front()) + "," + number_text(v.back()); };
     run_plot_script("plot_intersections.py",
                     {curves_path, cands_path, missing_path, plot_out->temp_path().string(), "--x-label=" + axis_label(ax),
                      "--y-label=" + axis_label(ay),
@@ -296,34 +286,6 @@ int run_intersect(const IntersectOptions& o) {
   }
   outputs.commit_all();
   return std::cout ? 0 : 1;
-}
-
-}  // namespace
-
-void register_intersect(CLI::App& app, Action& action) {
-  auto o = std::make_shared<IntersectOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "intersect", "Intersection curves of the burnout surfaces with their target planes and candidate "
-                   "solutions, grouped by a third axis (thesis 6.1.3, Figs. 6.4, 7.4)");
-  cmd->footer(
-      "Per group: a total-degree-4 polynomial fitted near each quantity's target crossing (the\n"
-      "nodes within `ring` grid steps of a grid edge where value - target changes sign; ring grows\n"
-      "until >= 30 points), its zero set traced in the fitted data cells only (never across missing\n"
-      "cases), and candidates = local minima of the normalized miss of the three fits where all\n"
-      "three are within tolerance. Targets come from the file (target_altitude_m,\n"
-      "target_speed_m_s, FPA 0); tolerances from the recorded study unless overridden.\n"
-      "--plot runs /usr/bin/python3 tools/plot/plot_intersections.py.");
-  cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
-  cmd->add_option("--x", o->x, "Axis along x")->required();
-  cmd->add_option("--y", o->y, "Axis along y")->required();
-  cmd->add_option("--group-by", o->group_by, "Axis whose values give one group of curves each");
-  cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
-  add_tolerance_options(*cmd, o->tolerances);
-  cmd->add_option("--csv", o->csv_path, "Write the curves as CSV (group,quantity,curve,x,y)");
-  cmd->add_option("--candidates", o->candidates_path, "Write the candidate solutions as CSV");
-  cmd->add_option("--plot", o->plot_path, "Render all groups' curves and candidates as PNG");
-  cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --candidates / --plot files");
-  cmd->callback([o, &action] { action = [o] { return run_intersect(*o); }; });
 }
 
 }  // namespace theo::cli

@@ -12,6 +12,7 @@
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_format.hpp"
 #include "tools/cli/cli_progress.hpp"
+#include "tools/cli/cmd_optimize.hpp"
 #include "tools/run/optimize_study.hpp"
 
 namespace theo::cli {
@@ -31,7 +32,7 @@ std::string options_given(const run::OptimizeRequest& a) {
   return given.str();
 }
 
-std::string margin_text(double value, double limit) { return fixed(100.0 * (1.0 - value / limit), 3) + " %"; }
+std::string margin_text(double value, double limit) { return fixed_text(100.0 * (1.0 - value / limit), 3) + " %"; }
 
 void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const FlightConfig& base) {
   const double deg = units::kDegPerRad;
@@ -40,8 +41,8 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   for (std::size_t r = 0; r < rec.runs.size(); ++r) {
     const OptimizationRun& run = rec.runs[r];
     runs.row(std::to_string(r), run.seed_origin, run.integer_values.empty() ? "-" : run::combination_text(spec, run.integer_values),
-             to_string(run.summary.termination), run.summary.feasible ? "yes" : "no", fixed(run.objective, 1),
-             fixed(run.summary.violation, 4), std::to_string(run.summary.evaluations), run.summary.message);
+             to_string(run.summary.termination), run.summary.feasible ? "yes" : "no", fixed_text(run.objective, 1),
+             fixed_text(run.summary.violation, 4), std::to_string(run.summary.evaluations), run.summary.message);
   }
   runs.print(std::cout);
   if (!rec.best_run) {
@@ -71,19 +72,19 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   const double f = spec.design.target_fraction;
   Table t;
   t.row("quantity", "value", "target / limit", "miss or margin", "required");
-  t.row("GLOW [kg]", fixed(r.glow_kg, 0), "-", "-", "-");
-  t.row("altitude [m]", fixed(r.altitude_m, 1), fixed(r.target_altitude_m, 1), fixed(r.altitude_miss_m, 2),
-        "|miss| <= " + fixed(f * tol.altitude_fraction * r.target_altitude_m, 2));
-  t.row("inertial speed [m/s]", fixed(r.inertial_speed_m_s, 3), fixed(r.target_speed_m_s, 3),
-        fixed(r.speed_miss_m_s, 4), "|miss| <= " + fixed(f * tol.velocity_fraction * r.target_speed_m_s, 4));
-  t.row("inertial FPA [deg]", fixed(r.inertial_fpa_rad * deg, 5), "0", fixed(r.fpa_miss_rad * deg, 5),
-        "|miss| <= " + fixed(f * tol.flight_path_angle_rad * deg, 5));
+  t.row("GLOW [kg]", fixed_text(r.glow_kg, 0), "-", "-", "-");
+  t.row("altitude [m]", fixed_text(r.altitude_m, 1), fixed_text(r.target_altitude_m, 1), fixed_text(r.altitude_miss_m, 2),
+        "|miss| <= " + fixed_text(f * tol.altitude_fraction * r.target_altitude_m, 2));
+  t.row("inertial speed [m/s]", fixed_text(r.inertial_speed_m_s, 3), fixed_text(r.target_speed_m_s, 3),
+        fixed_text(r.speed_miss_m_s, 4), "|miss| <= " + fixed_text(f * tol.velocity_fraction * r.target_speed_m_s, 4));
+  t.row("inertial FPA [deg]", fixed_text(r.inertial_fpa_rad * deg, 5), "0", fixed_text(r.fpa_miss_rad * deg, 5),
+        "|miss| <= " + fixed_text(f * tol.flight_path_angle_rad * deg, 5));
   const StructuralLimits& lim = base.limits;
-  t.row("max q [Pa]", fixed(r.max_dynamic_pressure_pa, 0), fixed(lim.max_dynamic_pressure_pa, 0),
+  t.row("max q [Pa]", fixed_text(r.max_dynamic_pressure_pa, 0), fixed_text(lim.max_dynamic_pressure_pa, 0),
         margin_text(r.max_dynamic_pressure_pa, lim.max_dynamic_pressure_pa), "margin >= 0");
-  t.row("max alpha below " + fixed(lim.angle_of_attack_ceiling_m / 1000, 0) + " km [deg]", fixed(r.max_alpha_rad * deg, 3),
-        fixed(lim.max_angle_of_attack_rad * deg, 3), margin_text(r.max_alpha_rad, lim.max_angle_of_attack_rad), "margin >= 0");
-  t.row("max q*alpha [Pa rad]", fixed(r.max_q_alpha_pa_rad, 1), fixed(lim.max_q_alpha_pa_rad, 1),
+  t.row("max alpha below " + fixed_text(lim.angle_of_attack_ceiling_m / 1000, 0) + " km [deg]", fixed_text(r.max_alpha_rad * deg, 3),
+        fixed_text(lim.max_angle_of_attack_rad * deg, 3), margin_text(r.max_alpha_rad, lim.max_angle_of_attack_rad), "margin >= 0");
+  t.row("max q*alpha [Pa rad]", fixed_text(r.max_q_alpha_pa_rad, 1), fixed_text(lim.max_q_alpha_pa_rad, 1),
         margin_text(r.max_q_alpha_pa_rad, lim.max_q_alpha_pa_rad), "margin >= 0");
   for (const ResultBound& b : spec.design.constraints) {
     for (const ResultColumn& c : result_columns()) {
@@ -98,6 +99,7 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   t.print(std::cout);
 }
 
+}  // namespace
 
 int run_optimize_command(run::OptimizeRequest request, run::TaskRanks* ranks) {
   request.options_given = options_given(request);
@@ -111,7 +113,7 @@ int run_optimize_command(run::OptimizeRequest request, run::TaskRanks* ranks) {
   print_result(summary->spec, rec, summary->best_base);
   const bool distributed = summary->ranks > 1;
   std::cout << "flew " << trajectory_count(rec) << " trajectories in " << duration_text(rec.wall_time_s) << " ("
-            << fixed(rec.wall_time_s, 2) << " s) on "
+            << fixed_text(rec.wall_time_s, 2) << " s) on "
             << (distributed ? std::to_string(summary->ranks) + " ranks x " : std::string()) << summary->threads
             << " thread(s)\n";
   tasks.print_summary(std::cout);
@@ -124,25 +126,6 @@ int run_optimize_command(run::OptimizeRequest request, run::TaskRanks* ranks) {
   return rc;
 }
 
-}  // namespace
 
-void register_optimize(CLI::App& app, Action& action, run::TaskRanks* ranks) {
-  auto a = std::make_shared<run::OptimizeRequest>();
-  CLI::App* cmd = app.add_subcommand("optimize", "Find the lightest design that reaches the target within the limits ([optimize])");
-  cmd->add_option("study", a->study, "study file (TOML) with an [optimize] table")->required();
-  cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
-  cmd->add_option("--seeds", a->seeds_file, "sweep results file: start from its best cases")->check(CLI::ExistingFile);
-  cmd->add_option("--top", a->top, "seeds per integer combination (default: optimize.seeds)")->check(CLI::Range(1, 10000));
-  cmd->add_flag("--study-seed", a->study_seed, "start from the study's own values only (skip any seed sweep)");
-  cmd->add_option("--threads", a->threads, "worker threads (per MPI rank; default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option_function<double>(
-         "--spread-min-ms", [a](double ms) { a->spread_min_s = ms * 1e-3; },
-         "under MPI: spread a gradient's flights over idle ranks only if the part given away would take at least "
-         "this long (default " + number_text(run::kDefaultMinSpread_s * 1e3) + "; 0: always)")
-      ->check(CLI::Range(0.0, 1.0e6));
-  cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
-  cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
-  cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_optimize_command(*a, ranks); }; });
-}
 
 }  // namespace theo::cli

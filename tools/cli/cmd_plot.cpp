@@ -21,53 +21,22 @@
 #include "tools/cli/cli_outputs.hpp"
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_python_plot.hpp"
+#include "tools/cli/cmd_plot.hpp"
 
 namespace theo::cli {
 namespace {
 
-struct PlotArgs {
-  std::string flight;
-  std::string png;
-  std::string csv;
-  std::vector<std::string> panels;
-  std::string units = "si";
-  bool overwrite = false;
-};
-
-struct Panel {
-  const char* name;
-  std::vector<const char*> datasets;  ///< /flight/<name> columns it plots (besides time_s)
-};
-
-const std::vector<Panel>& known_panels() {
-  static const std::vector<Panel> panels{
-      {"altitude", {"altitude_m"}},
-      {"velocity", {"relative_speed_m_s", "inertial_speed_m_s"}},
-      {"fpa", {"relative_fpa_rad", "inertial_fpa_rad"}},
-      {"q", {"dynamic_pressure_pa"}},
-      {"alpha", {"alpha_rad", "altitude_m"}},
-      {"qalpha", {"q_alpha_pa_rad"}},
-      {"thrust", {"thrust_n"}},
-      {"mass", {"mass_kg"}},
-  };
-  return panels;
-}
-
-std::string panel_names() {
-  std::string names;
-  for (const Panel& p : known_panels()) names += (names.empty() ? "" : ",") + std::string(p.name);
-  return names;
-}
-
-const Panel& find_panel(const std::string& name) {
-  for (const Panel& p : known_panels()) {
+const PlotPanel& find_panel(const std::string& name) {
+  for (const PlotPanel& p : plot_panels()) {
     if (name == p.name) return p;
   }
-  throw ConfigError("--panels: unknown panel '" + name + "' (choose from " + panel_names() + ")");
+  throw ConfigError("--panels: unknown panel '" + name + "' (choose from " + plot_panel_names() + ")");
 }
 
+
+
 /// Throws ConfigError unless `path` is a THEO flight file holding every column the panels need.
-void check_flight_file(const std::string& path, const std::vector<const Panel*>& panels) {
+void check_flight_file(const std::string& path, const std::vector<const PlotPanel*>& panels) {
   if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such file");
   if (!std::filesystem::is_regular_file(path)) throw ConfigError(path + ": not a regular file");
   const hdf5::File f = [&] {
@@ -87,7 +56,7 @@ void check_flight_file(const std::string& path, const std::vector<const Panel*>&
                       "file?)" + hint);
   }
   std::vector<std::string> needed{"flight/time_s", "flight/result"};
-  for (const Panel* p : panels) {
+  for (const PlotPanel* p : panels) {
     for (const char* d : p->datasets) needed.push_back(std::string("flight/") + d);
   }
   for (const std::string& n : needed) {
@@ -101,15 +70,17 @@ void check_flight_file(const std::string& path, const std::vector<const Panel*>&
   }
 }
 
+}  // namespace
+
 int run_plot(const PlotArgs& a) {
   if (a.png.empty() && a.csv.empty()) throw ConfigError("nothing to do: give -o OUT.png and/or --csv DATA.csv");
   std::vector<std::string> names = a.panels;
   if (names.empty()) {
-    for (const Panel& p : known_panels()) names.emplace_back(p.name);
+    for (const PlotPanel& p : plot_panels()) names.emplace_back(p.name);
   }
-  std::vector<const Panel*> panels;
+  std::vector<const PlotPanel*> panels;
   for (const std::string& n : names) {
-    const Panel& p = find_panel(n);
+    const PlotPanel& p = find_panel(n);
     if (std::find(panels.begin(), panels.end(), &p) != panels.end()) {
       throw ConfigError("--panels: panel '" + n + "' given twice");
     }
@@ -121,40 +92,13 @@ int run_plot(const PlotArgs& a) {
   AtomicOutput* csv_out = outputs.claim(a.csv, "--csv");
 
   std::string panel_list;
-  for (const Panel* p : panels) panel_list += (panel_list.empty() ? "" : ",") + std::string(p->name);
+  for (const PlotPanel* p : panels) panel_list += (panel_list.empty() ? "" : ",") + std::string(p->name);
   std::vector<std::string> arguments{a.flight, "--panels", panel_list, "--units", a.units};
   if (png_out) arguments.insert(arguments.end(), {"--png", png_out->temp_path().string()});
   if (csv_out) arguments.insert(arguments.end(), {"--csv", csv_out->temp_path().string()});
   run_plot_script("plot_flight.py", arguments);
   outputs.commit_all();
   return 0;
-}
-
-}  // namespace
-
-void register_plot(CLI::App& app, Action& action) {
-  auto a = std::make_shared<PlotArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "plot", "Plot one flight's time histories (a `theo fly -o` file) as a multi-panel PNG");
-  cmd->footer(
-      "Panels (default all, in this order): " + panel_names() + ".\n"
-      "alpha and qalpha draw the structural limits of the recorded study ([limits] and --set\n"
-      "overrides, thesis defaults 800 psf, 6 deg below 100 km, 4800 deg psf); the alpha limit is\n"
-      "drawn (and shaded) only where the vehicle is below its ceiling altitude. Vertical lines mark\n"
-      "lift-off, the primary pitch event, booster and stage separation and shroud jettison.\n"
-      "--units si: q in kPa, q*alpha in kPa deg; thesis: psf and deg psf. Angles are in degrees,\n"
-      "altitude in km, thrust in MN and mass in t either way. --csv writes the plotted numbers in\n"
-      "those units, limits and events as '#' lines. Runs /usr/bin/python3 tools/plot/plot_flight.py.");
-  cmd->add_option("flight", a->flight, "flight file written by `theo fly STUDY.toml -o FILE.h5`")
-      ->required();
-  cmd->add_option("-o,--output", a->png, "write the figure to this PNG file");
-  cmd->add_option("--csv", a->csv, "write the plotted numbers to this CSV file");
-  cmd->add_flag("--overwrite", a->overwrite, "replace existing -o / --csv files");
-  cmd->add_option("--panels", a->panels, "comma-separated panels, in plot order")->delimiter(',');
-  cmd->add_option("--units", a->units, "q and q*alpha units: si (kPa) or thesis (psf)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"si", "thesis"}));
-  cmd->callback([a, &action] { action = [a] { return run_plot(*a); }; });
 }
 
 }  // namespace theo::cli

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/number_text.hpp"
 #include "engine/analysis/poly_surface.hpp"
 #include "engine/core/config_error.hpp"
 #include "theo/version.hpp"
@@ -29,29 +30,25 @@
 #include "tools/cli/cli_format.hpp"
 #include "tools/cli/cli_python_plot.hpp"
 #include "tools/cli/cli_sweep_plane.hpp"
+#include "tools/cli/cmd_surface.hpp"
 
 namespace theo::cli {
 namespace {
 
-struct SurfaceOptions {
-  std::string file;
-  std::string x, y;
-  std::vector<std::string> fixes;
-  std::string csv_path, plot_path;
-  bool overwrite = false;
-};
 
-std::string cell(double v) { return std::isfinite(v) ? exact_number(v) : ""; }
+std::string cell(double v) { return std::isfinite(v) ? number_text(v) : ""; }
 
 void print_missing(const Plane& p, std::size_t limit) {
   if (p.missing.empty()) return;
   std::printf("Missing nodes (excluded from fits and curves, never interpolated):\n");
   for (std::size_t k = 0; k < p.missing.size() && k < limit; ++k) {
-    std::printf("  (%s, %s): %s\n", exact_number(p.missing[k].x).c_str(), exact_number(p.missing[k].y).c_str(),
+    std::printf("  (%s, %s): %s\n", number_text(p.missing[k].x).c_str(), number_text(p.missing[k].y).c_str(),
                 p.missing[k].reason.c_str());
   }
   if (p.missing.size() > limit) std::printf("  ... and %zu more\n", p.missing.size() - limit);
 }
+
+}  // namespace
 
 int run_surface(const SurfaceOptions& o) {
   CommandOutputs outputs(o.overwrite, {o.file});
@@ -89,27 +86,27 @@ int run_surface(const SurfaceOptions& o) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     }
     const analysis::LocalFit fit = analysis::fit_near_crossing(*q.miss, 0.0);  // value - own target
-    t.row(q.name, fixed(q.target, q.digits), fixed(lo, q.digits), fixed(hi, q.digits),
-          std::to_string(fit.crossing_edges), fit.fit.ok ? fixed(fit.fit.r_squared, 5) : std::string("-"),
+    t.row(q.name, fixed_text(q.target, q.digits), fixed_text(lo, q.digits), fixed_text(hi, q.digits),
+          std::to_string(fit.crossing_edges), fit.fit.ok ? fixed_text(fit.fit.r_squared, 5) : std::string("-"),
           fit.fit.ok ? std::to_string(fit.fit.points) : std::string("-"));
   }
   t.print(std::cout);
   std::cout.flush();
   std::printf("  (target: mean over the plane's cases, which span altitude %s .. %s m, speed %s .. %s m/s;\n"
               "  crossings and fits use each case's value - its own target)\n",
-              fixed(p.target_altitude_min_m, 1).c_str(), fixed(p.target_altitude_max_m, 1).c_str(),
-              fixed(p.target_speed_min_m_s, 3).c_str(), fixed(p.target_speed_max_m_s, 3).c_str());
+              fixed_text(p.target_altitude_min_m, 1).c_str(), fixed_text(p.target_altitude_max_m, 1).c_str(),
+              fixed_text(p.target_speed_min_m_s, 3).c_str(), fixed_text(p.target_speed_max_m_s, 3).c_str());
   print_missing(p, 20);
 
   if (o.csv_path.empty() && o.plot_path.empty()) return std::cout ? 0 : 1;
   std::string csv = "# Burnout surfaces written by theo " + std::string(kEngineVersion) + " from " + o.file +
                     "\n# x: " + axis_label(ax) + "\n# y: " + axis_label(ay) + "\n# fixed: " +
-                    describe_fixed(file, fixed_at) + "\n# target_altitude_m=" + exact_number(p.target_altitude_m) +
-                    " target_speed_m_s=" + exact_number(p.target_speed_m_s) + " target_fpa_deg=0\n" +
+                    describe_fixed(file, fixed_at) + "\n# target_altitude_m=" + number_text(p.target_altitude_m) +
+                    " target_speed_m_s=" + number_text(p.target_speed_m_s) + " target_fpa_deg=0\n" +
                     "x,y,altitude_m,inertial_speed_m_s,inertial_fpa_deg,status\n";
   const std::size_t nx = p.altitude_m.nx();
   for (std::size_t node = 0; node < nodes; ++node) {
-    csv += exact_number(p.altitude_m.x[node % nx]) + "," + exact_number(p.altitude_m.y[node / nx]) + "," +
+    csv += number_text(p.altitude_m.x[node % nx]) + "," + number_text(p.altitude_m.y[node / nx]) + "," +
            cell(p.raw_altitude_m[node]) + "," + cell(p.raw_speed_m_s[node]) + "," + cell(p.raw_fpa_deg[node]) +
            "," + (p.status[node] == -1 ? std::string() : std::to_string(p.status[node])) + "\n";
   }
@@ -122,34 +119,12 @@ int run_surface(const SurfaceOptions& o) {
     run_plot_script("plot_surface.py",
                     {path.string(), plot_out->temp_path().string(), "--x-label=" + axis_label(ax), "--y-label=" + axis_label(ay),
                      "--title=" + describe_fixed(file, fixed_at),
-                     "--target-altitude=" + exact_number(p.target_altitude_m),
-                     "--target-speed=" + exact_number(p.target_speed_m_s)});
+                     "--target-altitude=" + number_text(p.target_altitude_m),
+                     "--target-speed=" + number_text(p.target_speed_m_s)});
   }
   outputs.commit_all();
   return std::cout ? 0 : 1;
 }
 
-}  // namespace
-
-void register_surface(CLI::App& app, Action& action) {
-  auto o = std::make_shared<SurfaceOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "surface", "Burnout altitude, inertial speed and FPA over a plane of two sweep axes, with target "
-                 "planes (thesis 6.1.2, Figs. 6.1-6.3)");
-  cmd->footer(
-      "Axes are named by their study key (e.g. pitch.primary.rate_deg_s) or a unique dotted suffix\n"
-      "(rate_deg_s). Every other axis must be fixed with --fix AXIS=VALUE to one of its values\n"
-      "(an axis with one value needs none). Failed cases (status != 0), non-finite results and\n"
-      "grid nodes without a row are listed and excluded; --plot draws burnout nodes only.\n"
-      "--plot runs /usr/bin/python3 tools/plot/plot_surface.py.");
-  cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
-  cmd->add_option("--x", o->x, "Axis along x")->required();
-  cmd->add_option("--y", o->y, "Axis along y")->required();
-  cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
-  cmd->add_option("--csv", o->csv_path, "Write the plane as CSV (long format) to this file");
-  cmd->add_option("--plot", o->plot_path, "Render the three surfaces as PNG to this file");
-  cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --plot files");
-  cmd->callback([o, &action] { action = [o] { return run_surface(*o); }; });
-}
 
 }  // namespace theo::cli

@@ -32,6 +32,7 @@
 #include "tools/cli/cli_progress.hpp"
 #include "tools/run/sweep_study.hpp"
 #include "tools/cli/cli_tolerance_options.hpp"
+#include "tools/cli/cmd_sweep.hpp"
 
 namespace theo::cli {
 
@@ -76,9 +77,9 @@ std::string resume_command(const run::SweepRequest& a) {
 
 /// The record's limit margins (limit - maximum) of row `i` at the edge: "q psf / alpha deg / q*alpha deg psf".
 std::string margins_text(const SweepRows& row, std::size_t i) {
-  return fixed(row.column("dynamic_pressure_margin_pa")[i] / units::kPascalPerPsf, 1) + " / " +
-         fixed(row.column("alpha_margin_rad")[i] * units::kDegPerRad, 2) + " / " +
-         fixed(row.column("q_alpha_margin_pa_rad")[i] * units::kDegPerRad / units::kPascalPerPsf, 0);
+  return fixed_text(row.column("dynamic_pressure_margin_pa")[i] / units::kPascalPerPsf, 1) + " / " +
+         fixed_text(row.column("alpha_margin_rad")[i] * units::kDegPerRad, 2) + " / " +
+         fixed_text(row.column("q_alpha_margin_pa_rad")[i] * units::kDegPerRad / units::kPascalPerPsf, 0);
 }
 
 void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
@@ -100,9 +101,9 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
     const SweepRows row = read_sweep_rows(f, shown, *idx, 1);
     const auto v = [&](const char* n) { return row.column(n)[0]; };
     const bool ok = v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0;
-    t.row(label, std::to_string(*idx), fixed(v("glow_kg"), 0), fixed(v("altitude_m"), 1),
-          fixed(v("inertial_speed_m_s"), 2), fixed(v("inertial_fpa_rad") * units::kDegPerRad, 3),
-          fixed(v("max_dynamic_pressure_pa"), 0), margins_text(row, 0), ok ? "ok" : "violated");
+    t.row(label, std::to_string(*idx), fixed_text(v("glow_kg"), 0), fixed_text(v("altitude_m"), 1),
+          fixed_text(v("inertial_speed_m_s"), 2), fixed_text(v("inertial_fpa_rad") * units::kDegPerRad, 3),
+          fixed_text(v("max_dynamic_pressure_pa"), 0), margins_text(row, 0), ok ? "ok" : "violated");
   }
   t.print(std::cout);
 }
@@ -139,9 +140,9 @@ void print_lightest(const std::filesystem::path& path, bool within_limits, std::
                                        "q_alpha_margin_pa_rad"};
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRows r = read_sweep_rows(f, shown, rows[k], 1);
-    t.row(std::to_string(k + 1), std::to_string(rows[k]), fixed(r.column("glow_kg")[0], 0),
-          fixed(r.column("altitude_miss_m")[0], 1), fixed(r.column("speed_miss_m_s")[0], 2),
-          fixed(r.column("fpa_miss_rad")[0] * units::kDegPerRad, 3), fixed(r.column("max_dynamic_pressure_pa")[0], 0),
+    t.row(std::to_string(k + 1), std::to_string(rows[k]), fixed_text(r.column("glow_kg")[0], 0),
+          fixed_text(r.column("altitude_miss_m")[0], 1), fixed_text(r.column("speed_miss_m_s")[0], 2),
+          fixed_text(r.column("fpa_miss_rad")[0] * units::kDegPerRad, 3), fixed_text(r.column("max_dynamic_pressure_pa")[0], 0),
           margins_text(r, 0));
   }
   t.print(std::cout);
@@ -161,12 +162,14 @@ void print_ranks(const run::SweepSummary& s) {
     if (r > 0) received_cases += s.ranks[r].cases;
   }
   const double wall = std::max(s.wall_s, 1e-9);
-  std::cout << "  writer (rank 0): received " << fixed(double(s.received_bytes) / 1e6, 2) << " MB from the other ranks ("
-            << (received_cases ? fixed(double(s.received_bytes) / double(received_cases), 1) : "-")
-            << " bytes per case); writing " << fixed(100.0 * s.write_s / wall, 1) << "% of wall time, "
-            << (chunks ? fixed(1e3 * s.write_s / double(chunks), 2) : "-") << " ms per chunk of " << kSweepChunkRows
+  std::cout << "  writer (rank 0): received " << fixed_text(double(s.received_bytes) / 1e6, 2) << " MB from the other ranks ("
+            << (received_cases ? fixed_text(double(s.received_bytes) / double(received_cases), 1) : "-")
+            << " bytes per case); writing " << fixed_text(100.0 * s.write_s / wall, 1) << "% of wall time, "
+            << (chunks ? fixed_text(1e3 * s.write_s / double(chunks), 2) : "-") << " ms per chunk of " << kSweepChunkRows
             << " cases\n";
 }
+
+}  // namespace
 
 int run_sweep_command(run::SweepRequest a, run::TaskRanks* ranks) {
   run::LocalTasks here;
@@ -186,8 +189,8 @@ int run_sweep_command(run::SweepRequest a, run::TaskRanks* ranks) {
   const std::uint64_t n = summary->spec.grid().case_count();
   const double wall = summary->wall_s;
   std::cout << "flew " << (summary->done - summary->start) << " cases in " << duration_text(wall) << " ("
-            << fixed(double(summary->done - summary->start) / std::max(wall, 1e-9), 0) << " traj/s, writing "
-            << fixed(100 * summary->write_s / std::max(wall, 1e-9), 1) << "% of wall time)\n";
+            << fixed_text(double(summary->done - summary->start) / std::max(wall, 1e-9), 0) << " traj/s, writing "
+            << fixed_text(100 * summary->write_s / std::max(wall, 1e-9), 1) << "% of wall time)\n";
   if (!summary->ranks.empty()) print_ranks(*summary);
   if (!summary->selection) {
     std::cout << "interrupted after " << summary->done << " of " << n << " cases; everything written is valid. Continue with:\n"
@@ -197,21 +200,10 @@ int run_sweep_command(run::SweepRequest a, run::TaskRanks* ranks) {
   print_top(a.output, *summary->selection);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::cout << "peak resident memory " << fixed(double(usage.ru_maxrss) / 1024.0, 1) << " MB\n";
+  std::cout << "peak resident memory " << fixed_text(double(usage.ru_maxrss) / 1024.0, 1) << " MB\n";
   std::cout << "results: " << a.output << " (/cases every case, /filter successful cases, /top re-flown histories)\n";
   return rc;
 }
-
-/// Rows `theo filter --within-limits` lists without --top.
-constexpr std::size_t kDefaultTop = 10;
-
-struct FilterArgs {
-  std::string file;
-  ToleranceOverrides tolerances;
-  std::string partial;
-  bool within_limits = false;
-  std::size_t top = 0;  ///< 0: no ranked table
-};
 
 int run_filter_command(const FilterArgs& a) {
   const WriteLock lock(a.file);  // no sweep or filter may write it meanwhile
@@ -238,24 +230,21 @@ int run_filter_command(const FilterArgs& a) {
   return 0;
 }
 
-struct ExportArgs {
-  std::string file, csv;
-  bool successful = false, within_limits = false, overwrite = false;
-  std::size_t top = 0;  ///< 0: every selected row, in row order
-};
 
 
 /// --top: the N lightest rows of the selection, ranked (`rank` first, then every record column,
 /// the limit margins `*_margin_pa`/`_rad` included).
+namespace {
+
 int export_ranked(const ExportArgs& a, const hdf5::File& f, const std::vector<std::string>& names, std::ofstream& out) {
   const std::vector<std::uint64_t> rows = lightest(f, filter_rows(f, a.file, a.within_limits), a.top);
   out << "rank";
   for (const auto& n : names) out << "," << n;
-  out << "\n" << std::setprecision(17);
+  out << "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRows r = read_sweep_rows(f, names, rows[k], 1);
     out << k + 1;
-    for (const auto& c : r.columns) out << "," << c[0];
+    for (const auto& c : r.columns) out << "," << number_text(c[0]);
     out << "\n";
   }
   if (!out) throw ConfigError(a.csv + ": write failed (disk full?)");
@@ -263,6 +252,8 @@ int export_ranked(const ExportArgs& a, const hdf5::File& f, const std::vector<st
             << " to " << a.csv << " (ranked by GLOW)\n";
   return 0;
 }
+
+}  // namespace
 
 int run_export_command(const ExportArgs& a) {
   AtomicOutput csv(a.csv, {a.overwrite, {a.file}, "--csv"});
@@ -283,7 +274,7 @@ int run_export_command(const ExportArgs& a) {
   }
   const bool selected = a.successful || a.within_limits;
   for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << names[k];
-  out << "\n" << std::setprecision(17);
+  out << "\n";
   // Stream in blocks: memory stays flat for any file size.
   constexpr std::uint64_t kBlock = 16384;
   std::uint64_t written = 0;
@@ -297,7 +288,7 @@ int run_export_command(const ExportArgs& a) {
         if (next == pick.end() || *next != off + i) continue;
         ++next;
       }
-      for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << b.columns[k][i];
+      for (std::size_t k = 0; k < names.size(); ++k) out << (k ? "," : "") << number_text(b.columns[k][i]);
       out << "\n";
       ++written;
     }
@@ -309,48 +300,6 @@ int run_export_command(const ExportArgs& a) {
   return 0;
 }
 
-}  // namespace
 
-void register_sweep(CLI::App& app, Action& action, run::TaskRanks* ranks) {
-  auto a = std::make_shared<run::SweepRequest>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Fly every case of the study's [sweep] grid into an HDF5 file");
-  cmd->add_option("study", a->study, "study file (TOML) with a [sweep] table")->required();
-  cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
-  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_flag("--resume", a->resume, "continue an interrupted sweep in the same file");
-  cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
-  cmd->add_flag("--yes", a->yes, "confirm a grid larger than sweep.case_limit");
-  cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
-  cmd->add_option("--chunk", a->task_cases, "cases per parallel task within a process (default " +
-                                             std::to_string(run::kDefaultSweepTaskCases) + ")")
-      ->check(CLI::Range(1, 100000));
-  cmd->callback([a, &action, ranks] { action = [a, ranks] { return run_sweep_command(*a, ranks); }; });
-
-  auto fa = std::make_shared<FilterArgs>();
-  CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");
-  filter->add_option("results", fa->file, "sweep results file")->required()->check(CLI::ExistingFile);
-  add_tolerance_options(*filter, fa->tolerances);
-  const SuccessTolerances thesis;
-  const auto deg = [](double rad) { return fixed(rad * units::kDegPerRad, 1); };
-  filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: " +
-                                                      deg(thesis.partial_fpa_min_rad) + ":" +
-                                                      deg(thesis.partial_fpa_max_rad) + ")");
-  filter->add_flag("--within-limits", fa->within_limits,
-                   "list the lightest successful cases within the limits, with their margins");
-  filter->add_option("--top", fa->top, "how many of the lightest successful cases to list (default 10)")
-      ->check(CLI::Range(1, 1000000));
-  filter->callback([fa, &action] { action = [fa] { return run_filter_command(*fa); }; });
-
-  auto ea = std::make_shared<ExportArgs>();
-  CLI::App* exp = app.add_subcommand("export", "Export a sweep file's cases to CSV");
-  exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
-  exp->add_option("--csv", ea->csv, "CSV file to write")->required();
-  exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
-  exp->add_flag("--within-limits", ea->within_limits, "only the successful cases within the limits");
-  exp->add_option("--top", ea->top, "only the N lightest of the selection, ranked by GLOW, with limit margins")
-      ->check(CLI::Range(1, 1000000));
-  exp->add_flag("--overwrite", ea->overwrite, "replace an existing CSV file");
-  exp->callback([ea, &action] { action = [ea] { return run_export_command(*ea); }; });
-}
 
 }  // namespace theo::cli

@@ -1,27 +1,38 @@
 /// `theo`: launch-vehicle ascent trajectories and design sweeps. See README.md.
+/// Wires the commands (tools/cli/cli_commands.hpp) to the run's ranks: under an MPI launcher the MPI
+/// module (tools/run/mpi_ranks.hpp) is loaded first, before the command line is parsed.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 
 #include "engine/core/config_error.hpp"
-#include "io/hdf5/hdf5_error.hpp"
-#include "io/hdf5/hdf5_library.hpp"
-#include "tools/cli/cli_commands.hpp"
 #include "theo/version.hpp"
-#if THEO_WITH_MPI
-#include "tools/mpi/mpi_session.hpp"
-#include "tools/mpi/mpi_task_ranks.hpp"
-#endif
+#include "tools/cli/cli_commands.hpp"
+#include "tools/cli/file_commands.hpp"
+#include "tools/cli/program_modules.hpp"
+#include "tools/run/mpi_ranks.hpp"
+
+namespace {
+
+/// The MPI ranks of this run when an MPI launcher started it (exit 1 with the reason when the
+/// module cannot be loaded: ranks that each ran the whole command alone would be worse).
+std::unique_ptr<theo::run::MpiRanks> start_mpi(int& argc, char**& argv) {
+  if (!theo::run::launched_by_mpi()) return nullptr;
+  const auto start = reinterpret_cast<theo::run::MpiStart>(theo::cli::module_symbol("libtheo_mpi.so", "theo_mpi_start"));
+  return std::unique_ptr<theo::run::MpiRanks>(start(&argc, &argv));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  theo::hdf5::defer_hdf5_termination();  // see io/hdf5/hdf5_library.hpp
-#if THEO_WITH_MPI
-  // Under mpirun/srun: MPI for the whole process (before parsing: MPI_Init may edit argv).
-  theo::mpi::Session mpi(argc, argv);
-  theo::mpi::MpiTaskRanks mpi_tasks(mpi);
-  theo::run::TaskRanks* tasks = mpi.size() > 1 ? &mpi_tasks : nullptr;
-#else
-  theo::run::TaskRanks* tasks = nullptr;
-#endif
+  std::unique_ptr<theo::run::MpiRanks> mpi;
+  try {
+    mpi = start_mpi(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "theo: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  theo::run::TaskRanks* tasks = mpi ? mpi->tasks() : nullptr;
   CLI::App app{"THEO: launch-vehicle ascent trajectories and design-space sweeps"};
   app.require_subcommand(1);
   app.set_version_flag("--version", theo::kEngineVersion);
@@ -45,23 +56,19 @@ int main(int argc, char** argv) {
   int rc = 2;
   try {
     rc = action ? action() : 2;
-  } catch (const theo::ConfigError& e) {
-    error = std::string("error: ") + e.what();
-  } catch (const theo::hdf5::H5Error& e) {
-    error = std::string("error: ") + e.what();  // unwritable path, disk full, not our file
+  } catch (const theo::InputError& e) {
+    error = std::string("error: ") + e.what();  // bad input, or a file that cannot be read or written
   } catch (const std::exception& e) {
     error = std::string("internal error: ") + e.what();
     rc = 1;
   }
-  // Every HDF5 handle of the command is closed here (RAII), on every path.
-  theo::hdf5::terminate_hdf5();
+  // Every results file of the command is closed here (RAII), on every path.
+  if (theo::cli::file_commands_loaded()) theo::cli::file_commands().end();
   if (error.empty()) return rc;
-#if THEO_WITH_MPI
   // A failure on one rank must not leave the others waiting; rank 0 reports for all.
-  if (tasks && (app.got_subcommand("sweep") || app.got_subcommand("optimize")) && !mpi_tasks.settle_failure(error)) {
+  if (tasks && (app.got_subcommand("sweep") || app.got_subcommand("optimize")) && !mpi->settle_failure(error)) {
     return rc;
   }
-#endif
   std::cerr << "theo: " << error << "\n";
   return rc;
 }

@@ -60,9 +60,5 @@ std::vector<TaskBytes> LocalTasks::share(const std::vector<TaskBytes>& pieces, d
   return out;
 }
 
-void do_pieces(const PieceWork& work, const std::vector<TaskBytes>& pieces, std::size_t begin, std::size_t end,
-               std::vector<TaskBytes>& out) {
-  oneapi::tbb::parallel_for(begin, end, [&](std::size_t i) { out[i] = work(pieces[i]); });
-}
 
 }  // namespace theo::run

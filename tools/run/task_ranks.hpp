@@ -7,6 +7,8 @@
 /// task may hand out pieces of itself (a run's finite-difference flights, `share`): under MPI ranks
 /// without a task of their own do them. A task's and a piece's output depend on their input alone,
 /// so the outputs are the same bytes for any rank and thread count.
+#include <oneapi/tbb/parallel_for.h>
+
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -97,7 +99,9 @@ class LocalTasks final : public TaskRanks {
 };
 
 /// Does pieces [begin, end) of `pieces` into out[begin, end), in parallel on the current oneTBB arena.
-void do_pieces(const PieceWork& work, const std::vector<TaskBytes>& pieces, std::size_t begin, std::size_t end,
-               std::vector<TaskBytes>& out);
+inline void do_pieces(const PieceWork& work, const std::vector<TaskBytes>& pieces, std::size_t begin, std::size_t end,
+                      std::vector<TaskBytes>& out) {
+  oneapi::tbb::parallel_for(begin, end, [&](std::size_t i) { out[i] = work(pieces[i]); });
+}
 
 }  // namespace theo::run

@@ -1,0 +1,31 @@
+#pragma once
+/// `theo plot`: one flight file's time histories as a multi-panel PNG. Options parsed by
+/// tools/cli/options_plot.cpp; the action lives in the file-commands module
+/// (tools/cli/file_commands.hpp) with HDF5.
+#include <string>
+#include <vector>
+
+namespace theo::cli {
+
+struct PlotArgs {
+  std::string flight;
+  std::string png;
+  std::string csv;
+  std::vector<std::string> panels;
+  std::string units = "si";
+  bool overwrite = false;
+};
+
+/// A panel of the figure: its name and the /flight columns it plots (besides time_s).
+struct PlotPanel {
+  const char* name;
+  std::vector<const char*> datasets;
+};
+/// Every panel, in plot order.
+const std::vector<PlotPanel>& plot_panels();
+/// "altitude,velocity,...": the panels' names in order, for help and messages.
+std::string plot_panel_names();
+
+int run_plot(const PlotArgs& args);
+
+}  // namespace theo::cli

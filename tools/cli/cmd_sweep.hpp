@@ -1,0 +1,38 @@
+#pragma once
+/// The commands on sweep results files: `theo sweep` (tools/run/sweep_study.hpp does the work),
+/// `theo filter` and `theo export`. Their options are parsed by tools/cli/options_sweep.cpp; the
+/// actions live in the file-commands module (tools/cli/file_commands.hpp) with HDF5.
+#include <cstddef>
+#include <string>
+
+#include "tools/cli/cli_tolerance_options.hpp"
+#include "tools/run/sweep_study.hpp"
+#include "tools/run/task_ranks.hpp"
+
+namespace theo::cli {
+
+/// Rows `theo filter --within-limits` lists without --top.
+inline constexpr std::size_t kDefaultTop = 10;
+
+struct FilterArgs {
+  std::string file;
+  ToleranceOverrides tolerances;
+  std::string partial;          ///< --partial-fpa MIN:MAX [deg]
+  bool within_limits = false;
+  std::size_t top = 0;          ///< 0: no ranked table
+};
+
+struct ExportArgs {
+  std::string file, csv;
+  bool successful = false, within_limits = false, overwrite = false;
+  std::size_t top = 0;  ///< 0: every selected row, in row order
+};
+
+/// `theo sweep`: flies the study (on `ranks` when given, MPI), prints the summary; the exit code.
+int run_sweep_command(run::SweepRequest request, run::TaskRanks* ranks);
+/// `theo filter`: re-applies tolerances (rewriting /filter and /top) and lists the lightest cases.
+int run_filter_command(const FilterArgs& args);
+/// `theo export`: cases to CSV.
+int run_export_command(const ExportArgs& args);
+
+}  // namespace theo::cli

@@ -1,0 +1,58 @@
+/// Options of `theo sweep`, `theo filter` and `theo export` (tools/cli/cmd_sweep.hpp); the actions
+/// are file commands (tools/cli/file_commands.hpp). Help defaults come from the constants.
+#include <memory>
+#include <string>
+
+#include "engine/core/number_text.hpp"
+#include "engine/core/units.hpp"
+#include "engine/models/mission.hpp"
+#include "tools/cli/cli_commands.hpp"
+#include "tools/cli/cli_tolerance_options.hpp"
+#include "tools/cli/cmd_sweep.hpp"
+#include "tools/cli/file_commands.hpp"
+
+namespace theo::cli {
+
+void register_sweep(CLI::App& app, Action& action, run::TaskRanks* ranks) {
+  auto a = std::make_shared<run::SweepRequest>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Fly every case of the study's [sweep] grid into an HDF5 file");
+  cmd->add_option("study", a->study, "study file (TOML) with a [sweep] table")->required();
+  cmd->add_option("-o,--output", a->output, "results file (HDF5)")->required();
+  cmd->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", a->resume, "continue an interrupted sweep in the same file");
+  cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
+  cmd->add_flag("--yes", a->yes, "confirm a grid larger than sweep.case_limit");
+  cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
+  cmd->add_option("--chunk", a->task_cases, "cases per parallel task within a process (default " +
+                                             std::to_string(run::kDefaultSweepTaskCases) + ")")
+      ->check(CLI::Range(1, 100000));
+  cmd->callback([a, &action, ranks] { action = [a, ranks] { return file_commands().sweep(*a, ranks); }; });
+
+  auto fa = std::make_shared<FilterArgs>();
+  CLI::App* filter = app.add_subcommand("filter", "Re-filter a sweep file's cases with other tolerances (replaces /filter and /top)");
+  filter->add_option("results", fa->file, "sweep results file")->required()->check(CLI::ExistingFile);
+  add_tolerance_options(*filter, fa->tolerances);
+  const SuccessTolerances thesis;
+  const auto deg = [](double rad) { return fixed_text(rad * units::kDegPerRad, 1); };
+  filter->add_option("--partial-fpa", fa->partial, "partial-success FPA range MIN:MAX [deg] (thesis: " +
+                                                      deg(thesis.partial_fpa_min_rad) + ":" +
+                                                      deg(thesis.partial_fpa_max_rad) + ")");
+  filter->add_flag("--within-limits", fa->within_limits,
+                   "list the lightest successful cases within the limits, with their margins");
+  filter->add_option("--top", fa->top, "how many of the lightest successful cases to list (default " + std::to_string(kDefaultTop) + ")")
+      ->check(CLI::Range(1, 1000000));
+  filter->callback([fa, &action] { action = [fa] { return file_commands().filter(*fa); }; });
+
+  auto ea = std::make_shared<ExportArgs>();
+  CLI::App* exp = app.add_subcommand("export", "Export a sweep file's cases to CSV");
+  exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
+  exp->add_option("--csv", ea->csv, "CSV file to write")->required();
+  exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
+  exp->add_flag("--within-limits", ea->within_limits, "only the successful cases within the limits");
+  exp->add_option("--top", ea->top, "only the N lightest of the selection, ranked by GLOW, with limit margins")
+      ->check(CLI::Range(1, 1000000));
+  exp->add_flag("--overwrite", ea->overwrite, "replace an existing CSV file");
+  exp->callback([ea, &action] { action = [ea] { return file_commands().export_csv(*ea); }; });
+}
+
+}  // namespace theo::cli
