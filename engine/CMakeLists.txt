@@ -34,7 +34,7 @@ theo_engine_layer(theo_sweep DEPENDS theo_design TBB::tbb SOURCES
 # optimize/: NLP solvers (NLopt) and the flight design problem.
 theo_engine_layer(theo_optimize DEPENDS theo_sweep NLopt::nlopt SOURCES
   optimize/auglag_solver.cpp optimize/flight_design_problem.cpp optimize/nlopt_driver.cpp
-  optimize/nlp_solver.cpp optimize/seed_ranking.cpp optimize/slsqp_solver.cpp)
+  optimize/nlp_options.cpp optimize/nlp_solver.cpp optimize/seed_ranking.cpp optimize/slsqp_solver.cpp)
 # analysis/: velocity budgets, optimal staging, surfaces and intersection curves (thesis Chapter 6).
 theo_engine_layer(theo_analysis DEPENDS theo_core SOURCES
   analysis/bracketed_search.cpp analysis/half_stage_budget.cpp analysis/intersection_curves.cpp

@@ -7,7 +7,7 @@ target_link_libraries(theo_files PUBLIC theo_core)
 
 add_library(theo_study STATIC
   study/atmosphere_csv.cpp study/catalog.cpp study/csv_table.cpp study/optimize_spec.cpp study/study.cpp
-  study/sweep_spec.cpp study/toml_section.cpp)
+  study/study_schema.cpp study/suggestion.cpp study/sweep_spec.cpp study/toml_section.cpp)
 target_link_libraries(theo_study PUBLIC theo_files theo_optimize tomlplusplus::tomlplusplus)
 
 add_library(theo_hdf5 STATIC

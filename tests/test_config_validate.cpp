@@ -2,6 +2,8 @@
 /// StructuralLimits and InitialState state their ranges once; a programmatic caller that sets a
 /// bad field gets "<field> = <value>: must be <constraint>", and the study loader reports the same
 /// violation at its file and key path (in the study's units, with the value as written).
+/// FlightConfig::violation composes every part's rule with its key path, and fly() refuses a
+/// configuration built in code that breaks one.
 #include <catch2/catch.hpp>
 
 #include "engine/core/config_error.hpp"
@@ -11,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/number_text.hpp"
+#include "engine/flight/flight.hpp"
 #include "engine/models/initial_state.hpp"
 #include "engine/models/mission.hpp"
 #include "io/study/study.hpp"
@@ -144,4 +148,37 @@ TEST_CASE("study loader: each bad launch-site, tolerance and limit key reports i
   const Study st = load_study(validation, {"launch_site.geocentric_latitude_deg=-90.0", "limits.max_angle_of_attack_deg=90"});
   CHECK(st.flight.site.geocentric_latitude_rad == -90.0 * kDeg);
   CHECK(st.flight.limits.max_angle_of_attack_rad == 90.0 * kDeg);
+}
+
+TEST_CASE("FlightConfig::violation composes its parts' rules with key paths; fly() refuses what breaks one",
+          "[config][validate]") {
+  const Study st = load_study(std::string(THEO_SOURCE_DIR) + "/studies/validation/validation.toml");
+  REQUIRE_FALSE(st.flight.violation());
+  const auto refused = [&](const std::function<void(FlightConfig&)>& change, const std::string& message) {
+    FlightConfig c = st.flight;
+    change(c);
+    INFO(message);
+    const auto v = c.violation();
+    REQUIRE(v);
+    CHECK(v->field + " = " + number_text(v->value) + ": must be " + v->constraint == message);
+    CHECK_THROWS_WITH(fly(c), message);  // built in code, checked all the same
+  };
+  refused([](FlightConfig& c) { c.vehicle.stage1->engines.throttle = 1.5; },
+          "vehicle.stage1.throttle = 1.5: must be in (0, 1.2]");
+  refused([](FlightConfig& c) { c.vehicle.stage2->engines.engine.vacuum_isp_s = 0; },
+          "vehicle.stage2.vacuum_isp_s = 0: must be > 0");
+  refused([](FlightConfig& c) { c.vehicle.boosters->count = 0; }, "vehicle.boosters.count = 0: must be an integer >= 1");
+  refused([](FlightConfig& c) { c.pitch.secondary[1].start_s = 120; },
+          "pitch.secondary[1].start_s = 120: must be >= the end of pitch.secondary[0] (ends at 133 s): events may "
+          "not overlap");
+  refused([](FlightConfig& c) { c.pitch.primary.duration_s = 0; }, "pitch.primary.duration_s = 0: must be > 0");
+  refused([](FlightConfig& c) { c.target.altitude_m = -1; }, "target.altitude_m = -1: must be > 0");
+  refused([](FlightConfig& c) { c.shroud.heating_k_factor = 0; }, "shroud.heating_k_factor = 0: must be > 0");
+  refused([](FlightConfig& c) { c.max_flight_time_s = kNan; }, "max_flight_time_s = nan: must be > 0");
+  refused(
+      [](FlightConfig& c) {
+        c.vehicle.boosters.reset();
+        c.integrator.relative_tolerance_after_boosters = 1e-6;
+      },
+      "integrator.relative_tolerance_after_boosters = 1e-06: must be unset: the vehicle has no boosters to separate");
 }

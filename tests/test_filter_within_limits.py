@@ -1,8 +1,10 @@
 """`theo filter --within-limits --top N` and `theo export --within-limits --top N`: the ranked table
 of the lightest successful cases within the limits, checked against a numpy recomputation from
 /cases (success by the thesis's §2.5.1 tolerances, limits of the study, margins limit - maximum from the record).
-Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
+Listing is looking: `theo filter --top` with the tolerances the file's /filter already has leaves the
+file byte for byte as it was; other tolerances rewrite /filter. Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import csv
+import hashlib
 import math
 import os
 import shutil
@@ -47,6 +49,10 @@ try:
           & (np.abs(c["fpa_miss_rad"]) <= 0.5 * DEG))
     limits = ((c["max_dynamic_pressure_pa"] <= Q_MAX) & (c["max_alpha_rad"] <= ALPHA_MAX)
               & (c["max_q_alpha_pa_rad"] <= QALPHA_MAX))
+    def digest():
+        with open(h5, "rb") as f:
+            return hashlib.sha256(f.read()).hexdigest()
+    before = digest()
     for within, selected in ((True, np.flatnonzero(ok & limits)), (False, np.flatnonzero(ok))):
         assert len(selected) >= 2, selected
         expected = selected[np.argsort(c["glow_kg"][selected], kind="stable")]
@@ -75,7 +81,13 @@ try:
         assert abs(float(first[7]) - (Q_MAX - c["max_dynamic_pressure_pa"][i]) / PSF) <= 0.05, first
         assert abs(float(first[9]) - (ALPHA_MAX - c["max_alpha_rad"][i]) / DEG) <= 0.005, first
         assert abs(float(first[11]) - (QALPHA_MAX - c["max_q_alpha_pa_rad"][i]) / (PSF * DEG)) <= 0.5, first
+    assert digest() == before, "theo filter --top rewrote the file it only listed"
+    out = run(["filter", h5, "--top", "3", "--fpa-tol-deg", "0.6"])  # other tolerances: a new /filter
+    assert "unchanged" not in out and digest() != before
+    with h5py.File(h5, "r") as f:
+        assert abs(f["filter"].attrs["flight_path_angle_deg"] - 0.6) < 1e-12
     out_csv = os.path.join(TMP, "wl.csv")
+    run(["filter", h5])  # back to the study's tolerances
     run(["export", h5, "--csv", out_csv, "--within-limits"])
     with open(out_csv) as f:
         assert [int(float(r["case_index"])) for r in csv.DictReader(f)] == list(np.flatnonzero(ok & limits))

@@ -78,10 +78,10 @@ TEST_CASE("integrator options: absolute tolerances are settable and validated", 
   CHECK_THROWS_WITH(o.validate(), "velocity_tolerance_m_s = nan: must be > 0");
   o = {};
   o.relative_tolerance = 1e-15;
-  CHECK_THROWS_WITH(o.validate(), "relative_tolerance = 1e-15: must be in [1e-14, 1e-2]");
+  CHECK_THROWS_WITH(o.validate(), "relative_tolerance = 1e-15: must be in [1e-14, 0.01]");
   o = {};
   o.relative_tolerance_after_boosters = std::nan("");
-  CHECK_THROWS_WITH(o.validate(), "relative_tolerance_after_boosters = nan: must be in [1e-14, 1e-2]");
+  CHECK_THROWS_WITH(o.validate(), "relative_tolerance_after_boosters = nan: must be in [1e-14, 0.01]");
   CHECK_FALSE(theo::load_study(kValidation).flight.integrator.relative_tolerance_after_boosters);
   CHECK(theo::load_study(kValidation, {"integrator.relative_tolerance_after_boosters=5e-7"})
             .flight.integrator.relative_tolerance_after_boosters == 5e-7);

@@ -17,9 +17,9 @@ std::string ValueRange::text() const {
   } else if (has_upper) {
     t = kind + (upper_open ? "< " : "<= ") + shown(upper);
   } else {
-    return integer ? "an integer" : "finite";
+    return std::string(integer ? "an integer" : "finite") + note;
   }
-  return t + display_unit;
+  return t + display_unit + note;
 }
 
 }  // namespace theo

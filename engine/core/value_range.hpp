@@ -18,6 +18,7 @@ struct ValueRange {
   bool integer = false;
   double display_per_si = 1.0;   ///< the bounds as the text states them: bound * display_per_si
   const char* display_unit = "";  ///< appended to the text, e.g. " deg"
+  const char* note = "";          ///< why, appended after the unit: " (at or above the ellipsoid)"
 
   /// Finite, an integer where `integer`, inside the bounds.
   bool admits(double v) const {
@@ -26,7 +27,7 @@ struct ValueRange {
     if (lower_open ? !(v > lower) : !(v >= lower)) return false;
     return upper_open ? v < upper : v <= upper;
   }
-  /// "> 0", ">= 0", "in (0, 1.2]", "an integer >= 1", "in [0, 360) deg", "finite".
+  /// "> 0", ">= 0", "in (0, 1.2]", "an integer >= 1", "in [0, 360) deg", "finite" (and the note).
   std::string text() const;
 
   /// The same range stated in other display units (the study's unit of a design key).

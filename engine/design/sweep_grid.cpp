@@ -82,14 +82,17 @@ std::vector<double> SweepGrid::values(std::uint64_t case_index) const {
   return v;
 }
 
-std::string SweepGrid::describe() const {
+std::string SweepGrid::describe(const std::vector<std::string>& notes) const {
   std::ostringstream os;
   os.precision(10);
-  for (const SweepAxis& a : axes_) {
+  for (std::size_t k = 0; k < axes_.size(); ++k) {
+    const SweepAxis& a = axes_[k];
     os << "  " << a.name << ": " << a.values.size() << " value" << (a.values.size() == 1 ? "" : "s")
        << " [" << a.values.front();
     if (a.values.size() > 1) os << " .. " << a.values.back();
-    os << "] " << a.units << "\n";
+    os << "] " << a.units;
+    if (k < notes.size() && !notes[k].empty()) os << "  (" << notes[k] << ")";
+    os << "\n";
   }
   os << "  cases: " << count_ << "\n";
   return os.str();

@@ -34,8 +34,9 @@ class SweepGrid {
   std::vector<std::size_t> coordinates(std::uint64_t case_index) const;
   /// Axis values of `case_index`, in axis order.
   std::vector<double> values(std::uint64_t case_index) const;
-  /// Human-readable one line per axis: "name: n values [first .. last] units".
-  std::string describe() const;
+  /// Human-readable one line per axis: "name: n values [first .. last] units", each followed by
+  /// notes[k] in parentheses where `notes` has a non-empty one (where an axis comes from).
+  std::string describe(const std::vector<std::string>& notes = {}) const;
 
  private:
   std::vector<SweepAxis> axes_;

@@ -3,24 +3,20 @@
 namespace theo {
 
 std::optional<FieldViolation> IntegratorOptions::violation() const {
-  const auto positive = [](double v) { return v > 0 && v < 1e300; };  // also rejects NaN and inf
-  // Both relative tolerances share one range.
-  const auto relative = [](double v) { return v >= 1e-14 && v <= 1e-2; };
-  constexpr const char* kRelativeRange = "in [1e-14, 1e-2]";
-  if (!relative(relative_tolerance)) return FieldViolation{"relative_tolerance", relative_tolerance, kRelativeRange};
-  if (relative_tolerance_after_boosters && !relative(*relative_tolerance_after_boosters)) {
-    return FieldViolation{"relative_tolerance_after_boosters", *relative_tolerance_after_boosters, kRelativeRange};
+  if (auto v = range_violation("relative_tolerance", relative_tolerance, kRelativeTolerance)) return v;
+  if (relative_tolerance_after_boosters) {
+    if (auto v = range_violation("relative_tolerance_after_boosters", *relative_tolerance_after_boosters,
+                                 kRelativeTolerance)) {
+      return v;
+    }
   }
-  if (!positive(position_tolerance_m)) return FieldViolation{"position_tolerance_m", position_tolerance_m, "> 0"};
-  if (!positive(velocity_tolerance_m_s)) {
-    return FieldViolation{"velocity_tolerance_m_s", velocity_tolerance_m_s, "> 0"};
-  }
-  if (!positive(mass_tolerance_kg)) return FieldViolation{"mass_tolerance_kg", mass_tolerance_kg, "> 0"};
-  if (!(fixed_step_s > 0 && fixed_step_s <= 10)) return FieldViolation{"fixed_step_s", fixed_step_s, "in (0, 10]"};
-  if (!positive(max_step_s)) return FieldViolation{"max_step_s", max_step_s, "> 0"};
-  if (!positive(initial_step_s)) return FieldViolation{"initial_step_s", initial_step_s, "> 0"};
-  if (!(max_steps >= 1)) return FieldViolation{"max_steps", double(max_steps), ">= 1"};
-  return std::nullopt;
+  if (auto v = range_violation("position_tolerance_m", position_tolerance_m, kAbsoluteTolerance)) return v;
+  if (auto v = range_violation("velocity_tolerance_m_s", velocity_tolerance_m_s, kAbsoluteTolerance)) return v;
+  if (auto v = range_violation("mass_tolerance_kg", mass_tolerance_kg, kAbsoluteTolerance)) return v;
+  if (auto v = range_violation("fixed_step_s", fixed_step_s, kFixedStep)) return v;
+  if (auto v = range_violation("max_step_s", max_step_s, kStep)) return v;
+  if (auto v = range_violation("initial_step_s", initial_step_s, kStep)) return v;
+  return range_violation("max_steps", max_steps, kMaxSteps);
 }
 
 void IntegratorOptions::validate() const { throw_if_violated(violation()); }

@@ -41,7 +41,12 @@ struct IntegratorOptions {
   /// back to Dormand–Prince on the same step. Off: Dormand–Prince only.
   bool low_order_forced_steps = true;
 
-  /// The first field outside its range (NaN is outside every range), or none.
+  static constexpr ValueRange kRelativeTolerance{1e-14, 1e-2};
+  static constexpr ValueRange kAbsoluteTolerance = ranges::kPositive;
+  static constexpr ValueRange kFixedStep{0.0, 10.0, true, false};
+  static constexpr ValueRange kStep = ranges::kPositive;
+  static constexpr ValueRange kMaxSteps = ranges::kCount;
+  /// The first field outside its range (the constants above; NaN is outside every range), or none.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;

@@ -12,15 +12,10 @@ std::optional<FieldViolation> InitialState::violation() const {
   if (auto v = position_violation("geodetic_latitude_rad", geodetic_latitude_rad, "longitude_rad", longitude_rad)) {
     return v;
   }
-  if (!(geodetic_altitude_m >= 0 && std::isfinite(geodetic_altitude_m))) {
-    return FieldViolation{"geodetic_altitude_m", geodetic_altitude_m, ">= 0 (at or above the ellipsoid)"};
-  }
-  for (const auto& [field, value] : {std::pair{"velocity_north_m_s", velocity_north_m_s},
-                                     std::pair{"velocity_east_m_s", velocity_east_m_s},
-                                     std::pair{"velocity_down_m_s", velocity_down_m_s}}) {
-    if (!std::isfinite(value)) return FieldViolation{field, value, "finite"};
-  }
-  return std::nullopt;
+  if (auto v = range_violation("geodetic_altitude_m", geodetic_altitude_m, kGeodeticAltitude)) return v;
+  if (auto v = range_violation("velocity_north_m_s", velocity_north_m_s, kVelocity)) return v;
+  if (auto v = range_violation("velocity_east_m_s", velocity_east_m_s, kVelocity)) return v;
+  return range_violation("velocity_down_m_s", velocity_down_m_s, kVelocity);
 }
 
 void InitialState::validate() const { throw_if_violated(violation()); }

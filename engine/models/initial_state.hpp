@@ -19,8 +19,12 @@ struct InitialState {
   double velocity_east_m_s = 0.0;
   double velocity_down_m_s = 0.0;
 
-  /// The first field outside its range: latitude in [-90, 90] deg, longitude in [-180, 360] deg,
-  /// altitude >= 0 (at or above the ellipsoid), finite velocities. None when all are in range.
+  /// At or above the ellipsoid.
+  static constexpr ValueRange kGeodeticAltitude{0.0, ranges::kInf, false, false, false, 1.0, "",
+                                                " (at or above the ellipsoid)"};
+  static constexpr ValueRange kVelocity = ranges::kFinite;
+  /// The first field outside its range: latitude and longitude (engine/models/geodetic.hpp),
+  /// altitude in kGeodeticAltitude, finite velocities. None when all are in range.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;

@@ -38,8 +38,12 @@ struct SuccessTolerances {
   double partial_fpa_min_rad = -2.0 * units::kRadPerDeg;   ///< partial: gamma_i in [min, max]
   double partial_fpa_max_rad = 5.0 * units::kRadPerDeg;
 
-  /// The first field outside its range: fractions in (0, 1), the success flight-path angle in
-  /// (0, 90] deg, a finite partial band with min < max. None when all are in range.
+  static constexpr ValueRange kFraction = ranges::kFractionOpen;
+  static constexpr ValueRange kFlightPathAngle{0.0, 90.0 * units::kRadPerDeg, true, false, false, units::kDegPerRad,
+                                               " deg"};
+  static constexpr ValueRange kPartialFlightPathAngle = ranges::kFinite;
+  /// The first field outside its range: fractions in kFraction, the success flight-path angle in
+  /// kFlightPathAngle, a finite partial band with min < max. None when all are in range.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;
@@ -52,8 +56,12 @@ struct StructuralLimits {
   double angle_of_attack_ceiling_m = 100000.0;  ///< alpha limit applies below this altitude [m]
   double max_q_alpha_pa_rad = 4800.0 * units::kPascalPerPsf * units::kRadPerDeg;
 
-  /// The first field outside its range: every limit finite and > 0, the angle of attack limit in
-  /// (0, 90] deg. None when all are in range.
+  static constexpr ValueRange kMaxDynamicPressure = ranges::kPositive;
+  static constexpr ValueRange kMaxAngleOfAttack{0.0, 90.0 * units::kRadPerDeg, true, false, false, units::kDegPerRad,
+                                                " deg"};
+  static constexpr ValueRange kAngleOfAttackCeiling = ranges::kPositive;
+  static constexpr ValueRange kMaxQAlpha = ranges::kPositive;
+  /// The first field outside its range (the constants above), or none.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError "<field> = <value>: must be <constraint>" for the first violation.
   void validate() const;

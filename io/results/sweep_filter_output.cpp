@@ -27,17 +27,7 @@ std::vector<std::int64_t> as_int64(const std::vector<std::uint64_t>& v) {
 
 }  // namespace
 
-FilterSelection write_sweep_filter(const std::filesystem::path& source, const std::filesystem::path& target,
-                                   const SuccessTolerances& tol, const WriteLock& held,
-                                   const std::function<void(const hdf5::File&)>& also) {
-  AtomicOutput out(target, {.overwrite = true, .inputs = {}, .option = "results file"}, held);
-  try {
-    std::filesystem::copy_file(source, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
-  } catch (const std::filesystem::filesystem_error& e) {
-    throw ConfigError(target.string() + ": cannot copy " + source.string() + " beside it for the update: " +
-                      e.code().message());
-  }
-  hdf5::File f = hdf5::File::open(out.temp_path(), hdf5::FileMode::read_write);
+FilterSelection select_sweep_cases(const hdf5::File& f, const SuccessTolerances& tol) {
   const std::uint64_t n = sweep_row_count(f);
   // Filter in blocks, so memory does not grow with the grid.
   const std::vector<std::string> needed{"status", "altitude_miss_m", "target_altitude_m", "speed_miss_m_s",
@@ -71,6 +61,36 @@ FilterSelection write_sweep_filter(const std::filesystem::path& source, const st
       best_glow = fc.glow_kg[*s.min_glow];
     }
   }
+
+  return sel;
+}
+
+bool filter_made_with(const hdf5::File& f, const SuccessTolerances& tol) {
+  if (!f.contains("filter")) return false;
+  const hdf5::Group g = hdf5::Group::open(f, "filter");
+  const auto same = [&](const char* name, double value) {
+    return g.has_attribute(name) && g.attribute<double>(name) == value;
+  };
+  // As written below: the same expressions, so the same values compare equal bit for bit.
+  return same("altitude_fraction", tol.altitude_fraction) && same("velocity_fraction", tol.velocity_fraction) &&
+         same("flight_path_angle_deg", tol.flight_path_angle_rad * units::kDegPerRad) &&
+         same("partial_fpa_min_deg", tol.partial_fpa_min_rad * units::kDegPerRad) &&
+         same("partial_fpa_max_deg", tol.partial_fpa_max_rad * units::kDegPerRad);
+}
+
+FilterSelection write_sweep_filter(const std::filesystem::path& source, const std::filesystem::path& target,
+                                   const SuccessTolerances& tol, const WriteLock& held,
+                                   const std::function<void(const hdf5::File&)>& also) {
+  AtomicOutput out(target, {.overwrite = true, .inputs = {}, .option = "results file"}, held);
+  try {
+    std::filesystem::copy_file(source, out.temp_path(), std::filesystem::copy_options::overwrite_existing);
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw ConfigError(target.string() + ": cannot copy " + source.string() + " beside it for the update: " +
+                      e.code().message());
+  }
+  hdf5::File f = hdf5::File::open(out.temp_path(), hdf5::FileMode::read_write);
+  const std::uint64_t n = sweep_row_count(f);
+  const FilterSelection sel = select_sweep_cases(f, tol);
 
   // Every group handle is closed before f.close(): HDF5 closes a file for real (and clears its
   // superblock's "open for writing" flag) only when its last object is closed, so a group still

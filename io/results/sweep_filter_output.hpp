@@ -25,6 +25,12 @@ namespace theo {
 /// `target` as they were, or `target` completely updated. `source` may be `target` (theo filter).
 /// The caller holds `held`, the WriteLock of `target`. Costs one copy of the file (disk space
 /// and time, see bench/README.md).
+/// The selection of the sweep file `file` with `tol`, read in blocks (memory flat); nothing written.
+FilterSelection select_sweep_cases(const hdf5::File& file, const SuccessTolerances& tol);
+
+/// Whether the /filter of `file` was made with exactly `tol` (its recorded tolerance attributes).
+bool filter_made_with(const hdf5::File& file, const SuccessTolerances& tol);
+
 FilterSelection write_sweep_filter(const std::filesystem::path& source, const std::filesystem::path& target,
                                    const SuccessTolerances& tol, const WriteLock& held,
                                    const std::function<void(const hdf5::File&)>& also = {});

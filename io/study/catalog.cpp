@@ -31,12 +31,13 @@ std::map<std::string, LiquidEngineSpec> read_engine_catalog(const std::filesyste
     const TomlSection e = engines.section(std::string(name.str()));
     LiquidEngineSpec spec;
     spec.name = std::string(name.str());
-    spec.vacuum_thrust_n = e.number_where("vacuum_thrust_n", is_positive, "> 0");
-    spec.vacuum_isp_s = e.number_where("vacuum_isp_s", is_positive, "> 0");
-    spec.nozzle_exit_area_m2 = e.number_where("nozzle_exit_area_m2", is_non_negative, ">= 0");
-    e.number_where("sea_level_isp_s", 0.0, is_positive, "> 0");  // informational
+    spec.vacuum_thrust_n = e.number("vacuum_thrust_n");
+    spec.vacuum_isp_s = e.number("vacuum_isp_s");
+    spec.nozzle_exit_area_m2 = e.number("nozzle_exit_area_m2");
+    e.number_where("sea_level_isp_s", 0.0, is_positive, "> 0");  // informational: no type holds it
     e.string("source");
     e.finish();
+    e.fail_on(spec.violation());
     out.emplace(spec.name, std::move(spec));
   }
   return out;
@@ -72,12 +73,13 @@ std::map<std::string, SolidMotorSpec> read_booster_catalog(const std::filesystem
     if (curve.column("time_s").front() != 0.0) {
       throw ConfigError(curve_file.string() + ": time_s must start at 0 (ignition)");
     }
-    m.vacuum_isp_s = b.number_where("vacuum_isp_s", is_positive, "> 0");
-    m.nozzle_exit_area_m2 = b.number_where("nozzle_exit_area_m2", is_non_negative, ">= 0");
-    m.inert_mass_kg = b.number_where("inert_mass_kg", is_non_negative, ">= 0");
-    m.diameter_m = b.number_where("diameter_m", is_positive, "> 0");
+    m.vacuum_isp_s = b.number("vacuum_isp_s");
+    m.nozzle_exit_area_m2 = b.number("nozzle_exit_area_m2");
+    m.inert_mass_kg = b.number("inert_mass_kg");
+    m.diameter_m = b.number("diameter_m");
     b.string("source");
     b.finish();
+    b.fail_on(m.violation());
     out.emplace(m.name, std::move(m));
   }
   return out;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -17,6 +18,8 @@
 #include "io/study/atmosphere_csv.hpp"
 #include "io/study/catalog.hpp"
 #include "io/study/csv_table.hpp"
+#include "io/study/study_schema.hpp"
+#include "io/study/suggestion.hpp"
 #include "io/study/toml_section.hpp"
 
 namespace theo {
@@ -50,6 +53,12 @@ constexpr KeyRename kUnpoweredKeys[] = {
     {"vehicle.core_diameter_m", "vehicle.reference_area_m2"},
 };
 
+/// `key` of `s`, one of the words the schema gives it (io/study/study_schema.hpp), or its default.
+std::string choice(const TomlSection& s, const std::string& section, const std::string& key) {
+  const StudyChoice c = study_choice(section, key);
+  return s.choice(key, c.values, c.fallback);
+}
+
 /// `key` of `s` in edge units (psf, deg, BTU/ft^2/s) times `si_per_unit`, or `default_si` (the
 /// struct's default, kept bit for bit) when the study leaves it out.
 double edge_number(const TomlSection& s, const std::string& key, double si_per_unit, double default_si) {
@@ -63,9 +72,9 @@ int integer_number(const TomlSection& s, const std::string& key) {
 }
 
 Planet read_planet(const TomlSection& s) {
-  const std::string constants = s.choice("constants", {"wgs84", "thesis_table_2_2"}, "wgs84");
-  const std::string shape = s.choice("shape", {"ellipsoid", "sphere"}, "ellipsoid");
-  const std::string gravity = s.choice("gravity", {"j2", "inverse_square", "thesis_inverse_square"}, "j2");
+  const std::string constants = choice(s, "planet", "constants");
+  const std::string shape = choice(s, "planet", "shape");
+  const std::string gravity = choice(s, "planet", "gravity");
   const bool rotating = s.boolean("rotating", true);
   s.finish();
   PlanetConstants c = constants == "wgs84" ? wgs84_constants() : thesis_table_2_2_constants();
@@ -90,7 +99,7 @@ InitialState read_initial_state(const TomlSection& s) {
 
 AtmosphereModel read_atmosphere(const std::optional<TomlSection>& s) {
   if (!s) return AtmosphereModel{};
-  const std::string model = s->choice("model", {"us76", "table"}, "us76");
+  const std::string model = choice(*s, "atmosphere", "model");
   s->ignore("table");
   AtmosphereModel out;
   if (model == "table") out = AtmosphereModel(read_table_atmosphere(s->existing_file("table")));
@@ -118,7 +127,7 @@ Table1D read_drag(const TomlSection& s) {
 
 Aerodynamics read_aerodynamics(const TomlSection& s) {
   Table1D cd = read_drag(s);
-  const std::string lift = s.choice("lift", {"none", "cl_alpha", "table"});
+  const std::string lift = choice(s, "aerodynamics", "lift");
   s.ignore("cl_alpha_table");
   s.ignore("lift_table");
   Aerodynamics out(cd);
@@ -146,12 +155,23 @@ Aerodynamics read_aerodynamics(const TomlSection& s) {
   return out;
 }
 
+/// "not in the engine catalog FILE (did you mean ...?); it has A, B, ...".
+template <class Entry>
+std::string not_in_catalog(const std::string& name, const char* kind, const std::map<std::string, Entry>& catalog,
+                           const std::filesystem::path& file) {
+  std::vector<std::string> names;
+  std::string list;
+  for (const auto& [n, entry] : catalog) {
+    names.push_back(n);
+    list += (list.empty() ? "" : ", ") + n;
+  }
+  return std::string("not in the ") + kind + " catalog " + file.string() + did_you_mean(name, names) + "; it has " + list;
+}
+
 LiquidEngineSpec engine_with_overrides(const TomlSection& s, const Catalog& cat) {
   const std::string name = s.string("engine");
   const auto it = cat.engines.find(name);
-  if (it == cat.engines.end()) {
-    s.fail("engine", "not in the engine catalog " + cat.engines_file.string());
-  }
+  if (it == cat.engines.end()) s.fail("engine", not_in_catalog(name, "engine", cat.engines, cat.engines_file));
   LiquidEngineSpec e = it->second;
   e.vacuum_thrust_n = s.number("vacuum_thrust_n", e.vacuum_thrust_n);
   e.vacuum_isp_s = s.number("vacuum_isp_s", e.vacuum_isp_s);
@@ -184,7 +204,7 @@ CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
 BoosterSet read_boosters(const TomlSection& s, const Catalog& cat) {
   const std::string name = s.string("motor");
   const auto it = cat.boosters.find(name);
-  if (it == cat.boosters.end()) s.fail("motor", "not in the booster catalog " + cat.boosters_file.string());
+  if (it == cat.boosters.end()) s.fail("motor", not_in_catalog(name, "booster", cat.boosters, cat.boosters_file));
   BoosterSet b;
   b.motor = it->second;
   b.count = integer_number(s, "count");
@@ -256,13 +276,11 @@ PitchProgram read_pitch(const TomlSection& s) {
 IntegratorOptions read_integrator(const std::optional<TomlSection>& s, double& max_time_s) {
   IntegratorOptions o;
   if (!s) return o;
-  const std::string method = s->choice("method", {"adaptive", "rk4"}, "adaptive");
+  const std::string method = choice(*s, "integrator", "method");
   o.method = method == "adaptive" ? IntegratorMethod::DormandPrince45 : IntegratorMethod::FixedRk4;
   // Defaults from the struct; ranges from IntegratorOptions::violation (one place for each).
   o.relative_tolerance = s->number("relative_tolerance", o.relative_tolerance);
-  if (s->has("relative_tolerance_after_boosters")) {
-    o.relative_tolerance_after_boosters = s->number("relative_tolerance_after_boosters");
-  }
+  o.relative_tolerance_after_boosters = s->optional_number("relative_tolerance_after_boosters");
   o.position_tolerance_m = s->number("position_tolerance_m", o.position_tolerance_m);
   o.velocity_tolerance_m_s = s->number("velocity_tolerance_m_s", o.velocity_tolerance_m_s);
   o.mass_tolerance_kg = s->number("mass_tolerance_kg", o.mass_tolerance_kg);
@@ -331,6 +349,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
   if (meta.has("remove")) {  // load_study consumes it while merging; here it can only come from --set
     meta.fail("remove", "edits the base while a study file is merged; it cannot be given with --set");
   }
+  meta.ignore("remove");
   meta.finish();
 
   // An unpowered body needs no engine catalog and aims at no target; it must start in the air.
@@ -499,8 +518,24 @@ void remove_from_base(toml::table& base, const toml::table& meta, const std::fil
 
 /// Parses `file` and, if its [study] names a `base` study, the chain of bases (child wins), each
 /// child's `remove` list applied to its merged base first.
-toml::table read_with_bases(const std::filesystem::path& file, int depth) {
+/// Forgets the origin of each axis `merged` no longer has (removed by a `remove` list).
+void forget_removed_axes(const toml::table& merged, std::map<std::string, std::filesystem::path>& origins) {
+  const toml::table* axes = merged["sweep"]["axes"].as_table();
+  for (auto it = origins.begin(); it != origins.end();) {
+    it = axes && axes->contains(it->first) ? std::next(it) : origins.erase(it);
+  }
+}
+
+/// The resolved table of `file` (its bases merged under it); `axis_origins` gets the file each
+/// [sweep.axes] key comes from.
+toml::table read_with_bases(const std::filesystem::path& file, int depth,
+                            std::map<std::string, std::filesystem::path>& axis_origins) {
   toml::table table = parse_toml_file(file);
+  // This file's own axes (before a base is merged under them).
+  std::vector<std::string> own_axes;
+  if (const toml::table* axes = table["sweep"]["axes"].as_table()) {
+    for (const auto& [key, node] : *axes) own_axes.emplace_back(key.str());
+  }
   // A base's relative paths are relative to the base; the study's own stay as written (so
   // messages show the user's text) and resolve relative to the study file.
   if (depth > 0) absolutize_paths(table, file);
@@ -511,6 +546,7 @@ toml::table read_with_bases(const std::filesystem::path& file, int depth) {
   }
   const auto base = base_node ? base_node->value<std::string>() : std::nullopt;
   if (!base) {
+    for (const std::string& key : own_axes) axis_origins[key] = file;
     if (meta && meta->contains("remove")) {
       TomlSection(*meta, file, "study").fail("remove", "needs study.base: there is no base study to remove from");
     }
@@ -521,20 +557,93 @@ toml::table read_with_bases(const std::filesystem::path& file, int depth) {
   if (const std::string why = unreadable_reason(base_file); !why.empty()) {
     throw ConfigError(file.string() + ": study.base = \"" + *base + "\": " + base_file.string() + " " + why);
   }
-  toml::table merged = read_with_bases(base_file, depth + 1);
+  toml::table merged = read_with_bases(base_file, depth + 1, axis_origins);
   remove_from_base(merged, *meta, file, base_file);
   meta->erase("remove");
   merge_into(merged, table);
   merged["study"].as_table()->erase("base");
+  forget_removed_axes(merged, axis_origins);
+  for (const std::string& key : own_axes) axis_origins[key] = file;
   return merged;
+}
+
+/// The number at key path `path` of `table` (TOML syntax), if it has one.
+std::optional<double> number_at(const toml::table& table, const std::string& path) {
+  const auto bad = [](const std::string&) { throw std::logic_error("number_at: malformed path"); };
+  const toml::node* node = &table;
+  for (const KeySegment& seg : split_key_path(path, bad)) {
+    const toml::table* t = node->as_table();
+    node = t ? t->get(seg.key) : nullptr;
+    if (node && seg.index) {
+      const toml::array* a = node->as_array();
+      node = a && *seg.index < a->size() ? a->get(*seg.index) : nullptr;
+    }
+    if (!node) return std::nullopt;
+  }
+  return node->value<double>();
+}
+
+/// The key paths a plausibility rule's pattern stands for in `table` ('#': stage 1 and 2, '[i]':
+/// each element of that array).
+std::vector<std::string> expanded(const std::string& pattern, const toml::table& table) {
+  if (const auto hash = pattern.find('#'); hash != std::string::npos) {
+    std::vector<std::string> out;
+    for (const char* n : {"1", "2"}) {
+      for (auto& p : expanded(std::string(pattern).replace(hash, 1, n), table)) out.push_back(std::move(p));
+    }
+    return out;
+  }
+  if (const auto i = pattern.find("[i]"); i != std::string::npos) {
+    const auto bad = [](const std::string&) { throw std::logic_error("expanded: malformed path"); };
+    const toml::node* node = &table;
+    for (const KeySegment& seg : split_key_path(pattern.substr(0, i), bad)) {
+      node = node && node->as_table() ? node->as_table()->get(seg.key) : nullptr;
+    }
+    std::vector<std::string> out;
+    const toml::array* array = node ? node->as_array() : nullptr;
+    for (std::size_t k = 0; array && k < array->size(); ++k) {
+      out.push_back(pattern.substr(0, i) + "[" + std::to_string(k) + "]" + pattern.substr(i + 3));
+    }
+    return out;
+  }
+  return {pattern};
+}
+
+/// Warnings (not errors) on a loaded study: values outside the plausibility rules
+/// (io/study/study_schema.hpp), and sweep axes inherited from a base beside the study's own.
+std::vector<std::string> study_warnings(const Study& st) {
+  std::vector<std::string> warnings;
+  for (const Plausibility& rule : plausibility_rules()) {
+    for (const std::string& path : expanded(rule.path, st.resolved)) {
+      const auto v = number_at(st.resolved, path);
+      if (v && (*v < rule.low || *v > rule.high)) {
+        warnings.push_back(st.file.string() + ": " + path + " = " + number_text(*v) + ": implausible: " + rule.why);
+      }
+    }
+  }
+  const toml::table* axes = st.resolved["sweep"]["axes"].as_table();
+  if (!st.inherited_axes.empty() && axes && axes->size() > st.inherited_axes.size()) {
+    std::string names;
+    for (const auto& [key, origin] : st.inherited_axes) names += (names.empty() ? "" : ", ") + key;
+    warnings.push_back(st.file.string() + ": sweep.axes: " + std::to_string(st.inherited_axes.size()) +
+                       " of its axes come from the base study " + st.inherited_axes.begin()->second.string() +
+                       " (" + names + ") and are swept beside this study's own; to sweep only its own, "
+                       "remove them ([study] remove = [\"sweep.axes\"] before stating its axes)");
+  }
+  return warnings;
 }
 
 }  // namespace
 
 Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  toml::table table = read_with_bases(file, 0);
+  std::map<std::string, std::filesystem::path> axis_origins;
+  toml::table table = read_with_bases(file, 0, axis_origins);
   for (const auto& o : overrides) apply_override(table, o, file);
   Study st = build_study(std::move(table), file);
+  for (const auto& [key, origin] : axis_origins) {
+    if (origin != file) st.inherited_axes.emplace(key, origin);
+  }
+  st.warnings = study_warnings(st);
   std::ifstream in(file);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -3,6 +3,7 @@
 /// for the annotated format. Every value is checked up front; every error names the file, the key
 /// path, the value and what was expected; unknown keys are errors.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
@@ -22,6 +23,11 @@ struct Study {
   std::string description;
   FlightConfig flight;
   OutputOptions output;    ///< [output]
+  /// [sweep.axes] keys (as written) that come from a base study, and its file.
+  std::map<std::string, std::filesystem::path> inherited_axes;
+  /// Values the loader accepts but a study rarely means (io/study/study_schema.hpp), and inherited
+  /// axes swept beside the study's own: "FILE: KEY = VALUE: implausible: WHY". The command prints them.
+  std::vector<std::string> warnings;
 };
 
 /// Reads and validates `file`. A study may name a base study (`[study] base = "other.toml"`,

@@ -65,6 +65,9 @@ SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, con
       if (!p.admits(v)) fail("value " + text + " must be " + p.constraint());
     }
     axes.push_back({p, std::move(axis)});
+    const auto inherited = axes_s.key_path("") == "sweep.axes" ? study.inherited_axes.find(key) : study.inherited_axes.end();
+    spec.axis_notes.push_back(inherited == study.inherited_axes.end() ? ""
+                                                                       : "from base " + inherited->second.filename().string());
   }
   if (axes.empty()) axes_s.fail("", "no axes: give at least one swept parameter");
   try {

@@ -26,6 +26,8 @@ namespace theo {
 struct SweepSpec {
   DesignSpace space;                    ///< every dimension a sweep axis, in the file's order
   std::uint64_t case_limit = 10000000;  ///< refuse bigger grids unless confirmed
+  /// Per axis: "from base FILE" for an axis a base study states, else "" (the grid header shows it).
+  std::vector<std::string> axis_notes;
   const SweepGrid& grid() const { return space.grid(); }
 };
 

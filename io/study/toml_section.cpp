@@ -9,6 +9,7 @@
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
+#include "io/study/suggestion.hpp"
 
 namespace theo {
 
@@ -107,6 +108,11 @@ double TomlSection::number(const std::string& key) const {
 double TomlSection::number(const std::string& key, double fallback) const {
   used_.insert(key);
   return has(key) ? number(key) : fallback;
+}
+
+std::optional<double> TomlSection::optional_number(const std::string& key) const {
+  used_.insert(key);
+  return has(key) ? std::optional<double>(number(key)) : std::nullopt;
 }
 
 double TomlSection::number_where(const std::string& key, bool (*ok)(double), const char* what) const {
@@ -250,9 +256,14 @@ void TomlSection::fail_on(const std::optional<FieldViolation>& violation, std::s
 void TomlSection::finish() const {
   for (const auto& [k, v] : table_) {
     const std::string key(k.str());
-    if (!used_.count(key)) {
-      throw ConfigError(file_.string() + ": " + key_path(key) + ": unknown key");
-    }
+    if (used_.count(key)) continue;
+    // The keys this section takes are those the loader asked for (used_ holds every one it reads
+    // or knows, given or not), so the list and the suggestion are the loader's own.
+    const std::vector<std::string> known(used_.begin(), used_.end());
+    std::string list;
+    for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+    throw ConfigError(file_.string() + ": " + key_path(key) + ": unknown key" + did_you_mean(key, known) + "; " +
+                      (path_.empty() ? std::string("a study") : "[" + path_ + "]") + " takes " + list);
   }
 }
 

@@ -48,6 +48,8 @@ class TomlSection {
   /// A number (integer or float). Throws if missing or not a finite number.
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
+  /// A number if given (no default: the field is optional).
+  std::optional<double> optional_number(const std::string& key) const;
   /// Number with a constraint: `ok(v)` must hold, else "must be <what>".
   double number_where(const std::string& key, bool (*ok)(double), const char* what) const;
   double number_where(const std::string& key, double fallback, bool (*ok)(double), const char* what) const;

@@ -6,7 +6,7 @@
 #                   link theo_cli_files_linked instead (the same table, linked in).
 add_library(theo_cli_lib STATIC
   cli_format.cpp cli_outputs.cpp cli_progress.cpp cli_python_plot.cpp cli_tolerance_options.cpp
-  cmd_atmosphere.cpp cmd_budget.cpp cmd_fly.cpp cmd_stage.cpp
+  cmd_atmosphere.cpp cmd_budget.cpp cmd_fly.cpp cmd_reference.cpp cmd_stage.cpp
   options_intersect.cpp options_optimize.cpp options_plot.cpp options_surface.cpp options_sweep.cpp
   plot_panels.cpp program_modules.cpp)
 target_include_directories(theo_cli_lib PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

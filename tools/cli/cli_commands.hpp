@@ -20,6 +20,7 @@ void register_fly(CLI::App& app, Action& action);
 void register_surface(CLI::App& app, Action& action);
 void register_intersect(CLI::App& app, Action& action);
 void register_plot(CLI::App& app, Action& action);
+void register_reference(CLI::App& app, Action& action);
 /// `ranks`: the MPI ranks of this run (tools/mpi/), or null when the sweep runs in this process alone.
 void register_sweep(CLI::App& app, Action& action, run::TaskRanks* ranks = nullptr);
 /// `ranks`: the MPI ranks of this run (tools/mpi/), or null when the optimization runs in this process alone.

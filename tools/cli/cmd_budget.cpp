@@ -24,6 +24,7 @@
 #include "engine/core/units.hpp"
 #include "theo/version.hpp"
 #include "io/study/study.hpp"
+#include "tools/cli/cli_warnings.hpp"
 #include "io/files/atomic_output.hpp"
 #include "tools/cli/cli_outputs.hpp"
 #include "tools/cli/cli_commands.hpp"
@@ -67,6 +68,7 @@ struct BudgetOptions {
 /// average (propellant / burn time), and the study's own propellant split is placed on the surface.
 void fill_from_study(BudgetOptions& o) {
   const Study st = load_study(o.study);
+  print_warnings(st, std::cerr);
   const theo::Vehicle& v = st.flight.vehicle;
   if (!v.stage1 || !v.stage2) {
     throw ConfigError(o.study + ": theo budget --study needs a vehicle with stage1 and stage2 (2- or 2.5-stage)");

@@ -21,6 +21,7 @@
 #include "io/study/sweep_spec.hpp"
 #include "tools/cli/cli_commands.hpp"
 #include "tools/cli/cli_format.hpp"
+#include "tools/cli/cli_warnings.hpp"
 #include "tools/cli/file_commands.hpp"
 
 namespace theo::cli {
@@ -136,6 +137,7 @@ int run_fly(const FlyArgs& a) {
     csv_out.emplace(a.csv, OutputRule{a.overwrite, inputs, "--csv"});
   }
   Study st = fly_study(a);
+  print_warnings(st, std::cerr);
   if (a.case_index >= 0) {
     const SweepSpec spec = read_sweep_spec(st);
     if (static_cast<std::uint64_t>(a.case_index) >= spec.grid().case_count()) {

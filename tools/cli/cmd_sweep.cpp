@@ -184,7 +184,7 @@ int run_sweep_command(run::SweepRequest a, run::TaskRanks* ranks) {
     progress->update(rows, ok, last);
     if (last) progress->finish();
   };
-  const auto summary = run::run_sweep_study(a, tasks, std::cout, report, rc);
+  const auto summary = run::run_sweep_study(a, tasks, std::cout, std::cerr, report, rc);
   if (!summary) return rc;
   const std::uint64_t n = summary->spec.grid().case_count();
   const double wall = summary->wall_s;
@@ -224,13 +224,18 @@ int run_filter_command(const FilterArgs& a) {
     tol.partial_fpa_min_rad = lo * units::kRadPerDeg;
     tol.partial_fpa_max_rad = hi * units::kRadPerDeg;
   }
-  const FilterSelection sel = write_sweep_filter(a.file, a.file, tol, lock);
+  // A look at the file (the tolerances its /filter already has, e.g. `--top 10`) writes nothing.
+  std::optional<FilterSelection> unchanged;
+  {
+    hdf5::File f = hdf5::File::open(a.file, hdf5::FileMode::read_only);
+    if (filter_made_with(f, tol)) unchanged = select_sweep_cases(f, tol);
+  }
+  const FilterSelection sel = unchanged ? *unchanged : write_sweep_filter(a.file, a.file, tol, lock);
+  if (unchanged) std::cout << "/filter already has these tolerances: the file is unchanged\n";
   print_top(a.file, sel);
   if (a.top > 0 || a.within_limits) print_lightest(a.file, a.within_limits, a.top > 0 ? a.top : kDefaultTop);
   return 0;
 }
-
-
 
 /// --top: the N lightest rows of the selection, ranked (`rank` first, then every record column,
 /// the limit margins `*_margin_pa`/`_rad` included).

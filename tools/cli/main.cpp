@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   theo::cli::register_surface(app, action);
   theo::cli::register_intersect(app, action);
   theo::cli::register_plot(app, action);
+  theo::cli::register_reference(app, action);
   theo::cli::register_sweep(app, action, tasks);
   theo::cli::register_optimize(app, action, tasks);
   try {

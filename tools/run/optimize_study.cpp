@@ -320,6 +320,7 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
   combos = combinations(st, spec);
 
   OptimizationRecord rec = new_record(request, spec, threads);
+  for (const std::string& w : st.warnings) progress << "theo: warning: " << w << "\n";
   out << "optimize study " << st.name << " (" << st.file.string() << "): " << rec.objective << ", "
       << spec.design.variables.size() << " continuous variable(s), " << combos.size()
       << " integer combination(s), algorithm " << spec.solver.algorithm << ", "

@@ -50,7 +50,8 @@ struct OptimizeSummary {
 /// Runs `request` on `tasks` (LocalTasks for one process). Rank 0 writes request.output and returns
 /// the summary, every other rank does what rank 0 hands out and returns nothing; `exit_code` is 0,
 /// 130 (interrupted) or 2 (rank 0 failed on bad input, a follower's view). Notes on what is being
-/// done go to `out` (the problem, the seed sweep), each run's end as it happens to `progress`.
+/// done go to `out` (the problem, the seed sweep); the study's warnings and each run's end as it
+/// happens to `progress`.
 /// Nothing is written when the seed sweep was cut short (no summary, exit_code 130). Throws
 /// ConfigError for bad input.
 std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request, TaskRanks& tasks,

@@ -61,7 +61,7 @@ void record_ranks(const std::filesystem::path& results, const std::vector<SweepR
 }  // namespace
 
 std::optional<SweepSummary> run_sweep_study(const SweepRequest& request, TaskRanks& tasks, std::ostream& out,
-                                            const SweepProgress& progress, int& exit_code) {
+                                            std::ostream& err, const SweepProgress& progress, int& exit_code) {
   exit_code = 0;
   Study st = load_study(request.study, request.sets);
   SweepSpec spec = read_sweep_spec(st);
@@ -77,7 +77,8 @@ std::optional<SweepSummary> run_sweep_study(const SweepRequest& request, TaskRan
     exit_code = tasks.follow(chunk_work, {}, interrupt_flag());
     return std::nullopt;
   }
-  out << "sweep of study " << st.name << " (" << st.file.string() << ")\n" << spec.grid().describe();
+  for (const std::string& w : st.warnings) err << "theo: warning: " << w << "\n";
+  out << "sweep of study " << st.name << " (" << st.file.string() << ")\n" << spec.grid().describe(spec.axis_notes);
   if (n > spec.case_limit && !request.yes) {
     throw ConfigError(st.file.string() + ": sweep: " + std::to_string(n) + " cases exceed sweep.case_limit = " +
                       std::to_string(spec.case_limit) + ": raise the limit or confirm with --yes");

@@ -63,12 +63,13 @@ struct SweepSummary {
 using SweepProgress = std::function<void(std::uint64_t rows, std::uint64_t total, std::uint64_t successes, bool last)>;
 
 /// Runs `request` on `tasks` (LocalTasks for one process). Rank 0 writes request.output, reports
-/// the grid and an estimate to `out` and progress to `progress`, and returns the summary; every
+/// the grid and an estimate to `out`, the study's warnings to `err` and progress to `progress`, and
+/// returns the summary; every
 /// other rank flies what rank 0 hands out and returns nothing. `exit_code` is 0, 130 (interrupted:
 /// what is written is valid, resumable) or 2 (rank 0 failed on bad input, a follower's view).
 /// Throws ConfigError for bad input (a grid above sweep.case_limit without `yes`, an output the
 /// rules refuse).
 std::optional<SweepSummary> run_sweep_study(const SweepRequest& request, TaskRanks& tasks, std::ostream& out,
-                                            const SweepProgress& progress, int& exit_code);
+                                            std::ostream& err, const SweepProgress& progress, int& exit_code);
 
 }  // namespace theo::run
