@@ -16,8 +16,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
-# CI (scripts/run.sh test) turns warnings into errors, so the build stays warning-free on the
-# Debian 12 toolchain; off by default, so a newer compiler's new warnings do not stop a user's build.
+# scripts/run.sh (its main job and the tests CI runs) turns warnings into errors, so the build stays
+# warning-free on the Debian 12 toolchain; off by default, so a newer compiler's new warnings do not
+# stop a plain `cmake` user's build.
 option(THEO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 if(THEO_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)

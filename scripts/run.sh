@@ -18,14 +18,17 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >&2
 }
 
-build() {  # $1: ON (test: warnings are errors) or OFF
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTHEO_WARNINGS_AS_ERRORS="$1" >/dev/null
+# One build for both commands (the same configuration, every target: theo, its modules, the tests
+# and benchmarks), so `test` after `main` builds nothing again. Warnings are errors: this script
+# installs the Debian 12 toolchain the code is kept warning-free on.
+build() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTHEO_WARNINGS_AS_ERRORS=ON >/dev/null
   cmake --build build -j"$(nproc)"
 }
 
 case "${1:-}" in
   main)
-    install_missing; build OFF >&2
+    install_missing; build >&2
     ./build/theo sweep studies/sweeps/bundled_payload_pitch.toml -o build/bundled.h5 --overwrite
     echo "successful cases: ./build/theo export build/bundled.h5 --csv build/successful.csv --successful" \
          "(or open build/bundled.h5 in h5py: see README.md)"
@@ -34,7 +37,7 @@ case "${1:-}" in
     ./build/theo optimize studies/optimize/config_a_optimize.toml -o build/optimum.h5 --overwrite
     ;;
   test)
-    install_missing; build ON
+    install_missing; build
     ctest --test-dir build --output-on-failure -j"$(nproc)"
     ;;
   *) echo "usage: scripts/run.sh main|test" >&2; exit 2 ;;

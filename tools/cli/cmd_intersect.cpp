@@ -75,13 +75,13 @@ struct GroupResult {
 }  // namespace
 
 int run_intersect(const IntersectOptions& o) {
-  CommandOutputs outputs(o.overwrite, {o.file});
+  CommandOutputs outputs(o.overwrite, {o.plane.file});
   AtomicOutput* curves_out = outputs.claim(o.csv_path, "--csv");
   AtomicOutput* cands_out = outputs.claim(o.candidates_path, "--candidates");
   AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
-  const SweepPlaneFile file = read_sweep_plane_file(o.file);
-  const std::size_t x = resolve_axis(file, o.x, "--x");
-  const std::size_t y = resolve_axis(file, o.y, "--y");
+  const SweepPlaneFile file = read_sweep_plane_file(o.plane.file);
+  const std::size_t x = resolve_axis(file, o.plane.x, "--x");
+  const std::size_t y = resolve_axis(file, o.plane.y, "--y");
   if (x == y) throw ConfigError("--x and --y are the same axis " + file.axes[x].name);
   std::vector<std::size_t> free_axes{x, y};
   std::optional<std::size_t> group;
@@ -90,7 +90,7 @@ int run_intersect(const IntersectOptions& o) {
     if (*group == x || *group == y) throw ConfigError("--group-by " + o.group_by + " is already --x or --y");
     free_axes.push_back(*group);
   }
-  std::vector<std::size_t> fixed_at = resolve_fixes(file, o.fixes, free_axes);
+  std::vector<std::size_t> fixed_at = resolve_fixes(file, o.plane.fixes, free_axes);
   const FileAxis& ax = file.axes[x];
   const FileAxis& ay = file.axes[y];
 
@@ -142,7 +142,7 @@ int run_intersect(const IntersectOptions& o) {
   if (group) fixed_at[*group] = SIZE_MAX;
   const Plane& first = groups.front().plane;
   std::printf("Intersection curves of %s\n  x = %s (%zu values), y = %s (%zu values)\n  fixed: %s\n",
-              o.file.c_str(), axis_label(ax).c_str(), ax.values.size(), axis_label(ay).c_str(),
+              o.plane.file.c_str(), axis_label(ax).c_str(), ax.values.size(), axis_label(ay).c_str(),
               ay.values.size(), describe_fixed(file, fixed_at).c_str());
   if (group) std::printf("  groups: %s\n", axis_label(file.axes[*group]).c_str());
   std::printf("  targets: altitude %s m +- %s m (%s %%), inertial speed %s m/s +- %s m/s (%s %%), "
@@ -221,7 +221,7 @@ int run_intersect(const IntersectOptions& o) {
   }
 
   // Outputs.
-  const std::string header = "# written by theo " + std::string(kEngineVersion) + " from " + o.file +
+  const std::string header = "# written by theo " + std::string(kEngineVersion) + " from " + o.plane.file +
                              "\n# x: " + axis_label(ax) + "\n# y: " + axis_label(ay) + "\n# group: " +
                              (group ? axis_label(file.axes[*group]) : std::string("(none)")) +
                              "\n# fixed: " + describe_fixed(file, fixed_at) + "\n";

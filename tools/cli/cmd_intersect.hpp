@@ -5,14 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "tools/cli/plane_options.hpp"
+
 #include "tools/cli/cli_tolerance_options.hpp"
 
 namespace theo::cli {
 
 struct IntersectOptions {
-  std::string file;
-  std::string x, y, group_by;
-  std::vector<std::string> fixes;
+  PlaneAxes plane;  ///< the file and the plane of two of its axes
+  std::string group_by;
   ToleranceOverrides tolerances;
   std::string csv_path, candidates_path, plot_path;
   bool overwrite = false;

@@ -51,21 +51,21 @@ void print_missing(const Plane& p, std::size_t limit) {
 }  // namespace
 
 int run_surface(const SurfaceOptions& o) {
-  CommandOutputs outputs(o.overwrite, {o.file});
+  CommandOutputs outputs(o.overwrite, {o.plane.file});
   AtomicOutput* csv_out = outputs.claim(o.csv_path, "--csv");
   AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
-  const SweepPlaneFile file = read_sweep_plane_file(o.file);
-  const std::size_t x = resolve_axis(file, o.x, "--x");
-  const std::size_t y = resolve_axis(file, o.y, "--y");
+  const SweepPlaneFile file = read_sweep_plane_file(o.plane.file);
+  const std::size_t x = resolve_axis(file, o.plane.x, "--x");
+  const std::size_t y = resolve_axis(file, o.plane.y, "--y");
   if (x == y) throw ConfigError("--x and --y are the same axis " + file.axes[x].name);
-  const std::vector<std::size_t> fixed_at = resolve_fixes(file, o.fixes, {x, y});
+  const std::vector<std::size_t> fixed_at = resolve_fixes(file, o.plane.fixes, {x, y});
   const Plane p = extract_plane(file, x, y, fixed_at);
   const FileAxis& ax = file.axes[x];
   const FileAxis& ay = file.axes[y];
   const std::size_t nodes = p.status.size();
 
   std::printf("Burnout surfaces of %s\n  x = %s (%zu values), y = %s (%zu values)\n  fixed: %s\n",
-              o.file.c_str(), axis_label(ax).c_str(), ax.values.size(), axis_label(ay).c_str(),
+              o.plane.file.c_str(), axis_label(ax).c_str(), ax.values.size(), axis_label(ay).c_str(),
               ay.values.size(), describe_fixed(file, fixed_at).c_str());
   std::printf("  nodes: %zu, burnout data: %zu, missing: %zu (%zu failed, %zu non-finite, %zu not in file)\n",
               nodes, nodes - p.missing.size(), p.missing.size(), p.failed, p.non_finite, p.absent);
@@ -99,7 +99,7 @@ int run_surface(const SurfaceOptions& o) {
   print_missing(p, 20);
 
   if (o.csv_path.empty() && o.plot_path.empty()) return std::cout ? 0 : 1;
-  std::string csv = "# Burnout surfaces written by theo " + std::string(kEngineVersion) + " from " + o.file +
+  std::string csv = "# Burnout surfaces written by theo " + std::string(kEngineVersion) + " from " + o.plane.file +
                     "\n# x: " + axis_label(ax) + "\n# y: " + axis_label(ay) + "\n# fixed: " +
                     describe_fixed(file, fixed_at) + "\n# target_altitude_m=" + number_text(p.target_altitude_m) +
                     " target_speed_m_s=" + number_text(p.target_speed_m_s) + " target_fpa_deg=0\n" +

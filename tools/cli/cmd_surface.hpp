@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "tools/cli/plane_options.hpp"
+
 namespace theo::cli {
 
 struct SurfaceOptions {
-  std::string file;
-  std::string x, y;
-  std::vector<std::string> fixes;
+  PlaneAxes plane;  ///< the file and the plane of two of its axes
   std::string csv_path, plot_path;
   bool overwrite = false;
 };

@@ -21,11 +21,8 @@ void register_intersect(CLI::App& app, Action& action) {
       "three are within tolerance. Targets come from the file (target_altitude_m,\n"
       "target_speed_m_s, FPA 0); tolerances from the recorded study unless overridden.\n"
       "--plot runs /usr/bin/python3 tools/plot/plot_intersections.py.");
-  cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
-  cmd->add_option("--x", o->x, "Axis along x")->required();
-  cmd->add_option("--y", o->y, "Axis along y")->required();
+  add_plane_options(*cmd, o->plane);
   cmd->add_option("--group-by", o->group_by, "Axis whose values give one group of curves each");
-  cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
   add_tolerance_options(*cmd, o->tolerances);
   cmd->add_option("--csv", o->csv_path, "Write the curves as CSV (group,quantity,curve,x,y)");
   cmd->add_option("--candidates", o->candidates_path, "Write the candidate solutions as CSV");

@@ -18,10 +18,7 @@ void register_surface(CLI::App& app, Action& action) {
       "(an axis with one value needs none). Failed cases (status != 0), non-finite results and\n"
       "grid nodes without a row are listed and excluded; --plot draws burnout nodes only.\n"
       "--plot runs /usr/bin/python3 tools/plot/plot_surface.py.");
-  cmd->add_option("file", o->file, "Sweep results file (theo sweep -o)")->required();
-  cmd->add_option("--x", o->x, "Axis along x")->required();
-  cmd->add_option("--y", o->y, "Axis along y")->required();
-  cmd->add_option("--fix", o->fixes, "AXIS=VALUE for each other axis, comma separated")->delimiter(',');
+  add_plane_options(*cmd, o->plane);
   cmd->add_option("--csv", o->csv_path, "Write the plane as CSV (long format) to this file");
   cmd->add_option("--plot", o->plot_path, "Render the three surfaces as PNG to this file");
   cmd->add_flag("--overwrite", o->overwrite, "replace existing --csv / --plot files");

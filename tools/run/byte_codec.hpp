@@ -81,4 +81,20 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
+/// A plain value (a task's input: trivially copyable) as a message of its own bytes, and back; the
+/// message must hold exactly one (`what` names it in errors).
+template <class T>
+std::vector<std::uint8_t> encode_plain(const T& value) {
+  ByteWriter w;
+  w.put(value);
+  return w.take();
+}
+template <class T>
+T decode_plain(const std::vector<std::uint8_t>& bytes, const char* what) {
+  ByteReader r(bytes, what);
+  const T value = r.get<T>();
+  if (!r.at_end()) throw std::runtime_error(std::string(what) + ": trailing bytes");
+  return value;
+}
+
 }  // namespace theo::run

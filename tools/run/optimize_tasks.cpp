@@ -28,17 +28,10 @@ void expect_end(const ByteReader& r, const char* what) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_seed_sweep_task(const SeedSweepTask& task) {
-  ByteWriter w;
-  w.put(task);
-  return w.take();
-}
+std::vector<std::uint8_t> encode_seed_sweep_task(const SeedSweepTask& task) { return encode_plain(task); }
 
 SeedSweepTask decode_seed_sweep_task(const std::vector<std::uint8_t>& bytes) {
-  ByteReader r(bytes, "seed sweep task");
-  const auto task = r.get<SeedSweepTask>();
-  expect_end(r, "seed sweep task");
-  return task;
+  return decode_plain<SeedSweepTask>(bytes, "seed sweep task");
 }
 
 std::vector<std::uint8_t> encode_flights(const std::vector<FlightResult>& flights) {

@@ -7,17 +7,10 @@
 
 namespace theo::run {
 
-std::vector<std::uint8_t> encode_chunk_task(const ChunkTask& task) {
-  ByteWriter w;
-  w.put(task);
-  return w.take();
-}
+std::vector<std::uint8_t> encode_chunk_task(const ChunkTask& task) { return encode_plain(task); }
 
 ChunkTask decode_chunk_task(const std::vector<std::uint8_t>& bytes) {
-  ByteReader r(bytes, "sweep chunk task");
-  const auto task = r.get<ChunkTask>();
-  if (!r.at_end()) throw std::runtime_error("sweep chunk task: trailing bytes");
-  return task;
+  return decode_plain<ChunkTask>(bytes, "sweep chunk task");
 }
 
 std::vector<std::uint8_t> encode_chunk(const EncodedChunk& chunk) {
