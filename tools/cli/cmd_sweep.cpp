@@ -100,7 +100,7 @@ void print_top(const std::filesystem::path& path, const FilterSelection& sel) {
     }
     const SweepRows row = read_sweep_rows(f, shown, *idx, 1);
     const auto v = [&](const char* n) { return row.column(n)[0]; };
-    const bool ok = v("dynamic_pressure_ok") != 0 && v("alpha_ok") != 0 && v("q_alpha_ok") != 0;
+    const bool ok = within_limits(v("dynamic_pressure_ok") != 0, v("alpha_ok") != 0, v("q_alpha_ok") != 0);
     t.row(label, std::to_string(*idx), fixed_text(v("glow_kg"), 0), fixed_text(v("altitude_m"), 1),
           fixed_text(v("inertial_speed_m_s"), 2), fixed_text(v("inertial_fpa_rad") * units::kDegPerRad, 3),
           fixed_text(v("max_dynamic_pressure_pa"), 0), margins_text(row, 0), ok ? "ok" : "violated");

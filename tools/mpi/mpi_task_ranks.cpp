@@ -127,253 +127,308 @@ struct Part {
 
 }  // namespace
 
-void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskBytes>& inputs,
-                        const run::TaskWork& work, const run::PieceWork& pieces, const std::atomic<bool>* stop,
-                        const run::TaskDone& done, run::Completion order) {
-  state_ = State::leading;
-  pieces_ = pieces;
-  const std::size_t n = inputs.size();
-  const std::size_t p = phases_.size();
-  phases_.push_back(phase);
-  for (RankRecord& r : ranks_) r.tasks.push_back(0);
-  ranks_[0].host = session_.host();
-  ranks_[0].threads = this_rank_threads();
-  WorkQueue<TaskOutput> queue(0, n);
-  std::vector<Follower> followers(ranks_.size(), Follower::starting);
-  std::vector<std::uint64_t> working(ranks_.size(), 0);
-  followers[0] = Follower::ended;
-  for (std::size_t r = 1; r < ranks_.size(); ++r) {
-    if (ranks_[r].gone) followers[r] = Follower::ended;  // ended in an earlier phase
+/// One phase led by rank 0: the tasks' queue, where each other rank stands, rank 0's working thread,
+/// and the steps of the coordinating loop. Only this (the main) thread calls MPI.
+class MpiTaskRanks::Phase {
+ public:
+  Phase(MpiTaskRanks& ranks, std::size_t phase, const std::vector<run::TaskBytes>& inputs, const run::TaskWork& work,
+        const std::atomic<bool>* stop, const run::TaskDone& done, run::Completion order)
+      : r_(ranks), phase_(phase), inputs_(inputs), work_(work), stop_(stop), done_(done), order_(order),
+        queue_(0, inputs.size()), followers_(ranks.ranks_.size(), Follower::starting), working_(followers_.size(), 0),
+        parts_(followers_.size()), partial_(inputs.size()), partial_kept_(inputs.size(), false),
+        delivered_(inputs.size(), false) {
+    followers_[0] = Follower::ended;
+    for (std::size_t k = 1; k < followers_.size(); ++k) {
+      if (r_.ranks_[k].gone) followers_[k] = Follower::ended;  // ended in an earlier phase
+    }
   }
-  std::vector<TaskOutput> partial(n);  // outputs of ranks interrupted on their own
-  std::vector<bool> partial_kept(n, false), delivered(n, false);
-  std::size_t next_delivery = 0;  // index_order: the task whose output done() gets next
-  // The next finished output done() may have (index_order: only the next index's).
-  const auto next_ready = [&]() -> std::optional<TaskOutput> {
-    if (order == run::Completion::any_order) return queue.pop_any();
-    auto out = queue.pop_ready(next_delivery);
-    if (out) ++next_delivery;
-    return out;
-  };
 
-  // Rank 0 works too, on its own thread (no MPI calls there), with this rank's oneTBB threads.
-  std::exception_ptr worker_error;
-  std::atomic<bool> worker_done{false}, worker_busy{false};
-  std::thread worker([&] {
+  /// The coordinating loop until every rank's part of the phase has ended, then the outputs left.
+  /// Rethrows the first failure on rank 0 (every other rank cancelled by then).
+  void run() {
+    std::thread worker([this] { work_here(); });
+    PollSleep poll{static_cast<bool>(r_.pieces_)};
+    for (;;) {
+      bool busy = false;
+      try {
+        busy = step();
+      } catch (...) {
+        if (!error_) error_ = std::current_exception();
+        queue_.halt();
+        r_.box_.fail();  // rank 0's worker must not wait for a split or outputs
+      }
+      const bool all_ended =
+          std::all_of(followers_.begin(), followers_.end(), [](Follower f) { return f == Follower::ended; });
+      if (all_ended && worker_done_) break;
+      if (busy) {
+        poll.reset();
+      } else {
+        r_.box_.wait_for_post(poll.next());
+      }
+    }
+    worker.join();
+    r_.ranks_[0].pieces += r_.box_.take_kept();
+    if (error_) std::rethrow_exception(error_);
+    deliver_rest();
+  }
+
+ private:
+  /// Rank 0 works too, on its own thread (no MPI calls there), with this rank's oneTBB threads.
+  void work_here() {
     try {
-      while (const auto index = queue.take_waiting()) {
-        worker_busy = true;
-        run::TaskBytes out = work(*index, inputs[*index], queue.halted_flag());
-        worker_busy = false;
-        ++ranks_[0].tasks[p];
-        queue.complete({*index, std::move(out), 0});
+      while (const auto index = queue_.take_waiting()) {
+        worker_busy_ = true;
+        run::TaskBytes out = work_(*index, inputs_[*index], queue_.halted_flag());
+        worker_busy_ = false;
+        ++r_.ranks_[0].tasks[phase_];
+        queue_.complete({*index, std::move(out), 0});
       }
     } catch (...) {
-      worker_error = std::current_exception();
-      queue.halt();
+      worker_error_ = std::current_exception();
+      queue_.halt();
     }
-    worker_done = true;
-  });
+    worker_done_ = true;
+  }
 
-  std::exception_ptr error;  // the first failure on rank 0: every other rank is then cancelled
-  bool halted = false;
-  // Ends rank r's part in this phase; unless told kStop it ends its process (no later phase).
-  const auto end_phase = [&](int r, bool interrupted) {
-    const std::int64_t value = error ? kCancel : interrupted ? kInterrupted : kStop;
-    send_assign(r, value);
-    followers[std::size_t(r)] = Follower::ended;
-    if (value != kStop) ranks_[std::size_t(r)].gone = true;
-  };
-  // Gives rank r its next task, or parks it while tasks still out may come back, or ends it.
-  const auto answer = [&](int r) {
-    const auto i = static_cast<std::size_t>(r);
-    const std::optional<std::uint64_t> index = error ? std::nullopt : queue.try_take();
-    if (index) {
-      const run::TaskBytes m = indexed(*index, inputs[*index]);
-      send_bytes(r, kTask, m.data(), m.size());
-      followers[i] = Follower::working;
-      working[i] = *index;
-    } else if (error || queue.finished()) {
-      end_phase(r, halted);
-    } else {
-      followers[i] = Follower::idle;
+  /// One pass of the loop: rank 0's own batch, a stop, every other rank's messages, idle ranks,
+  /// finished outputs. Whether anything happened.
+  bool step() {
+    bool busy = false;
+    r_.ranks_[0].pieces += r_.box_.take_kept();  // its worker's batches done alone
+    if (auto batch = r_.box_.take_posted()) {    // rank 0's worker shares a batch
+      busy = true;
+      split(0, std::move(*batch));
     }
-  };
-  std::vector<Part> parts(ranks_.size());  // parts[r]: what helping rank r does
-  // The outputs of a part done elsewhere, to its owner (rank 0's worker through the box).
-  const auto deliver = [&](int owner, std::uint64_t first, std::vector<run::TaskBytes> outputs) {
+    if (stop_ && stop_->load() && !halted_) {
+      halted_ = true;
+      queue_.halt();
+      for (std::size_t k = 1; k < followers_.size(); ++k) {
+        if (followers_[k] == Follower::working) send_bytes(int(k), kHalt, nullptr, 0);
+      }
+    }
+    if (worker_done_ && worker_error_ && !error_) error_ = worker_error_;
+    for (int source = 1; source < r_.size(); ++source) {
+      // A rank whose phase has ended may already be sending its request of the next phase: not
+      // this phase's to read.
+      Message m;
+      if (followers_[std::size_t(source)] == Follower::ended || !try_receive(m, source)) continue;
+      busy = true;
+      receive(m);
+    }
+    for (int k = 1; k < r_.size(); ++k) {
+      if (followers_[std::size_t(k)] == Follower::idle) answer(k);
+    }
+    while (!error_) {
+      auto out = next_ready();
+      if (!out) break;
+      deliver(std::move(*out));
+      busy = true;
+    }
+    return busy;
+  }
+
+  /// What one message from another rank means for the phase.
+  void receive(Message& m) {
+    const auto k = static_cast<std::size_t>(m.source);
+    RankRecord& rec = r_.ranks_[k];
+    const bool was_working = followers_[k] == Follower::working;
+    if (m.tag == kKept && was_working) {
+      rec.pieces += unpack_count(m.bytes);
+    } else if (m.tag == kShare && was_working) {
+      split(m.source, unpack_pieces(m.bytes).items);
+    } else if (m.tag == kPieceDone && followers_[k] == Follower::helping) {
+      Pieces done_part = unpack_pieces(m.bytes);
+      rec.pieces += done_part.items.size();
+      send_part_outputs(parts_[k].owner, done_part.first, std::move(done_part.items));
+      parts_[k] = Part{};
+      followers_[k] = Follower::idle;
+    } else if (m.tag == kRequest) {
+      std::istringstream is(m.text());
+      std::getline(is, rec.host);
+      is >> rec.threads;
+      answer(m.source);
+    } else if (m.tag == kResult || m.tag == kPartial) {
+      TaskOutput out = unindexed(m.bytes);
+      out.rank = m.source;
+      if (!was_working || out.index != working_[k]) {
+        throw std::runtime_error("rank " + std::to_string(k) + " sent task " + std::to_string(out.index) +
+                                 " it was not given");
+      }
+      if (m.tag == kResult || halted_) {
+        ++rec.tasks[phase_];
+        queue_.complete(std::move(out));
+      } else {  // interrupted on its own: another rank does the task whole
+        const std::uint64_t index = out.index;
+        partial_[index] = std::move(out);
+        partial_kept_[index] = true;
+        queue_.give_back(index);
+      }
+      if (m.tag == kResult) {
+        answer(m.source);
+      } else {
+        end_phase(m.source, true);
+      }
+    } else if (m.tag == kAbandon || m.tag == kFailed) {
+      if (was_working) queue_.give_back(working_[k]);
+      if (followers_[k] == Follower::helping) do_part_here(parts_[k].owner, parts_[k].first, parts_[k].pieces);
+      if (m.tag == kFailed) {
+        rec.failed = rec.gone = true;
+        std::cerr << "theo: rank " << k << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
+                  << "; the other ranks do its tasks\n";
+      }
+      end_phase(m.source, m.tag == kAbandon || halted_);
+    } else {
+      throw std::runtime_error("unexpected message (tag " + std::to_string(m.tag) + ") from rank " + std::to_string(k));
+    }
+  }
+
+  /// Ends rank k's part in this phase; unless told kStop it ends its process (no later phase).
+  void end_phase(int k, bool interrupted) {
+    const std::int64_t value = error_ ? kCancel : interrupted ? kInterrupted : kStop;
+    send_assign(k, value);
+    followers_[std::size_t(k)] = Follower::ended;
+    if (value != kStop) r_.ranks_[std::size_t(k)].gone = true;
+  }
+
+  /// Gives rank k its next task, or parks it while tasks still out may come back, or ends it.
+  void answer(int k) {
+    const auto i = static_cast<std::size_t>(k);
+    const std::optional<std::uint64_t> index = error_ ? std::nullopt : queue_.try_take();
+    if (index) {
+      const run::TaskBytes m = indexed(*index, inputs_[*index]);
+      send_bytes(k, kTask, m.data(), m.size());
+      followers_[i] = Follower::working;
+      working_[i] = *index;
+    } else if (error_ || queue_.finished()) {
+      end_phase(k, halted_);
+    } else {
+      followers_[i] = Follower::idle;
+    }
+  }
+
+  /// The outputs of a part done elsewhere, to its owner (rank 0's worker through the box).
+  void send_part_outputs(int owner, std::uint64_t first, std::vector<run::TaskBytes> outputs) {
     if (owner == 0) {
-      box_.deliver(first, std::move(outputs));
+      r_.box_.deliver(first, std::move(outputs));
     } else {
       const run::TaskBytes m = pack_pieces(first, outputs, 0, outputs.size());
       send_bytes(owner, kPieceDone, m.data(), m.size());
     }
-  };
-  // A part done on this (the MPI) thread for `owner`. Should a piece throw, the owner gets empty
-  // outputs (its task fails on them and is reported) rather than waiting forever.
-  const auto do_part_here = [&](int owner, std::uint64_t first, const std::vector<run::TaskBytes>& part) {
+  }
+
+  /// A part done on this (the MPI) thread for `owner`. Should a piece throw, the owner gets empty
+  /// outputs (its task fails on them and is reported) rather than waiting forever.
+  void do_part_here(int owner, std::uint64_t first, const std::vector<run::TaskBytes>& part) {
     std::vector<run::TaskBytes> out(part.size());
     try {
-      run::do_pieces(pieces_, part, 0, part.size(), out);
-      ranks_[0].pieces += part.size();
+      run::do_pieces(r_.pieces_, part, 0, part.size(), out);
+      r_.ranks_[0].pieces += part.size();
     } catch (...) {
-      if (!error) error = std::current_exception();
-      queue.halt();
+      if (!error_) error_ = std::current_exception();
+      queue_.halt();
       out.assign(part.size(), {});
     }
-    deliver(owner, first, std::move(out));
-  };
-  // Splits `owner`'s batch into contiguous parts: the first is the owner's, the others go to the
-  // followers waiting for a task and, last, to rank 0's main thread if rank 0's worker has no task.
-  const auto split = [&](int owner, std::vector<run::TaskBytes> batch) {
+    send_part_outputs(owner, first, std::move(out));
+  }
+
+  /// Splits `owner`'s batch into contiguous parts: the first is the owner's, the others go to the
+  /// followers waiting for a task and, last, to rank 0's main thread if rank 0's worker has no task.
+  void split(int owner, std::vector<run::TaskBytes> batch) {
     std::vector<int> helpers;
-    if (!error && !halted) {
-      for (int r = 1; r < size(); ++r) {
-        if (followers[std::size_t(r)] == Follower::idle) helpers.push_back(r);
+    if (!error_ && !halted_) {
+      for (int k = 1; k < r_.size(); ++k) {
+        if (followers_[std::size_t(k)] == Follower::idle) helpers.push_back(k);
       }
-      if (owner != 0 && !worker_busy) helpers.push_back(0);
+      if (owner != 0 && !worker_busy_) helpers.push_back(0);
     }
     const std::size_t m = batch.size(), count = std::max<std::size_t>(1, std::min(m, helpers.size() + 1));
     const auto bound = [&](std::size_t j) { return m * j / count; };
-    ranks_[std::size_t(owner)].pieces += bound(1);
+    r_.ranks_[std::size_t(owner)].pieces += bound(1);
     if (owner == 0) {
-      box_.split(bound(1));
+      r_.box_.split(bound(1));
     } else {
       const std::uint64_t own = bound(1);
       send_bytes(owner, kSplit, &own, sizeof own);
     }
     for (std::size_t j = 1; j < count; ++j) {
-      const int h = helpers[j - 1];
+      const int helper = helpers[j - 1];
       Part part{owner, bound(j), {batch.begin() + long(bound(j)), batch.begin() + long(bound(j + 1))}};
-      if (h == 0) {  // the last part: the followers' parts are out first
+      if (helper == 0) {  // the last part: the followers' parts are out first
         do_part_here(owner, part.first, part.pieces);
         continue;
       }
       const run::TaskBytes msg = pack_pieces(part.first, part.pieces, 0, part.pieces.size());
-      send_bytes(h, kPiece, msg.data(), msg.size());
-      followers[std::size_t(h)] = Follower::helping;
-      parts[std::size_t(h)] = std::move(part);
-    }
-  };
-  PollSleep poll{static_cast<bool>(pieces_)};
-  for (;;) {
-    bool busy = false;
-    try {
-      ranks_[0].pieces += box_.take_kept();  // its worker's batches done alone
-      if (auto batch = box_.take_posted()) {  // rank 0's worker shares a batch
-        busy = true;
-        split(0, std::move(*batch));
-      }
-      if (stop && stop->load() && !halted) {
-        halted = true;
-        queue.halt();
-        for (std::size_t r = 1; r < followers.size(); ++r) {
-          if (followers[r] == Follower::working) send_bytes(int(r), kHalt, nullptr, 0);
-        }
-      }
-      if (worker_done && worker_error && !error) error = worker_error;
-      for (int source = 1; source < size(); ++source) {
-        // A rank whose phase has ended may already be sending its request of the next phase: not
-        // this phase's to read.
-        Message m;
-        if (followers[std::size_t(source)] == Follower::ended || !try_receive(m, source)) continue;
-        busy = true;
-        const auto r = static_cast<std::size_t>(m.source);
-        RankRecord& rec = ranks_[r];
-        const bool was_working = followers[r] == Follower::working;
-        if (m.tag == kKept && was_working) {
-          rec.pieces += unpack_count(m.bytes);
-        } else if (m.tag == kShare && was_working) {
-          split(m.source, unpack_pieces(m.bytes).items);
-        } else if (m.tag == kPieceDone && followers[r] == Follower::helping) {
-          Pieces done_part = unpack_pieces(m.bytes);
-          rec.pieces += done_part.items.size();
-          deliver(parts[r].owner, done_part.first, std::move(done_part.items));
-          parts[r] = Part{};
-          followers[r] = Follower::idle;
-        } else if (m.tag == kRequest) {
-          std::istringstream is(m.text());
-          std::getline(is, rec.host);
-          is >> rec.threads;
-          answer(m.source);
-        } else if (m.tag == kResult || m.tag == kPartial) {
-          TaskOutput out = unindexed(m.bytes);
-          out.rank = m.source;
-          if (!was_working || out.index != working[r]) {
-            throw std::runtime_error("rank " + std::to_string(r) + " sent task " + std::to_string(out.index) +
-                                     " it was not given");
-          }
-          if (m.tag == kResult || halted) {
-            ++rec.tasks[p];
-            queue.complete(std::move(out));
-          } else {  // interrupted on its own: another rank does the task whole
-            const std::uint64_t index = out.index;
-            partial[index] = std::move(out);
-            partial_kept[index] = true;
-            queue.give_back(index);
-          }
-          if (m.tag == kResult) {
-            answer(m.source);
-          } else {
-            end_phase(m.source, true);
-          }
-        } else if (m.tag == kAbandon || m.tag == kFailed) {
-          if (was_working) queue.give_back(working[r]);
-          if (followers[r] == Follower::helping) do_part_here(parts[r].owner, parts[r].first, parts[r].pieces);
-          if (m.tag == kFailed) {
-            rec.failed = rec.gone = true;
-            std::cerr << "theo: rank " << r << (rec.host.empty() ? "" : " (" + rec.host + ")") << ": " << m.text()
-                      << "; the other ranks do its tasks\n";
-          }
-          end_phase(m.source, m.tag == kAbandon || halted);
-        } else {
-          throw std::runtime_error("unexpected message (tag " + std::to_string(m.tag) + ") from rank " +
-                                   std::to_string(r));
-        }
-      }
-      for (int r = 1; r < size(); ++r) {
-        if (followers[static_cast<std::size_t>(r)] == Follower::idle) answer(r);
-      }
-      while (!error) {
-        auto out = next_ready();
-        if (!out) break;
-        delivered[out->index] = true;
-        done(out->index, std::move(out->bytes), out->rank);
-        busy = true;
-      }
-    } catch (...) {
-      if (!error) error = std::current_exception();
-      queue.halt();
-      box_.fail();  // rank 0's worker must not wait for a split or outputs
-    }
-    const bool all_ended = std::all_of(followers.begin(), followers.end(), [](Follower f) { return f == Follower::ended; });
-    if (all_ended && worker_done) break;
-    if (busy) {
-      poll.reset();
-    } else {
-      box_.wait_for_post(poll.next());
+      send_bytes(helper, kPiece, msg.data(), msg.size());
+      followers_[std::size_t(helper)] = Follower::helping;
+      parts_[std::size_t(helper)] = std::move(part);
     }
   }
-  worker.join();
-  ranks_[0].pieces += box_.take_kept();
-  if (error) {
+
+  /// The next finished output done() may have (index_order: only the next index's).
+  std::optional<TaskOutput> next_ready() {
+    if (order_ == run::Completion::any_order) return queue_.pop_any();
+    auto out = queue_.pop_ready(next_delivery_);
+    if (out) ++next_delivery_;
+    return out;
+  }
+
+  void deliver(TaskOutput out) {
+    delivered_[out.index] = true;
+    done_(out.index, std::move(out.bytes), out.rank);
+  }
+
+  /// What is left after the loop, and a task only an interrupted rank worked on (the run stopped
+  /// before another rank completed it); in index order up to the first task that has neither.
+  void deliver_rest() {
+    const std::size_t n = inputs_.size();
+    for (;;) {
+      auto out = next_ready();
+      if (!out && order_ == run::Completion::index_order && next_delivery_ < n && partial_kept_[next_delivery_]) {
+        out = std::move(partial_[next_delivery_]);
+        partial_kept_[next_delivery_++] = false;
+      }
+      if (!out) break;
+      deliver(std::move(*out));
+    }
+    for (std::size_t i = 0; i < n && order_ == run::Completion::any_order; ++i) {
+      if (!delivered_[i] && partial_kept_[i]) deliver(std::move(partial_[i]));
+    }
+  }
+
+  MpiTaskRanks& r_;
+  const std::size_t phase_;
+  const std::vector<run::TaskBytes>& inputs_;
+  const run::TaskWork& work_;
+  const std::atomic<bool>* stop_;
+  const run::TaskDone& done_;
+  const run::Completion order_;
+  WorkQueue<TaskOutput> queue_;
+  std::vector<Follower> followers_;
+  std::vector<std::uint64_t> working_;  ///< the task each working follower has
+  std::vector<Part> parts_;             ///< parts_[k]: what helping rank k does
+  std::vector<TaskOutput> partial_;     ///< outputs of ranks interrupted on their own
+  std::vector<bool> partial_kept_, delivered_;
+  std::size_t next_delivery_ = 0;       ///< index_order: the task whose output done() gets next
+  std::exception_ptr error_;            ///< the first failure on rank 0: every other rank is then cancelled
+  std::exception_ptr worker_error_;
+  std::atomic<bool> worker_done_{false}, worker_busy_{false};
+  bool halted_ = false;
+};
+
+void MpiTaskRanks::lead(const std::string& phase, const std::vector<run::TaskBytes>& inputs,
+                        const run::TaskWork& work, const run::PieceWork& pieces, const std::atomic<bool>* stop,
+                        const run::TaskDone& done, run::Completion order) {
+  state_ = State::leading;
+  pieces_ = pieces;
+  phases_.push_back(phase);
+  for (RankRecord& r : ranks_) r.tasks.push_back(0);
+  ranks_[0].host = session_.host();
+  ranks_[0].threads = this_rank_threads();
+  try {
+    Phase(*this, phases_.size() - 1, inputs, work, stop, done, order).run();
+  } catch (...) {
     state_ = State::settled;
-    std::rethrow_exception(error);
-  }
-  // What is left, and a task only an interrupted rank worked on (the run stopped before another
-  // rank completed it); in index order up to the first task that has neither.
-  for (;;) {
-    auto out = next_ready();
-    if (!out && order == run::Completion::index_order && next_delivery < n && partial_kept[next_delivery]) {
-      out = std::move(partial[next_delivery]);
-      partial_kept[next_delivery++] = false;
-    }
-    if (!out) break;
-    delivered[out->index] = true;
-    done(out->index, std::move(out->bytes), out->rank);
-  }
-  for (std::size_t i = 0; i < n && order == run::Completion::any_order; ++i) {
-    if (!delivered[i] && partial_kept[i]) done(i, std::move(partial[i].bytes), partial[i].rank);
+    throw;
   }
   state_ = State::before;
 }

@@ -82,6 +82,7 @@ class MpiTaskRanks final : public run::TaskRanks {
     bool failed = false;             ///< reported an error
     bool gone = false;               ///< ended its process (failed or interrupted): no later phase
   };
+  class Phase;  ///< one lead: rank 0's coordinating loop (mpi_task_ranks.cpp)
   const Session& session_;
   State state_ = State::before;
   std::vector<std::string> phases_;
