@@ -58,10 +58,11 @@ std::map<std::string, std::set<std::string>> schema_sections() {
 }
 
 /// A concrete section path for a schema section: "vehicle.stage1|stage2" gives stage1 and stage2,
-/// "pitch.secondary[i]" the first secondary event.
+/// "pitch.secondary[i]" the first secondary event, a stage's throttle events stage 1's first.
 std::vector<std::string> concrete(const std::string& section) {
   if (section == "vehicle.stage1|stage2") return {"vehicle.stage1", "vehicle.stage2"};
   if (section == "pitch.secondary[i]") return {"pitch.secondary[0]"};
+  if (section == "vehicle.stage1|stage2.throttle_events[i]") return {"vehicle.stage1.throttle_events[0]"};
   return {section};
 }
 
@@ -72,6 +73,7 @@ TEST_CASE("study schema: every section lists exactly the keys the loader reads",
   const std::vector<fs::path> corpus{study_path("validation/validation.toml"),
                                      study_path("nesc/atmos_06_dropped_sphere_drag.toml"),
                                      study_path("configurations/config_a_upgraded.toml"),
+                                     study_path("configurations/config_c_m550_130t.toml"),
                                      study_path("optimize/config_a_optimize.toml")};
   // Sections whose keys are names of another kind (design keys, result columns): not key lists.
   const std::set<std::string> open_sections{"sweep.axes", "optimize.variables", "optimize.seed_sweep",

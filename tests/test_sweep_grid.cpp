@@ -478,3 +478,55 @@ pitch_length_s = { values = [13.5, 100.0] }
     CHECK_THAT(error_of([&] { spec_of(p); }), Catch::Contains("case_limit"));
   }
 }
+
+TEST_CASE("read_sweep_spec: a chained secondary event moves with the event before it", "[sweep][grid][spec]") {
+  TempDir t;
+  // The validation program (Table 2.3) with secondary[1..3] chained at no gap: the same flight.
+  const std::string chained = R"([pitch]
+secondary = [
+  { start_s = 108.0, duration_s = 25.0, rate_deg_s = 0.0117503 },
+  { start_after_s = 0.0, duration_s = 50.0, rate_deg_s = -0.0116578 },
+  { start_after_s = 0.0, duration_s = 75.0, rate_deg_s = -0.0915362 },
+  { start_after_s = 0.0, duration_s = 237.0, rate_deg_s = -0.164918 },
+]
+)";
+  const fs::path plain_p = write_study(t, "plain", "");
+  const fs::path chained_p = write_study(t, "chained", chained);
+  const theo::Study plain = theo::load_study(plain_p, {});
+  const theo::Study chain = theo::load_study(chained_p, {});
+  const auto resolved = chain.flight.pitch.resolved();
+  REQUIRE(resolved.size() == 5);
+  CHECK(resolved[2].start_s == 133.0);
+  CHECK(resolved[4].start_s == 258.0);
+  const theo::FlightResult a = theo::fly(plain.flight), b = theo::fly(chain.flight);
+  CHECK(a.altitude_m == b.altitude_m);
+  CHECK(a.inertial_speed_m_s == b.inertial_speed_m_s);
+
+  // Lengthening secondary[0] overlaps secondary[1] when it starts at a time, and moves it when chained.
+  const std::string axis = "[sweep]\n[sweep.axes]\n\"pitch.secondary[0].duration_s\" = { values = [25.0, 30.0] }\n";
+  CHECK_THAT(error_of([&] { spec_of(write_study(t, "fixed_axis", axis)); }), Catch::Contains("overlap"));
+  const fs::path chained_axis = write_study(t, "chained_axis", chained + axis);
+  const theo::SweepSpec spec = spec_of(chained_axis);
+  REQUIRE(spec.grid().case_count() == 2);
+  const theo::FlightConfig longer = spec.space.case_config(chain.flight, 1);
+  CHECK(longer.pitch.resolved()[2].start_s == 138.0);
+  CHECK(longer.pitch.resolved()[4].start_s == 263.0);
+
+  // A chained event's start is its gap: start_s is not its design key, start_after_s is.
+  const std::string e = error_of([&] {
+    spec_of(write_study(t, "start_axis", chained + "[sweep]\n[sweep.axes]\n\"pitch.secondary[1].start_s\" = 140.0\n"));
+  });
+  CHECK_THAT(e, Catch::Contains("pitch.secondary[1] is chained (start_after_s)"));
+  const fs::path gap_axis = write_study(
+      t, "gap_axis", chained + "[sweep]\n[sweep.axes]\n\"pitch.secondary[1].start_after_s\" = { values = [0.0, 5.0] }\n");
+  CHECK(spec_of(gap_axis).space.case_config(chain.flight, 1).pitch.resolved()[2].start_s == 138.0);
+  // After an event that runs until burnout nothing can be chained.
+  const std::string after_open = R"([pitch]
+secondary = [
+  { start_s = 108.0, until_burnout = true, rate_deg_s = -0.1 },
+  { start_after_s = 0.0, duration_s = 50.0, rate_deg_s = -0.0116578 },
+]
+)";
+  CHECK_THAT(error_of([&] { theo::load_study(write_study(t, "after_open", after_open), {}); }),
+             Catch::Contains("pitch.secondary[1].start_after_s"));
+}

@@ -1,16 +1,24 @@
 #include "engine/design/design_parameters.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
 
-/// How a row's '#' is read: none, a core stage's number (1 or 2), a secondary pitch event's index.
-enum class RowIndex { None, Stage, SecondaryEvent };
+/// How a row's '#' are read: none, a core stage's number (1 or 2), a secondary pitch event's index,
+/// a core stage's number and then one of its throttle events' index (stage_event_index).
+enum class RowIndex { None, Stage, SecondaryEvent, StageThrottleEvent };
+
+/// The one int a StageThrottleEvent row's accessors take: core stage n (1, 2), throttle event k.
+constexpr int stage_event_index(int n, int k) { return 2 * k + (n - 1); }
+constexpr int stage_of(int index) { return index % 2 + 1; }
+constexpr int event_of(int index) { return index / 2; }
 
 /// One row of the registry. `pattern` is the canonical key with '#' where a stage number or a
 /// secondary event index goes; `range` is the owning type's, in SI, and `si_per_unit` turns the
@@ -53,6 +61,20 @@ std::string event_unavailable(const FlightConfig& shape, int i) {
   }
   return {};
 }
+std::string start_unavailable(const FlightConfig& shape, int i) {
+  if (std::string why = event_unavailable(shape, i); !why.empty()) return why;
+  if (i >= 0 && shape.pitch.secondary[std::size_t(i)].start_after_s) {
+    return "pitch.secondary[" + std::to_string(i) + "] is chained (start_after_s): its start follows the event before it";
+  }
+  return {};
+}
+std::string start_after_unavailable(const FlightConfig& shape, int i) {
+  if (std::string why = event_unavailable(shape, i); !why.empty()) return why;
+  if (!shape.pitch.secondary[std::size_t(i)].start_after_s) {
+    return "pitch.secondary[" + std::to_string(i) + "] starts at a time (start_s): give it start_after_s instead to chain it";
+  }
+  return {};
+}
 std::string duration_unavailable(const FlightConfig& shape, int i) {
   if (std::string why = event_unavailable(shape, i); !why.empty()) return why;
   if (i >= 0 && shape.pitch.secondary[std::size_t(i)].until_burnout) {
@@ -64,6 +86,23 @@ std::string duration_unavailable(const FlightConfig& shape, int i) {
 std::string stage_unavailable(const FlightConfig& shape, int n) {
   const bool present = n == 1 ? shape.vehicle.stage1.has_value() : shape.vehicle.stage2.has_value();
   return present ? std::string() : "the vehicle has no stage" + std::to_string(n);
+}
+std::string throttle_event_unavailable(const FlightConfig& shape, int index) {
+  const int n = stage_of(index), k = event_of(index);
+  if (std::string why = stage_unavailable(shape, n); !why.empty()) return why;
+  const std::size_t count = stage(shape, n).throttle_events.size();
+  if (std::size_t(k) >= count) {
+    return "vehicle.stage" + std::to_string(n) + ".throttle_events index " + std::to_string(k) +
+           " is out of range: the stage has " + std::to_string(count) + " throttle events" +
+           (count == 0 ? std::string() : " (indices 0.." + std::to_string(count - 1) + ")");
+  }
+  return {};
+}
+ThrottleEvent& throttle_event(FlightConfig& c, int index) {
+  return stage(c, stage_of(index)).throttle_events[std::size_t(event_of(index))];
+}
+const ThrottleEvent& throttle_event(const FlightConfig& c, int index) {
+  return stage(c, stage_of(index)).throttle_events[std::size_t(event_of(index))];
 }
 std::string inert_mass_unavailable(const FlightConfig& shape, int n) {
   if (std::string why = stage_unavailable(shape, n); !why.empty()) return why;
@@ -80,6 +119,8 @@ std::string always_available(const FlightConfig&, int) { return {}; }
 
 double event_start(const FlightConfig& c, int i) { return event(c, i).start_s; }
 void set_event_start(FlightConfig& c, int i, double v) { event(c, i).start_s = v; }
+double event_start_after(const FlightConfig& c, int i) { return *event(c, i).start_after_s; }
+void set_event_start_after(FlightConfig& c, int i, double v) { event(c, i).start_after_s = v; }
 double event_duration(const FlightConfig& c, int i) { return event(c, i).duration_s; }
 void set_event_duration(FlightConfig& c, int i, double v) { event(c, i).duration_s = v; }
 double event_rate(const FlightConfig& c, int i) { return event(c, i).rate_rad_s; }
@@ -87,13 +128,15 @@ void set_event_rate(FlightConfig& c, int i, double v) { event(c, i).rate_rad_s =
 
 const DesignParameterRow kRows[] = {
     {"pitch.primary.start_s", "s", PitchEvent::kStart, 1.0, FirstChanged::PitchProgram,
-     RowIndex::None, event_unavailable, event_start, set_event_start},
+     RowIndex::None, start_unavailable, event_start, set_event_start},
     {"pitch.primary.duration_s", "s", PitchEvent::kDuration, 1.0, FirstChanged::PitchProgram,
      RowIndex::None, duration_unavailable, event_duration, set_event_duration},
     {"pitch.primary.rate_deg_s", "deg/s", PitchEvent::kRate, kDeg, FirstChanged::PitchProgram,
      RowIndex::None, event_unavailable, event_rate, set_event_rate},
     {"pitch.secondary[#].start_s", "s", PitchEvent::kStart, 1.0, FirstChanged::PitchProgram,
-     RowIndex::SecondaryEvent, event_unavailable, event_start, set_event_start},
+     RowIndex::SecondaryEvent, start_unavailable, event_start, set_event_start},
+    {"pitch.secondary[#].start_after_s", "s", PitchEvent::kStartAfter, 1.0, FirstChanged::PitchProgram,
+     RowIndex::SecondaryEvent, start_after_unavailable, event_start_after, set_event_start_after},
     {"pitch.secondary[#].duration_s", "s", PitchEvent::kDuration, 1.0, FirstChanged::PitchProgram,
      RowIndex::SecondaryEvent, duration_unavailable, event_duration, set_event_duration},
     {"pitch.secondary[#].rate_deg_s", "deg/s", PitchEvent::kRate, kDeg, FirstChanged::PitchProgram,
@@ -111,6 +154,18 @@ const DesignParameterRow kRows[] = {
     {"vehicle.stage#.throttle", "1", LiquidCluster::kThrottle, 1.0, FirstChanged::Ignition, RowIndex::Stage,
      stage_unavailable, [](const FlightConfig& c, int n) { return stage(c, n).engines.throttle; },
      [](FlightConfig& c, int n, double v) { stage(c, n).engines.throttle = v; }},
+    {"vehicle.stage#.throttle_events[#].start_s", "s", ThrottleEvent::kStart, 1.0, FirstChanged::Ignition,
+     RowIndex::StageThrottleEvent, throttle_event_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).start_s; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).start_s = v; }},
+    {"vehicle.stage#.throttle_events[#].duration_s", "s", ThrottleEvent::kDuration, 1.0, FirstChanged::Ignition,
+     RowIndex::StageThrottleEvent, throttle_event_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).duration_s; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).duration_s = v; }},
+    {"vehicle.stage#.throttle_events[#].level", "1", ThrottleEvent::kLevel, 1.0, FirstChanged::Ignition,
+     RowIndex::StageThrottleEvent, throttle_event_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).level; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).level = v; }},
     {"vehicle.boosters.count", "1", BoosterSet::kCount, 1.0, FirstChanged::Ignition, RowIndex::None,
      boosters_unavailable, [](const FlightConfig& c, int) { return double(c.vehicle.boosters->count); },
      [](FlightConfig& c, int, double v) { c.vehicle.boosters->count = int(v); }},
@@ -144,22 +199,41 @@ constexpr std::pair<std::string_view, std::string_view> kAliases[] = {
     {"stage2_propellant_kg", "vehicle.stage2.propellant_mass_kg"},
 };
 
-/// The row whose pattern `key` (canonical) matches, and the index its '#' stands for.
+/// The numbers `key` holds where `pattern` has '#' (each a decimal integer >= 0), if it matches.
+std::optional<std::vector<int>> match_pattern(std::string_view pattern, std::string_view key) {
+  std::vector<int> numbers;
+  while (true) {
+    const std::size_t hash = pattern.find('#');
+    if (hash == std::string_view::npos) {
+      if (key != pattern) return std::nullopt;
+      return numbers;
+    }
+    if (key.substr(0, hash) != pattern.substr(0, hash)) return std::nullopt;
+    key.remove_prefix(hash);
+    pattern.remove_prefix(hash + 1);
+    int number = 0;
+    const auto res = std::from_chars(key.data(), key.data() + key.size(), number);
+    if (res.ec != std::errc() || res.ptr == key.data() || number < 0 || !std::isdigit(static_cast<unsigned char>(key[0]))) {
+      return std::nullopt;
+    }
+    numbers.push_back(number);
+    key.remove_prefix(std::size_t(res.ptr - key.data()));
+  }
+}
+
+/// The row whose pattern `key` (canonical) matches, and the index its '#' stand for.
 std::optional<std::pair<const DesignParameterRow*, int>> match(std::string_view key) {
   for (const DesignParameterRow& row : kRows) {
-    const std::size_t hash = row.pattern.find('#');
-    if (hash == std::string_view::npos) {
-      if (key == row.pattern) return std::pair{&row, -1};
-      continue;
+    const auto numbers = match_pattern(row.pattern, key);
+    if (!numbers) continue;
+    const bool stage_first = row.index == RowIndex::Stage || row.index == RowIndex::StageThrottleEvent;
+    if (stage_first && (*numbers)[0] != 1 && (*numbers)[0] != 2) continue;
+    switch (row.index) {
+      case RowIndex::None: return std::pair{&row, -1};
+      case RowIndex::Stage:
+      case RowIndex::SecondaryEvent: return std::pair{&row, (*numbers)[0]};
+      case RowIndex::StageThrottleEvent: return std::pair{&row, stage_event_index((*numbers)[0], (*numbers)[1])};
     }
-    const std::string_view head = row.pattern.substr(0, hash), tail = row.pattern.substr(hash + 1);
-    if (key.size() <= head.size() + tail.size() || !key.starts_with(head) || !key.ends_with(tail)) continue;
-    const std::string_view digits = key.substr(head.size(), key.size() - head.size() - tail.size());
-    int index = 0;
-    const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-    if (res.ec != std::errc() || res.ptr != digits.data() + digits.size() || index < 0) continue;
-    if (row.index == RowIndex::Stage && index != 1 && index != 2) continue;
-    return std::pair{&row, index};
   }
   return std::nullopt;
 }
@@ -224,10 +298,13 @@ std::vector<std::string> design_parameter_list() {
   std::vector<std::string> lines;
   for (const DesignParameterRow& row : kRows) {
     std::string pattern(row.pattern);
-    if (const auto hash = pattern.find('#'); hash != std::string::npos) {
-      pattern.replace(hash, 1, row.index == RowIndex::Stage ? "1|2" : "i");
+    const bool stage_first = row.index == RowIndex::Stage || row.index == RowIndex::StageThrottleEvent;
+    bool first = true;
+    for (std::size_t hash = pattern.find('#'); hash != std::string::npos; hash = pattern.find('#'), first = false) {
+      pattern.replace(hash, 1, first && stage_first ? "1|2" : "i");
     }
-    const DesignParameter p(&row, row.index == RowIndex::Stage ? 1 : -1, pattern);
+    const int example = row.index == RowIndex::Stage ? 1 : row.index == RowIndex::StageThrottleEvent ? 0 : -1;
+    const DesignParameter p(&row, example, pattern);
     std::string aliases;
     for (const auto& [alias, canonical] : kAliases) {
       if (match(canonical) && match(canonical)->first == &row) {

@@ -78,27 +78,74 @@ double extreme(const DesignDimension& d, bool largest) {
 
 std::optional<std::string> DesignSpace::pitch_overlap(const FlightConfig& base) const {
   if (base.initial_state) return std::nullopt;
-  const PitchProgram& p = base.pitch;
-  const auto event = [&](std::size_t e) -> const PitchEvent& { return e == 0 ? p.primary : p.secondary[e - 1]; };
-  for (std::size_t i = 0; i < p.secondary.size(); ++i) {
-    PitchEvent before = event(i), after = event(i + 1);
-    if (before.until_burnout) continue;  // only the last event may; the base's own rule says so
-    std::string values;
-    // The worst case of the pair: the latest start and longest duration ahead, the earliest start after.
-    const auto worst = [&](std::size_t e, const char* field, bool largest, double& value) {
-      const std::string key = PitchProgram::event_name(e) + "." + field;
-      if (const auto k = index_of(key)) {
-        value = extreme(dims_[*k], largest);
-        values += " " + key + " = " + number_text(value);
+  const std::vector<PitchEvent> events = base.pitch.resolved();
+  // The latest each event can end, event by event down the program, and the values that make it
+  // so: a fixed start, or the latest start; a chained one from the latest end before it and its
+  // longest gap; then its longest duration. Each dimension enters once, so the worst case is a
+  // point of the space.
+  std::string chain;  // "KEY = V ..." of the dimensions the latest end so far rests on
+  const auto worst = [&](std::size_t e, const char* field, bool largest, double fallback, std::string& text) {
+    const std::string key = PitchProgram::event_name(e) + "." + field;
+    const auto k = index_of(key);
+    if (!k) return fallback;
+    const double v = extreme(dims_[*k], largest);
+    text += " " + key + " = " + number_text(v);
+    return v;
+  };
+  PitchEvent before = events[0];
+  before.start_s = worst(0, "start_s", true, events[0].start_s, chain);
+  before.duration_s = worst(0, "duration_s", true, events[0].duration_s, chain);
+  for (std::size_t e = 1; e < events.size(); ++e) {
+    PitchEvent after = events[e];
+    std::string values = chain;
+    if (after.start_after_s) {
+      if (before.until_burnout) {
+        return "pitch events overlap: pitch." + PitchProgram::overlap_violation(e - 1, before, after).field +
+               " must be " + PitchProgram::overlap_violation(e - 1, before, after).constraint;
       }
-    };
-    worst(i, "start_s", true, before.start_s);
-    worst(i, "duration_s", true, before.duration_s);
-    worst(i + 1, "start_s", false, after.start_s);
-    if (after.start_s < before.end_s()) {
-      const FieldViolation v = PitchProgram::overlap_violation(i, before, after);
-      return "pitch events overlap for" + values + ": pitch." + v.field + " = " + number_text(v.value) +
-             " must be " + v.constraint;
+      after.start_after_s = worst(e, "start_after_s", true, *after.start_after_s, chain);
+      after.start_s = before.end_s() + *after.start_after_s;
+    } else {
+      after.start_s = worst(e, "start_s", false, after.start_s, values);
+      if (after.start_s < before.end_s()) {
+        const FieldViolation v = PitchProgram::overlap_violation(e - 1, before, after);
+        return "pitch events overlap for" + values + ": pitch." + v.field + " = " + number_text(v.value) +
+               " must be " + v.constraint;
+      }
+      chain.clear();
+      after.start_s = worst(e, "start_s", true, events[e].start_s, chain);
+    }
+    if (!after.until_burnout) after.duration_s = worst(e, "duration_s", true, after.duration_s, chain);
+    before = after;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> DesignSpace::throttle_overlap(const FlightConfig& base) const {
+  for (int n = 1; n <= 2; ++n) {
+    const std::optional<CoreStage>& stage = n == 1 ? base.vehicle.stage1 : base.vehicle.stage2;
+    if (!stage) continue;
+    const std::vector<ThrottleEvent>& events = stage->throttle_events;
+    // Each pair's worst case: the latest end of the one before (its latest start, longest
+    // duration) against the earliest start of the next; separate dimensions, so a point of the space.
+    for (std::size_t k = 1; k < events.size(); ++k) {
+      std::string values;
+      const auto worst = [&](std::size_t e, const char* field, bool largest, double fallback) {
+        const std::string key = "vehicle.stage" + std::to_string(n) + ".throttle_events[" + std::to_string(e) + "]." + field;
+        const auto d = index_of(key);
+        if (!d) return fallback;
+        const double v = extreme(dims_[*d], largest);
+        values += " " + key + " = " + number_text(v);
+        return v;
+      };
+      const double end_before_s = worst(k - 1, "start_s", true, events[k - 1].start_s) +
+                                  worst(k - 1, "duration_s", true, events[k - 1].duration_s);
+      const double start_s = worst(k, "start_s", false, events[k].start_s);
+      if (start_s < end_before_s) {
+        return "throttle events overlap for" + values + ": vehicle.stage" + std::to_string(n) + ".throttle_events[" +
+               std::to_string(k) + "].start_s = " + number_text(start_s) + " must be >= the end of throttle_events[" +
+               std::to_string(k - 1) + "] (" + number_text(end_before_s) + " s)";
+      }
     }
   }
   return std::nullopt;

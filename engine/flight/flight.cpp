@@ -48,14 +48,31 @@ std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
   // Every event below: one allocation instead of the growth steps (booster, 4 stage, time limit).
   constexpr std::size_t kNonPitchEvents = 6;
+  const std::size_t throttle_events = (veh.stage1 ? veh.stage1->throttle_events.size() : 0) +
+                                      (veh.stage2 ? veh.stage2->throttle_events.size() : 0);
   std::vector<TimeEvent> ev;
-  ev.reserve(kNonPitchEvents + 2 * pitch_events_.size());
+  ev.reserve(kNonPitchEvents + 2 * pitch_events_.size() + 2 * throttle_events);
   if (veh.boosters) ev.push_back({veh.boosters->burn_time_s(), TimeEventKind::BoosterBurnout, 0});
-  if (veh.stage1) ev.push_back({veh.stage1->burn_time_s(), TimeEventKind::Stage1Burnout, 0});
+  // A stage's throttle events while it burns: each starts its level and ends back at the stage's
+  // own (a change at or after the stage's burnout is none).
+  const auto add_throttle_events = [&](int stage, const CoreStage& st, double burnout_s) {
+    for (int k = 0; k < static_cast<int>(st.throttle_events.size()); ++k) {
+      const ThrottleEvent& e = st.throttle_events[std::size_t(k)];
+      if (e.start_s < burnout_s) ev.push_back({e.start_s, TimeEventKind::ThrottleChange, throttle_change_index(stage, k + 1)});
+      if (e.end_s() < burnout_s) ev.push_back({e.end_s(), TimeEventKind::ThrottleChange, throttle_change_index(stage, 0)});
+    }
+  };
+  if (veh.stage1) {
+    const double burnout_s = veh.stage1->burn_time_s();
+    ev.push_back({burnout_s, TimeEventKind::Stage1Burnout, 0});
+    add_throttle_events(1, *veh.stage1, burnout_s);
+  }
   if (veh.stage2) {
     const double t_ign = veh.stage2_ignition_s();
     if (t_ign > 0) ev.push_back({t_ign, TimeEventKind::Stage2Ignition, 0});
-    ev.push_back({t_ign + veh.stage2->burn_time_s(), TimeEventKind::Stage2Burnout, 0});
+    const double burnout_s = t_ign + veh.stage2->burn_time_s(t_ign);
+    ev.push_back({burnout_s, TimeEventKind::Stage2Burnout, 0});
+    add_throttle_events(2, *veh.stage2, burnout_s);
   }
   for (int i = 0; i < static_cast<int>(pitch_events_.size()); ++i) {
     ev.push_back({pitch_events_[i].start_s, TimeEventKind::PitchStart, i});
@@ -200,18 +217,28 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad) {
   FlightResult& out = s_.out;
   const double t = s_.t_s;
   switch (e.kind) {
+    // An element is dropped at its burnout when another one flies on; the last one's inert mass
+    // stays with the payload (the burnout record's mass is what reaches the orbit).
     case TimeEventKind::BoosterBurnout:
       mode.boosters_attached = false;
-      s_.y[idx::mass] -= veh.boosters->count * veh.boosters->motor.inert_mass_kg;
-      out.booster_separation_s = t;
+      if (veh.stage1 || veh.stage2) {
+        s_.y[idx::mass] -= veh.boosters->count * veh.boosters->motor.inert_mass_kg;
+        out.booster_separation_s = t;
+      }
       break;
     case TimeEventKind::Stage1Burnout:
       mode.stage1_burning = false;
-      s_.y[idx::mass] -= veh.stage1->inert_mass_kg;
-      out.stage_separation_s = t;
+      if (veh.stage2 || mode.boosters_attached) {
+        s_.y[idx::mass] -= veh.stage1->inert_mass_kg;
+        out.stage_separation_s = t;
+      }
       break;
     case TimeEventKind::Stage2Ignition: mode.stage2_burning = true; break;
     case TimeEventKind::Stage2Burnout: mode.stage2_burning = false; break;
+    case TimeEventKind::ThrottleChange:
+      (throttle_change_stage(e.index) == 1 ? mode.stage1_throttle : mode.stage2_throttle) =
+          throttle_change_throttle(e.index);
+      break;
     case TimeEventKind::PitchEnd:
       mode.attitude = Attitude::GravityTurn;
       if (e.index == 0) {

@@ -43,12 +43,18 @@ FlightDynamics::FlightDynamics(const FlightConfig& config)
     : c_(config), omega_rad_s_(config.planet.rotation_rate_rad_s()) {
   const Vehicle& veh = c_.vehicle;
   if (veh.boosters) booster_curve_.emplace(*veh.boosters);
-  if (veh.stage1) stage1_flow_kg_s_ = veh.stage1->engines.mass_flow_kg_s();
-  if (veh.stage2) stage2_flow_kg_s_ = veh.stage2->engines.mass_flow_kg_s();
+  if (veh.stage1) stage1_ = StageEngines(*veh.stage1);
+  if (veh.stage2) stage2_ = StageEngines(*veh.stage2);
   core_area_m2_ = veh.core_reference_area_m2();
   booster_area_m2_ = veh.booster_reference_area_m2();
   cos_azimuth_ = std::cos(c_.site.azimuth_rad);
   sin_azimuth_ = std::sin(c_.site.azimuth_rad);
+}
+
+StageEngines::StageEngines(const CoreStage& stage) {
+  clusters.push_back(stage.engines);
+  for (const ThrottleEvent& e : stage.throttle_events) clusters.push_back(stage.engines_at(e.level));
+  for (const LiquidCluster& c : clusters) mass_flows_kg_s.push_back(c.mass_flow_kg_s());
 }
 
 double pitch_angle_rad(const FlightPoint& p) {
@@ -172,7 +178,6 @@ void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, c
 void FlightDynamics::evaluate(double t, const FlightStateVector& y, const FlightMode& mode,
                               FlightCursors& cur, FlightPoint& p, const BoosterStepCurve* step_boosters) const {
   evaluate_kinematics(t, y, mode, cur, p);
-  const Vehicle& veh = c_.vehicle;
 
   // Propulsion.
   double thrust = 0, flow = 0;
@@ -183,12 +188,12 @@ void FlightDynamics::evaluate(double t, const FlightStateVector& y, const Flight
     flow += b.mass_flow_kg_s;
   }
   if (mode.stage1_burning) {
-    thrust += veh.stage1->engines.thrust_n(p.air.pressure_pa);
-    flow += stage1_flow_kg_s_;
+    thrust += stage1_.clusters[std::size_t(mode.stage1_throttle)].thrust_n(p.air.pressure_pa);
+    flow += stage1_.mass_flows_kg_s[std::size_t(mode.stage1_throttle)];
   }
   if (mode.stage2_burning) {
-    thrust += veh.stage2->engines.thrust_n(p.air.pressure_pa);
-    flow += stage2_flow_kg_s_;
+    thrust += stage2_.clusters[std::size_t(mode.stage2_throttle)].thrust_n(p.air.pressure_pa);
+    flow += stage2_.mass_flows_kg_s[std::size_t(mode.stage2_throttle)];
   }
   p.thrust_n = thrust;
   p.mass_flow_kg_s = flow;

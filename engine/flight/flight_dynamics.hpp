@@ -20,6 +20,7 @@
 #include "engine/models/propulsion.hpp"
 
 #include <optional>
+#include <vector>
 
 namespace theo {
 
@@ -48,6 +49,8 @@ struct FlightMode {
   bool stage1_burning = false;
   bool stage2_burning = false;
   double stage2_ignition_s = 0.0;
+  /// The throttle each core stage runs at: 0 its own, k + 1 its throttle_events[k] (StageEngines).
+  int stage1_throttle = 0, stage2_throttle = 0;
   bool shroud_attached = true;
   Attitude attitude = Attitude::Vertical;
   bool pitch_in_launch_plane = true;  ///< pitch plane from launch azimuth (until primary ends)
@@ -125,6 +128,15 @@ struct KinematicRates {
 /// Pitch angle delta [rad]: body-axis elevation above the local horizontal.
 double pitch_angle_rad(const FlightPoint& p);
 
+/// A liquid core stage's engines at each throttle it runs at: [0] at the stage's own throttle,
+/// [k + 1] at its throttle_events[k]'s level, with their mass flows [kg/s].
+struct StageEngines {
+  std::vector<LiquidCluster> clusters;
+  std::vector<double> mass_flows_kg_s;
+  explicit StageEngines(const CoreStage& stage);
+  StageEngines() = default;
+};
+
 class FlightDynamics {
  public:
   /// Precomputes the flight's constants (mass flows, areas, the booster curve's segment lines).
@@ -178,7 +190,7 @@ class FlightDynamics {
   const FlightConfig& c_;
   // Per-flight constants of the right-hand side (the configuration is immutable while it flies).
   std::optional<BoosterCurve> booster_curve_;
-  double stage1_flow_kg_s_ = 0.0, stage2_flow_kg_s_ = 0.0;  ///< constant-throttle mass flows [kg/s]
+  StageEngines stage1_, stage2_;  ///< the core stages' engines at each of their throttles
   double core_area_m2_ = 0.0, booster_area_m2_ = 0.0;       ///< reference areas [m^2]
   double cos_azimuth_ = 1.0, sin_azimuth_ = 0.0;            ///< launch azimuth [-]
   double omega_rad_s_ = 0.0;                                ///< Earth spin rate about ECI z [rad/s]

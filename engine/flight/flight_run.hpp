@@ -22,14 +22,21 @@ namespace theo::detail {
 
 /// Time events in the order they are applied when simultaneous. (Thrust-curve breakpoints are
 /// not events: nothing changes there, and steps cross them, BoosterStepCurve.)
+/// A throttle change after a burnout at the same instant changes nothing.
 enum class TimeEventKind : int {
-  BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, PitchEnd, PitchStart, TimeLimit,
+  BoosterBurnout, Stage1Burnout, Stage2Ignition, Stage2Burnout, ThrottleChange, PitchEnd, PitchStart, TimeLimit,
 };
 struct TimeEvent {
   double t_s;
   TimeEventKind kind;
+  /// The pitch event's index; for a ThrottleChange, throttle_change_index(stage, throttle).
   int index;
 };
+/// A ThrottleChange's index: core stage 1 or 2 goes to `throttle` (FlightMode::stage1_throttle's
+/// numbering: 0 the stage's own, k + 1 its throttle_events[k]).
+constexpr int throttle_change_index(int stage, int throttle) { return 2 * throttle + (stage - 1); }
+constexpr int throttle_change_stage(int index) { return index % 2 + 1; }
+constexpr int throttle_change_throttle(int index) { return index / 2; }
 
 enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
 

@@ -12,12 +12,15 @@
 namespace theo {
 
 struct PitchEvent {
-  double start_s = 0.0;     ///< mission time at which the event starts [s]
+  double start_s = 0.0;     ///< mission time at which the event starts [s]; unused when chained
   double duration_s = 0.0;  ///< length of the event [s]; unused when `until_burnout`
   double rate_rad_s = 0.0;  ///< d(delta)/dt during the event [rad/s]; negative pitches over
   /// The event runs until the vehicle's final burnout, wherever propellant changes put it (the
   /// thesis's 4th secondary event, §2.4.11 Table 2.3, ends at burnout). Only the last event may.
   bool until_burnout = false;
+  /// A chained event (a secondary one): it starts this long after the event before it ends [s],
+  /// so moving or lengthening an earlier event moves it along (PitchProgram::events resolves it).
+  std::optional<double> start_after_s;
   /// End of the event [s]: +infinity for an unresolved `until_burnout` event (see
   /// PitchProgram::events).
   double end_s() const {
@@ -25,9 +28,11 @@ struct PitchEvent {
   }
 
   static constexpr ValueRange kStart = ranges::kNonNegative;
+  static constexpr ValueRange kStartAfter = ranges::kNonNegative;
   static constexpr ValueRange kDuration = ranges::kPositive;
   static constexpr ValueRange kRate = ranges::kFinite;
-  /// The first field outside its range (start_s, duration_s unless until_burnout, rate_rad_s), or none.
+  /// The first field outside its range (start_s or start_after_s, duration_s unless until_burnout,
+  /// rate_rad_s), or none.
   std::optional<FieldViolation> violation() const;
 };
 
@@ -35,12 +40,15 @@ struct PitchProgram {
   PitchEvent primary;
   std::vector<PitchEvent> secondary;  ///< in time order, not overlapping, after the primary
 
-  /// All events in time order (primary first), an `until_burnout` event resolved to end at
-  /// `final_burnout_s` (duration max(0, final_burnout_s - start_s)), so every event has a finite end.
+  /// All events in time order (primary first) with their starts resolved: a chained event starts
+  /// its gap after the event before it ends. The ends of `until_burnout` events stay infinite.
+  std::vector<PitchEvent> resolved() const;
+  /// resolved(), an `until_burnout` event made to end at `final_burnout_s` (duration
+  /// max(0, final_burnout_s - start_s)), so every event has a finite end.
   std::vector<PitchEvent> events(double final_burnout_s) const;
   /// Index into `secondary` of the first event that starts before the previous one ends
   /// (events must be in time order and disjoint; an event after an `until_burnout` one always
-  /// overlaps it), or -1 if there is none.
+  /// overlaps it; a chained one never overlaps the event before it), or -1 if there is none.
   int first_overlap() const;
   /// The first rule broken, the field named by its path from here ("secondary[2].start_s"): each
   /// event's ranges; the primary event may not run until burnout; events in time order and

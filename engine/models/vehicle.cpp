@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/units.hpp"
 
 namespace theo {
@@ -17,13 +18,50 @@ void CoreStage::set_propellant_mass(double propellant_kg) {
   if (inert_fraction) inert_mass_kg = inert_mass_from_fraction_kg(*inert_fraction, propellant_kg);
 }
 
+std::optional<FieldViolation> ThrottleEvent::violation() const {
+  if (auto v = range_violation("start_s", start_s, kStart)) return v;
+  if (auto v = range_violation("duration_s", duration_s, kDuration)) return v;
+  return range_violation("level", level, kLevel);
+}
+
 std::optional<FieldViolation> CoreStage::violation() const {
   if (auto v = engines.violation()) return v;
   if (auto v = range_violation("propellant_mass_kg", propellant_mass_kg, kPropellantMass)) return v;
   if (inert_fraction) {
     if (auto v = range_violation("inert_fraction", *inert_fraction, kInertFraction)) return v;
   }
-  return range_violation("inert_mass_kg", inert_mass_kg, kInertMass);
+  if (auto v = range_violation("inert_mass_kg", inert_mass_kg, kInertMass)) return v;
+  for (std::size_t k = 0; k < throttle_events.size(); ++k) {
+    const std::string name = "throttle_events[" + std::to_string(k) + "]";
+    if (auto v = throttle_events[k].violation()) return prefixed(name, std::move(v));
+    if (k > 0 && throttle_events[k].start_s < throttle_events[k - 1].end_s()) {
+      return FieldViolation{name + ".start_s", throttle_events[k].start_s,
+                            ">= the end of throttle_events[" + std::to_string(k - 1) + "] (ends at " +
+                                number_text(throttle_events[k - 1].end_s()) + " s): throttle events may not overlap"};
+    }
+  }
+  return std::nullopt;
+}
+
+double CoreStage::burn_time_s(double ignition_s) const {
+  const double nominal_kg_s = engines.mass_flow_kg_s();
+  if (throttle_events.empty()) return propellant_mass_kg / nominal_kg_s;
+  // Through the events in time order: at the throttle until the next event starts, at its level
+  // while it holds; the burn ends inside the interval where the propellant runs out.
+  double t = ignition_s, left_kg = propellant_mass_kg;
+  const auto burn = [&](double until_s, double flow_kg_s) {
+    const double span_s = std::max(0.0, until_s - t);
+    if (left_kg <= flow_kg_s * span_s) return true;
+    left_kg -= flow_kg_s * span_s;
+    t = std::max(t, until_s);
+    return false;
+  };
+  for (const ThrottleEvent& e : throttle_events) {
+    if (burn(e.start_s, nominal_kg_s)) return t + left_kg / nominal_kg_s - ignition_s;
+    const double level_kg_s = engines_at(e.level).mass_flow_kg_s();
+    if (burn(e.end_s(), level_kg_s)) return t + left_kg / level_kg_s - ignition_s;
+  }
+  return t + left_kg / nominal_kg_s - ignition_s;
 }
 
 std::optional<FieldViolation> Vehicle::violation() const {
@@ -75,7 +113,10 @@ double Vehicle::final_burnout_s() const {
   double t = 0.0;
   if (boosters) t = std::max(t, boosters->burn_time_s());
   if (stage1) t = std::max(t, stage1->burn_time_s());
-  if (stage2) t = std::max(t, stage2_ignition_s() + stage2->burn_time_s());
+  if (stage2) {
+    const double ignition_s = stage2_ignition_s();
+    t = std::max(t, ignition_s + stage2->burn_time_s(ignition_s));
+  }
   return t;
 }
 

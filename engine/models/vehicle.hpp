@@ -4,10 +4,29 @@
 /// 2-stage (stage 1 + stage 2), 1.5-stage (boosters + stage 1), and booster-as-first-stage
 /// (boosters + stage 2, no stage 1). Immutable configuration.
 #include <optional>
+#include <vector>
 
 #include "engine/models/propulsion.hpp"
 
 namespace theo {
+
+/// A while during which a liquid stage runs at another throttle (a throttle bucket through max q,
+/// as the Shuttle and SLS fly): from `start_s` (mission time) for `duration_s` the engines run at
+/// `level` instead of the stage's throttle, then return to it. Thrust and mass flow follow the
+/// level as they follow the throttle (the back-pressure loss stays, thesis Eq. 4.6; Isp is the
+/// engine's), so the stage burns as long as its propellant lasts.
+struct ThrottleEvent {
+  double start_s = 0.0;     ///< mission time the level starts [s]
+  double duration_s = 0.0;  ///< how long it holds [s]
+  double level = 1.0;       ///< fraction of rated vacuum thrust [-]
+  double end_s() const { return start_s + duration_s; }
+
+  static constexpr ValueRange kStart = ranges::kNonNegative;
+  static constexpr ValueRange kDuration = ranges::kPositive;
+  static constexpr ValueRange kLevel = LiquidCluster::kThrottle;
+  /// The first field outside its range (start_s, duration_s, level), or none.
+  std::optional<FieldViolation> violation() const;
+};
 
 /// A liquid core stage.
 struct CoreStage {
@@ -16,19 +35,29 @@ struct CoreStage {
   double inert_mass_kg = 0.0;       ///< structure + engines, dropped at separation [kg]
   /// If set, inert mass follows the propellant: m_i = eps m_p / (1 - eps) (thesis §7.2.2).
   std::optional<double> inert_fraction;
+  /// Throttle changes, in time order and disjoint; none: the stage burns at its throttle throughout.
+  std::vector<ThrottleEvent> throttle_events;
 
   static constexpr ValueRange kPropellantMass = ranges::kPositive;
   static constexpr ValueRange kInertMass = ranges::kNonNegative;
   static constexpr ValueRange kInertFraction = ranges::kFractionOpen;
   /// The first field outside its range: the engines' (engine_count, throttle, the engine's
-  /// vacuum_thrust_n, ...), propellant_mass_kg, inert_fraction, inert_mass_kg; or none.
+  /// vacuum_thrust_n, ...), propellant_mass_kg, inert_fraction, inert_mass_kg, each throttle event's
+  /// ("throttle_events[1].level"), the events in time order and disjoint; or none.
   std::optional<FieldViolation> violation() const;
+  /// The engines at throttle `level` (a throttle event's).
+  LiquidCluster engines_at(double level) const {
+    LiquidCluster c = engines;
+    c.throttle = level;
+    return c;
+  }
 
   /// Sets the propellant and, if the inert mass is given as a fraction, the inert mass with it.
   void set_propellant_mass(double propellant_kg);
 
-  /// Burn duration at constant throttle [s].
-  double burn_time_s() const { return propellant_mass_kg / engines.mass_flow_kg_s(); }
+  /// How long the stage burns when it ignites at mission time `ignition_s` [s]: until its
+  /// propellant is spent at the throttle, and at each event's level while that event holds.
+  double burn_time_s(double ignition_s = 0.0) const;
 };
 
 /// Inert mass from an inert-mass fraction eps = m_i / (m_i + m_p) (thesis Eq. 7.1):

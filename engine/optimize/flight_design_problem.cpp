@@ -117,20 +117,37 @@ NlpValues FlightDesignProblem::values_of(std::span<const double> x, const Flight
                 r.speed_miss_m_s / (tol.velocity_fraction * r.target_speed_m_s),
                 r.fpa_miss_rad / tol.flight_path_angle_rad};
   const StructuralLimits& lim = base_.limits;
-  v.inequality = {r.max_dynamic_pressure_pa / lim.max_dynamic_pressure_pa - 1.0,
-                  r.max_alpha_rad / lim.max_angle_of_attack_rad - 1.0,
-                  r.max_q_alpha_pa_rad / lim.max_q_alpha_pa_rad - 1.0};
+  const double backoff = spec_.inequality_tolerance;
+  v.inequality = {r.max_dynamic_pressure_pa / lim.max_dynamic_pressure_pa - 1.0 + backoff,
+                  r.max_alpha_rad / lim.max_angle_of_attack_rad - 1.0 + backoff,
+                  r.max_q_alpha_pa_rad / lim.max_q_alpha_pa_rad - 1.0 + backoff};
   for (std::size_t k = 0; k < spec_.constraints.size(); ++k) {
     const ResultBound& b = spec_.constraints[k];
     const double value = bound_columns_[k](r);
     const auto scale = [](double bound) { return std::max(std::abs(bound), 1.0); };
     // An absent bound is an always-met constraint (-1), keeping the constraint count fixed.
-    v.inequality.push_back(std::isfinite(b.min) ? (b.min - value) / scale(b.min) : -1.0);
-    v.inequality.push_back(std::isfinite(b.max) ? (value - b.max) / scale(b.max) : -1.0);
+    v.inequality.push_back(std::isfinite(b.min) ? (b.min - value) / scale(b.min) + backoff : -1.0);
+    v.inequality.push_back(std::isfinite(b.max) ? (value - b.max) / scale(b.max) + backoff : -1.0);
   }
   for (double g : v.inequality) v.defined = v.defined && std::isfinite(g);
   for (double h : v.equality) v.defined = v.defined && std::isfinite(h);
   return v;
+}
+
+bool FlightDesignProblem::meets_everything(const FlightResult& r) const {
+  if (r.status != FlightStatus::Burnout || !r.limits_ok()) return false;
+  const SuccessTolerances& tol = base_.tolerances;
+  const double f = spec_.target_fraction;
+  if (!(std::abs(r.altitude_miss_m) <= f * tol.altitude_fraction * r.target_altitude_m &&
+        std::abs(r.speed_miss_m_s) <= f * tol.velocity_fraction * r.target_speed_m_s &&
+        std::abs(r.fpa_miss_rad) <= f * tol.flight_path_angle_rad)) {
+    return false;
+  }
+  for (std::size_t k = 0; k < spec_.constraints.size(); ++k) {
+    const double value = bound_columns_[k](r);
+    if (!(value >= spec_.constraints[k].min && value <= spec_.constraints[k].max)) return false;
+  }
+  return true;
 }
 
 std::vector<std::string> FlightDesignProblem::equality_names() const {

@@ -7,7 +7,10 @@
 ///   h (= 0)  altitude, inertial speed (vs circular at the target) and inertial flight-path-angle
 ///            misses, each divided by its [tolerances] band: |h| <= target_fraction is on target
 ///   g (<= 0) max q, max alpha below the ceiling and max q*alpha relative to the [limits], then the
-///            extra bounds on result columns relative to the bound's magnitude
+///            extra bounds on result columns relative to the bound's magnitude; each stated with the
+///            solver's inequality tolerance taken off (g + tol <= tol <=> g <= 0), so that a design
+///            the solver calls feasible is within the limits as every command judges them
+///            (FlightResult::limits_ok): one verdict
 /// Every flight flown is kept (keyed by x), so the caller can record and re-use it.
 #include <limits>
 #include <map>
@@ -19,6 +22,7 @@
 #include "engine/flight/flight_config.hpp"
 #include "engine/flight/flight_result.hpp"
 #include "engine/optimize/nlp_problem.hpp"
+#include "engine/optimize/nlp_solver.hpp"
 #include "engine/design/design_space.hpp"
 
 namespace theo {
@@ -44,6 +48,8 @@ struct FlightDesignSpec {
   DesignObjective objective;
   /// Targets are met when each miss is within this fraction of its [tolerances] band.
   double target_fraction = 0.01;
+  /// The solver's tolerance on inequalities (NlpOptions::inequality_tolerance), taken off each.
+  double inequality_tolerance = NlpOptions{}.inequality_tolerance;
   /// The continuous variables: every dimension an Interval (integers are fixed in the base).
   DesignSpace variables;
   std::vector<ResultBound> constraints;
@@ -81,6 +87,10 @@ class FlightDesignProblem {
   std::vector<std::string> inequality_names() const;
   /// The objective quantity in its own units (kg for glow_kg).
   double objective_value(std::span<const double> x, const FlightResult& r) const;
+  /// The verdict on a flown design, the one every report gives: it reached burnout, each miss is
+  /// within target_fraction of its [tolerances] band, it is within the limits (limits_ok, as
+  /// `theo fly` and `theo filter` judge) and inside every bound on a result column.
+  bool meets_everything(const FlightResult& r) const;
 
  private:
   FlightConfig base_;

@@ -160,7 +160,7 @@ void write_optimization_file(const std::filesystem::path& path, const Study& stu
     f.set_attribute("trajectories", static_cast<std::int64_t>(trajectory_count(rec)));
     f.set_attribute("wall_time_s", rec.wall_time_s);
     f.set_attribute("best_run", rec.best_run ? static_cast<std::int64_t>(*rec.best_run) : std::int64_t{-1});
-    f.set_attribute("best_feasible", std::int64_t{rec.best_run && rec.runs[*rec.best_run].summary.feasible});
+    f.set_attribute("best_feasible", std::int64_t{rec.best_run && rec.best_feasible});
     if (rec.mpi_ranks > 0) {
       f.set_attribute("mpi_ranks", static_cast<std::int64_t>(rec.mpi_ranks));
       f.set_attribute("mpi_hosts", std::string_view(rec.mpi_hosts));

@@ -63,6 +63,9 @@ struct OptimizationRecord {
   std::vector<SeedSweepFlight> seed_sweep;
   std::vector<OptimizationRun> runs;
   std::optional<std::size_t> best_run;
+  /// The verdict on best_result (FlightDesignProblem::meets_everything): on target, within the
+  /// limits and bounds as every command judges them.
+  bool best_feasible = false;
   FlightHistory best_history;
   FlightResult best_result;
 };

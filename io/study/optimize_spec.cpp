@@ -87,6 +87,11 @@ void read_variables(const Study& study, const TomlSection& vs, const toml::table
   }
   spec.design.variables = DesignSpace(std::move(continuous));
   spec.integers = DesignSpace(std::move(integers));
+  // Every point inside the bounds must be a flyable program (a solver goes anywhere in them).
+  for (const auto& overlap : {spec.design.variables.pitch_overlap(study.flight),
+                              spec.design.variables.throttle_overlap(study.flight)}) {
+    if (overlap) throw ConfigError(study.file.string() + ": optimize.variables: " + *overlap);
+  }
 }
 
 void read_constraints(const TomlSection& cs, const toml::table& table, OptimizeSpec& spec) {
@@ -142,6 +147,7 @@ OptimizeSpec read_optimize_spec(const Study& study) {
   spec.solver.max_evaluations =
       static_cast<std::size_t>(s.integer_at_least("max_evaluations", long(spec.solver.max_evaluations), 1));
   spec.seeds = static_cast<std::size_t>(s.integer_at_least("seeds", long(spec.seeds), 1));
+  spec.design.inequality_tolerance = spec.solver.inequality_tolerance;
   if (const auto cs = s.optional_section("constraints")) read_constraints(*cs, *(*opt)["constraints"].as_table(), spec);
   if (const auto ss = s.optional_section("seed_sweep")) {
     spec.seed_sweep = read_sweep_axes(study, *(*opt)["seed_sweep"].as_table(), *ss);

@@ -197,6 +197,14 @@ CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
     st.inert_mass_kg = s.number("inert_mass_kg");
   }
   st.set_propellant_mass(propellant);
+  for (const TomlSection& e : s.section_array("throttle_events")) {
+    ThrottleEvent ev;
+    ev.start_s = e.number("start_s");
+    ev.duration_s = e.number("duration_s");
+    ev.level = e.number("level");
+    e.finish();
+    st.throttle_events.push_back(ev);
+  }
   s.finish();
   return st;
 }
@@ -251,11 +259,18 @@ Vehicle read_vehicle(const TomlSection& s, const Catalog& cat) {
 }
 
 /// One pitch event. A secondary event may give `until_burnout = true` instead of duration_s: it then
-/// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes).
-PitchEvent read_pitch_event(const TomlSection& s, bool may_run_until_burnout) {
+/// ends at the vehicle's final burnout (resolved per flight, so it follows propellant changes); and
+/// `start_after_s` instead of start_s: it then starts that long after the event before it ends.
+PitchEvent read_pitch_event(const TomlSection& s, bool secondary) {
   PitchEvent e;
-  e.start_s = s.number("start_s");
-  if (may_run_until_burnout) e.until_burnout = s.boolean("until_burnout", false);
+  if (secondary && s.has("start_after_s")) {  // chained: it follows the event before it
+    if (s.has("start_s")) s.fail("start_s", "give start_s or start_after_s, not both");
+    e.start_after_s = s.number("start_after_s");
+  } else {
+    e.start_s = s.number("start_s");
+  }
+  if (secondary) s.ignore("start_after_s");
+  if (secondary) e.until_burnout = s.boolean("until_burnout", false);
   if (e.until_burnout && s.has("duration_s")) {
     s.fail("duration_s", "give duration_s or until_burnout = true, not both");
   }

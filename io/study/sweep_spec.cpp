@@ -75,8 +75,8 @@ SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, con
   } catch (const ConfigError& e) {
     throw ConfigError(study.file.string() + ": " + axes_s.key_path("") + ": " + e.what());
   }
-  if (const auto overlap = spec.space.pitch_overlap(study.flight)) {
-    throw ConfigError(study.file.string() + ": " + axes_s.key_path("") + ": " + *overlap);
+  for (const auto& overlap : {spec.space.pitch_overlap(study.flight), spec.space.throttle_overlap(study.flight)}) {
+    if (overlap) throw ConfigError(study.file.string() + ": " + axes_s.key_path("") + ": " + *overlap);
   }
   return spec;
 }

@@ -34,6 +34,24 @@ std::string options_given(const run::OptimizeRequest& a) {
 
 std::string margin_text(double value, double limit) { return fixed_text(100.0 * (1.0 - value / limit), 3) + " %"; }
 
+/// A variable within this fraction of its range of a bound is marked: a person reads 39.99999999999981
+/// of a 40 s bound as the bound; within kNearBoundFraction it is near it.
+constexpr double kAtBoundFraction = 1e-6;
+constexpr double kNearBoundFraction = 0.01;
+/// Significant digits of the optimum's variables in the report.
+constexpr int kShownDigits = 9;
+
+/// "(at min)", "(near max)", or "".
+std::string bound_mark(double x, const Interval& bounds) {
+  const double span = bounds.max - bounds.min;
+  const double to_min = x - bounds.min, to_max = bounds.max - x;
+  const bool lower = to_min <= to_max;
+  const double distance = lower ? to_min : to_max;
+  if (distance <= kAtBoundFraction * span) return lower ? " (at min)" : " (at max)";
+  if (distance <= kNearBoundFraction * span) return lower ? " (near min)" : " (near max)";
+  return "";
+}
+
 void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const FlightConfig& base) {
   const double deg = units::kDegPerRad;
   Table runs;
@@ -51,15 +69,15 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   }
   const OptimizationRun& best = rec.runs[*rec.best_run];
   const FlightResult& r = rec.best_result;
-  std::cout << "\n" << (best.summary.feasible ? "optimum" : "INFEASIBLE: closest miss") << " (run " << *rec.best_run
+  std::cout << "\n" << (rec.best_feasible ? "optimum" : "INFEASIBLE: closest miss") << " (run " << *rec.best_run
             << ", " << best.seed_origin << ", " << to_string(best.summary.termination) << ")\n";
   Table v;
   v.row("variable", "value", "units", "min", "max", "seed");
   for (std::size_t i = 0; i < spec.design.variables.size(); ++i) {
     const DesignDimension& d = spec.design.variables.dimensions()[i];
     const Interval& bounds = std::get<Interval>(d.domain);
-    const bool at_bound = best.summary.x[i] <= bounds.min || best.summary.x[i] >= bounds.max;
-    v.row(d.parameter.key(), number_text(best.summary.x[i]) + (at_bound ? " (at bound)" : ""),
+    // Nine significant digits, as a person reads them; the file holds every digit.
+    v.row(d.parameter.key(), significant_text(best.summary.x[i], kShownDigits) + bound_mark(best.summary.x[i], bounds),
           std::string(d.parameter.units()), number_text(bounds.min), number_text(bounds.max), number_text(best.x0[i]));
   }
   for (std::size_t j = 0; j < spec.integers.size(); ++j) {
@@ -80,12 +98,14 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   t.row("inertial FPA [deg]", fixed_text(r.inertial_fpa_rad * deg, 5), "0", fixed_text(r.fpa_miss_rad * deg, 5),
         "|miss| <= " + fixed_text(f * tol.flight_path_angle_rad * deg, 5));
   const StructuralLimits& lim = base.limits;
-  t.row("max q [Pa]", fixed_text(r.max_dynamic_pressure_pa, 0), fixed_text(lim.max_dynamic_pressure_pa, 0),
+  const double psf = 1.0 / units::kPascalPerPsf;
+  t.row("max q [psf]", fixed_text(r.max_dynamic_pressure_pa * psf, 2), fixed_text(lim.max_dynamic_pressure_pa * psf, 2),
         margin_text(r.max_dynamic_pressure_pa, lim.max_dynamic_pressure_pa), "margin >= 0");
   t.row("max alpha below " + fixed_text(lim.angle_of_attack_ceiling_m / 1000, 0) + " km [deg]", fixed_text(r.max_alpha_rad * deg, 3),
         fixed_text(lim.max_angle_of_attack_rad * deg, 3), margin_text(r.max_alpha_rad, lim.max_angle_of_attack_rad), "margin >= 0");
-  t.row("max q*alpha [Pa rad]", fixed_text(r.max_q_alpha_pa_rad, 1), fixed_text(lim.max_q_alpha_pa_rad, 1),
-        margin_text(r.max_q_alpha_pa_rad, lim.max_q_alpha_pa_rad), "margin >= 0");
+  t.row("max q*alpha [deg psf]", fixed_text(r.max_q_alpha_pa_rad * deg * psf, 1),
+        fixed_text(lim.max_q_alpha_pa_rad * deg * psf, 1), margin_text(r.max_q_alpha_pa_rad, lim.max_q_alpha_pa_rad),
+        "margin >= 0");
   for (const ResultBound& b : spec.design.constraints) {
     for (const ResultColumn& c : result_columns()) {
       if (b.column != c.name) continue;

@@ -384,6 +384,7 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     const FlightDesignProblem& problem = *combos[seeds[*rec.best_run].combination].problem;
     rec.best_history.interval_s = st.output.history_interval_s;
     rec.best_result = fly(problem.config_at(best.summary.x), &rec.best_history);
+    rec.best_feasible = best.summary.feasible && problem.meets_everything(rec.best_result);
     best_base = problem.base();
   }
   if (distributed) {
