@@ -35,6 +35,8 @@ find_package(ZLIB REQUIRED)  # the sweep writer deflates chunks itself, in paral
 # NLopt: Debian libnlopt-dev ships the CMake config "nlopt" (target NLopt::nlopt, the C library with
 # every algorithm); libnlopt-cxx-dev adds the header-only C++ wrapper nlopt.hpp we include.
 find_package(NLopt CONFIG REQUIRED)
+# pagmo2 (ESA): the global searches (engine/optimize/global_search.hpp).
+find_package(Pagmo CONFIG REQUIRED)
 
 # Engine version for provenance: git describe, refreshed at every build (tools/cli/version.cmake).
 set(THEO_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/theo/version.hpp)

@@ -31,10 +31,12 @@ theo_engine_layer(theo_design DEPENDS theo_flight SOURCES
 # sweep/: task-parallel sweeps (oneTBB), shared rises, the post-filter, case ranking.
 theo_engine_layer(theo_sweep DEPENDS theo_design TBB::tbb SOURCES
   sweep/case_ranking.cpp sweep/shared_rises.cpp sweep/sweep_filter.cpp sweep/sweep_runner.cpp)
-# optimize/: NLP solvers (NLopt) and the flight design problem.
-theo_engine_layer(theo_optimize DEPENDS theo_sweep NLopt::nlopt SOURCES
-  optimize/auglag_solver.cpp optimize/flight_design_problem.cpp optimize/nlopt_driver.cpp
-  optimize/nlp_options.cpp optimize/nlp_solver.cpp optimize/seed_ranking.cpp optimize/slsqp_solver.cpp)
+# optimize/: NLP solvers (NLopt), global searches (pagmo2) and the flight design problem.
+theo_engine_layer(theo_optimize DEPENDS theo_sweep NLopt::nlopt Pagmo::pagmo SOURCES
+  optimize/auglag_solver.cpp optimize/cmaes_search.cpp optimize/flight_design_problem.cpp
+  optimize/global_search.cpp optimize/global_search_options.cpp optimize/nlopt_driver.cpp optimize/nlp_options.cpp
+  optimize/nlp_problem.cpp optimize/nlp_solver.cpp
+  optimize/pagmo_driver.cpp optimize/sade_search.cpp optimize/seed_ranking.cpp optimize/slsqp_solver.cpp)
 # analysis/: velocity budgets, optimal staging, surfaces and intersection curves (thesis Chapter 6).
 theo_engine_layer(theo_analysis DEPENDS theo_core SOURCES
   analysis/bracketed_search.cpp analysis/half_stage_budget.cpp analysis/intersection_curves.cpp

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake git libeigen3-dev libtbb-dev libhdf5-dev hdf5-tools libcli11-dev
-          zlib1g-dev catch2 libtomlplusplus-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin python3-h5py python3-numpy python3-matplotlib python3-pandas)
+          zlib1g-dev catch2 libtomlplusplus-dev libnlopt-cxx-dev libpagmo-dev librandom123-dev libopenmpi-dev openmpi-bin python3-h5py python3-numpy python3-matplotlib python3-pandas)
 
 install_missing() {
   local missing=()

@@ -8,6 +8,7 @@
 
 #include "engine/analysis/optimal_staging.hpp"
 #include "engine/core/config_error.hpp"
+#include "engine/optimize/global_search.hpp"
 #include "engine/optimize/nlp_solver.hpp"
 
 namespace {
@@ -173,4 +174,76 @@ TEST_CASE("every NLP method hands each gradient's neighbours to evaluate_batch, 
       CHECK(batches > 0);
     }
   }
+}
+
+TEST_CASE("every global search, polished by SLSQP, finds the Lagrange staging optimum from no start", "[optimize][global]") {
+  const auto exact = theo::analysis::optimal_staging({kStages, kBudgetMS, kPayloadKg});
+  const theo::NlpProblem problem = staging_problem();
+  for (const std::string& algorithm : theo::global_search_algorithms()) {
+    if (algorithm == "none") continue;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      SECTION(algorithm + " seed " + std::to_string(seed)) {
+        theo::GlobalSearchOptions options;
+        options.algorithm = algorithm;
+        options.max_evaluations = 2000;
+        const theo::NlpSummary global = theo::make_global_search(options, {})->search(problem, {}, seed);
+        INFO(global.message);
+        CHECK(global.termination == theo::NlpTermination::Searched);
+        CHECK(global.evaluations <= options.max_evaluations);
+        CHECK(global.evaluated.size() == global.evaluations);
+        // The search improves on its first population (its first history entry) and ends in the
+        // optimum's basin, which the polish then lands on exactly.
+        REQUIRE(global.history.size() >= 2);
+        const auto merit = [&](const theo::NlpIterate& it) { return it.objective + options.penalty * it.violation; };
+        CHECK(merit(global.history.back()) < merit(global.history.front()));
+        const theo::NlpSummary polished = theo::make_nlp_solver({})->solve(problem, global.x);
+        REQUIRE(polished.feasible);
+        CHECK(glow(polished.x) == Approx(exact.glow_kg).epsilon(1e-6));
+      }
+    }
+  }
+}
+
+TEST_CASE("a global search is its seed's: the same seed flies the same points, another seed others", "[optimize][global]") {
+  const theo::NlpProblem problem = staging_problem();
+  for (const std::string& algorithm : {std::string("cmaes"), std::string("sade")}) {
+    theo::GlobalSearchOptions options;
+    options.algorithm = algorithm;
+    options.max_evaluations = 300;
+    const auto search = theo::make_global_search(options, {});
+    const std::vector<std::vector<double>> starts{{1.0e6, 5.0e5}};
+    const theo::NlpSummary a = search->search(problem, starts, 7), b = search->search(problem, starts, 7);
+    const theo::NlpSummary c = search->search(problem, starts, 8);
+    REQUIRE(a.evaluated.size() == b.evaluated.size());
+    for (std::size_t i = 0; i < a.evaluated.size(); ++i) CHECK(a.evaluated[i].x == b.evaluated[i].x);
+    CHECK(a.x == b.x);
+    CHECK(a.evaluated.back().x != c.evaluated.back().x);
+    // The start is in the first population, exactly.
+    bool started = false;
+    for (const auto& e : a.evaluated) started = started || e.x == starts[0];
+    CHECK(started);
+  }
+  CHECK(theo::search_stream_seed(1, 0, 0) != theo::search_stream_seed(1, 0, 1));
+  CHECK(theo::search_stream_seed(1, 0, 1) != theo::search_stream_seed(1, 1, 0));
+}
+
+TEST_CASE("a global search stops at its next evaluation when interrupted and keeps its best", "[optimize][global]") {
+  std::atomic<bool> stop{false};
+  theo::GlobalSearchOptions options;
+  options.algorithm = "cmaes";
+  options.stop = &stop;
+  theo::NlpProblem problem = staging_problem();
+  const auto evaluate = problem.evaluate;
+  int calls = 0;
+  problem.evaluate = [&](std::span<const double> x) {
+    if (++calls >= 50) stop = true;
+    return evaluate(x);
+  };
+  const theo::NlpSummary s = theo::make_global_search(options, {})->search(problem, {}, 1);
+  CHECK(s.termination == theo::NlpTermination::Interrupted);
+  CHECK(s.evaluations == 50);
+  CHECK(s.values.defined);
+  theo::GlobalSearchOptions bad;
+  bad.algorithm = "annealing";
+  CHECK_THROWS_WITH(theo::make_global_search(bad, {}), Catch::Contains("global: must be one of \"none\", \"cmaes\", \"sade\""));
 }

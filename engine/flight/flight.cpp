@@ -160,9 +160,9 @@ void FlightRun::track_extremes(const ode::DenseStep<kStateSize>& d, const Flight
   track_extremes(d, y_end);
 }
 
-double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m2) const {
+double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m2, double alpha_rad) const {
   switch (k) {
-    case kLiftoff: return 1.0;
+    case kPhase: return s_.mode.realigning ? realignment_witness(alpha_rad) : 1.0;
     case kJettison: return s_.mode.shroud_attached ? heating_w_m2 - c_.shroud.jettison_heating_w_m2 : 1.0;
     case kGroundImpact: return altitude_m + 0.01;  // 1 cm below the pad
     default: {
@@ -179,9 +179,9 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
   // kinematic quantities only (heating, altitude), so event location costs no forces.
   const bool lifted_off = s_.mode.lifted_off;
   const FlightPoint& p = lifted_off ? kinematic_point(t, y) : point(t, y);
-  for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2);
+  for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2, p.alpha_rad);
   if (!lifted_off) {
-    g[kLiftoff] = dyn_.pad_weight_minus_thrust_n(p);
+    g[kPhase] = dyn_.pad_weight_minus_thrust_n(p);
     g[kJettison] = g[kGroundImpact] = 1.0;  // no heating or fall on the pad
   }
 }
@@ -192,11 +192,12 @@ double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
     witness(t, y, g);
     return g[k];
   }
-  // Only the quantity g_k reads is computed (witness_in_flight ignores the other).
+  // Only the quantity g_k reads is computed (witness_in_flight ignores the others).
+  if (k == kPhase && s_.mode.realigning) return realignment_witness(kinematic_point(t, y).alpha_rad);
   const bool reads_heating = k == kJettison && s_.mode.shroud_attached;
   const bool reads_altitude = k == kGroundImpact || k == kAlphaCeiling;
   return witness_in_flight(k, reads_altitude ? dyn_.altitude_m(y) : kNaN,
-                           reads_heating ? dyn_.heating_w_m2(y, s_.mode, s_.cursors) : kNaN);
+                           reads_heating ? dyn_.heating_w_m2(y, s_.mode, s_.cursors) : kNaN, kNaN);
 }
 
 void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot) {
@@ -204,14 +205,16 @@ void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<
     gdot.fill(kNaN);
     return;
   }
-  const double altitude_rate_m_s = dyn_.altitude_rate_m_s(point(t, y));
-  gdot[kLiftoff] = 0.0;  // the constant 1 after lift-off
+  const FlightPoint& p = point(t, y);
+  const double altitude_rate_m_s = dyn_.altitude_rate_m_s(p);
+  // Alpha while realigning (d|alpha|/dt signed as alpha), else the constant 1.
+  gdot[kPhase] = s_.mode.realigning ? realignment_witness(std::copysign(cache_rates().abs_alpha_rad_s, p.alpha_rad)) : 0.0;
   gdot[kJettison] = s_.mode.shroud_attached ? cache_rates().heating_w_m2_s : 0.0;
   gdot[kGroundImpact] = altitude_rate_m_s;
   gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
 }
 
-void FlightRun::apply(const TimeEvent& e, double pitch_now_rad) {
+void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_after_rad) {
   const Vehicle& veh = c_.vehicle;
   FlightMode& mode = s_.mode;
   FlightResult& out = s_.out;
@@ -240,10 +243,18 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad) {
           throttle_change_throttle(e.index);
       break;
     case TimeEventKind::PitchEnd:
-      mode.attitude = Attitude::GravityTurn;
       if (e.index == 0) {
         mode.pitch_in_launch_plane = false;
         out.primary_pitch_end_s = t;
+      }
+      if (c_.pitch.realignment_rate_rad_s > 0.0 && alpha_after_rad != 0.0) {
+        // Toward the velocity at the realignment rate from delta now, in v_rel's vertical plane,
+        // until alpha is 0 (witness kPhase).
+        const double rate = c_.pitch.realignment_rate_rad_s;
+        mode.start_pitch(t, pitch_now_rad, alpha_after_rad > 0.0 ? -rate : rate);
+        mode.realigning = true;
+      } else {
+        mode.attitude = Attitude::GravityTurn;
       }
       break;
     case TimeEventKind::PitchStart: {
@@ -316,9 +327,12 @@ void FlightRun::apply_state_event(int event) {
     return;
   }
   sample(s_.t_s, s_.y);
-  if (event == kLiftoff) {
+  if (event == kPhase && !s_.mode.lifted_off) {
     s_.mode.lifted_off = true;
     s_.out.liftoff_time_s = s_.t_s;
+  } else if (event == kPhase) {  // realigned: alpha is 0, the gravity turn goes on from here
+    s_.mode.attitude = Attitude::GravityTurn;
+    s_.mode.realigning = false;
   } else if (event == kJettison) {
     s_.mode.shroud_attached = false;
     s_.y[idx::mass] -= c_.vehicle.shroud_mass_kg;
@@ -336,11 +350,15 @@ void FlightRun::apply_time_events() {
   sample(t, s_.y);
   // delta before the events of this instant (a pitch event starts from it); only a pitch start
   // needs it, so it is not computed at the many thrust-curve breakpoints.
-  bool pitch_starts = false;  // events are sorted by time: only this instant's are looked at
+  bool pitch_starts = false, realigns = false;  // events are sorted by time: only this instant's are looked at
   for (std::size_t i = s_.next_event; i < events_.size() && events_[i].t_s <= t; ++i) {
     pitch_starts = pitch_starts || events_[i].kind == TimeEventKind::PitchStart;
+    realigns = realigns || (events_[i].kind == TimeEventKind::PitchEnd && c_.pitch.realignment_rate_rad_s > 0.0);
   }
-  const double pitch_now = pitch_starts ? pitch_angle_rad(point(t, s_.y)) : kNaN;
+  const double pitch_now = pitch_starts || realigns ? pitch_angle_rad(point(t, s_.y)) : kNaN;
+  // A pitch event's end leaves the body axis at delta in v_rel's own vertical plane: alpha is
+  // delta minus the relative flight-path angle.
+  const double alpha_after = realigns ? pitch_now - relative_flight_path_angle_rad(point(t, s_.y)) : kNaN;
   bool applied = false, rhs_continuous = true;
   while (s_.next_event < events_.size() && events_[s_.next_event].t_s <= t) {
     const TimeEvent& e = events_[s_.next_event++];
@@ -355,7 +373,7 @@ void FlightRun::apply_time_events() {
       s_.done = true;
       return;
     }
-    apply(e, pitch_now);
+    apply(e, pitch_now, alpha_after);
     applied = true;
     rhs_continuous = rhs_continuous && keeps_rhs_continuous(e);
   }

@@ -66,6 +66,11 @@ double pitch_angle_rad(const FlightPoint& p) {
   return std::atan2(vertical, (p.body_axis - vertical * p.up).norm());
 }
 
+double relative_flight_path_angle_rad(const FlightPoint& p) {
+  const double vertical = p.v_rel.dot(p.up);
+  return std::atan2(vertical, (p.v_rel - vertical * p.up).norm());
+}
+
 void FlightDynamics::evaluate_kinematics(double t, const FlightStateVector& y, const FlightMode& mode,
                                          FlightCursors& cur, FlightPoint& p) const {
   // Computed in locals and stored to `p` as they are found, never read back from it: `p` might

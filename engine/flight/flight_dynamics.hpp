@@ -58,6 +58,9 @@ struct FlightMode {
   double pitch_start_rad = 0.0;       ///< delta at the event start [rad]
   SineCosine pitch_start_sc{0.0, 1.0};  ///< sin, cos of pitch_start_rad [-] (the pitch law adds to it)
   double pitch_rate_rad_s = 0.0;      ///< current pitch rate [rad/s]
+  /// Pitching toward the relative velocity at the realignment rate after a pitch event's end
+  /// (PitchProgram::realignment_rate_rad_s), until alpha is 0.
+  bool realigning = false;
 
   /// Enters a pitch event at t [s] from pitch angle delta [rad] at `rate` [rad/s] (sets the four
   /// pitch fields together, so the angle and its sine and cosine cannot disagree).
@@ -67,6 +70,7 @@ struct FlightMode {
     pitch_start_rad = delta_rad;
     pitch_start_sc = sine_cosine(delta_rad);
     pitch_rate_rad_s = rate_rad_s;
+    realigning = false;
   }
 };
 
@@ -127,6 +131,9 @@ struct KinematicRates {
 
 /// Pitch angle delta [rad]: body-axis elevation above the local horizontal.
 double pitch_angle_rad(const FlightPoint& p);
+/// Relative flight-path angle gamma [rad]: v_rel's elevation above the local horizontal (as
+/// pitch_angle_rad measures the body axis', so delta - gamma is alpha in v_rel's vertical plane).
+double relative_flight_path_angle_rad(const FlightPoint& p);
 
 /// A liquid core stage's engines at each throttle it runs at: [0] at the stage's own throttle,
 /// [k + 1] at its throttle_events[k]'s level, with their mass flows [kg/s].

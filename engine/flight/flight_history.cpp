@@ -76,6 +76,7 @@ FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const
   s.vz_m_s = p.v.z();
   s.phase = !mode.lifted_off ? 0.0
             : mode.attitude == Attitude::Vertical ? 1.0
+            : mode.realigning                      ? 4.0
             : mode.attitude == Attitude::Pitching ? 2.0
                                                   : 3.0;
   return s;
@@ -130,7 +131,7 @@ std::span<const HistoryColumn> history_columns() {
       {"velocity_north_m_s", "m/s", "Earth-relative velocity, geodetic north", &S::velocity_north_m_s},
       {"velocity_east_m_s", "m/s", "Earth-relative velocity, east", &S::velocity_east_m_s},
       {"velocity_down_m_s", "m/s", "Earth-relative velocity, down along the ellipsoid normal", &S::velocity_down_m_s},
-      {"phase", "1", "0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn", &S::phase},
+      {"phase", "1", "0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning with the velocity at the realignment rate", &S::phase},
   }};
   return columns;
 }

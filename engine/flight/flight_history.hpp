@@ -24,7 +24,7 @@ struct FlightSample {
   double x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s;
   double earth_fixed_x_m, earth_fixed_y_m, earth_fixed_z_m;
   double velocity_north_m_s, velocity_east_m_s, velocity_down_m_s;  ///< Earth-relative, geodetic NED
-  double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn
+  double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning
 };
 
 /// Builds a sample from a flight point and its state vector; `planet` gives the ellipsoid of the

@@ -38,7 +38,10 @@ constexpr int throttle_change_index(int stage, int throttle) { return 2 * thrott
 constexpr int throttle_change_stage(int index) { return index % 2 + 1; }
 constexpr int throttle_change_throttle(int index) { return index / 2; }
 
-enum Witness : int { kLiftoff = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
+/// The witness functions. kPhase is the current phase's own: the pad balance (apparent weight minus
+/// thrust) before lift-off, alpha while realigning with the velocity (FlightMode::realigning), else
+/// the constant 1 (one slot for both, so a flight pays for no witness it does not need).
+enum Witness : int { kPhase = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
 
 /// The quantities whose maxima the flight reports, in StepMaxima order.
 enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
@@ -223,9 +226,13 @@ class FlightRun {
   void on_step(const ode::DenseStep<kStateSize>& d);
   /// The witness functions at (t, y) (Witness order).
   void witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g);
-  /// Witness k after lift-off from the altitude [m] and the heating [W/m^2] it reads (the one
-  /// formula of each, for `witness` and `witness_value`).
-  double witness_in_flight(int k, double altitude_m, double heating_w_m2) const;
+  /// Witness k after lift-off from the altitude [m], the heating [W/m^2] and alpha [rad] it reads
+  /// (the one formula of each, for `witness` and `witness_value`).
+  double witness_in_flight(int k, double altitude_m, double heating_w_m2, double alpha_rad) const;
+  /// Alpha [rad] (or its rate) as the realignment's witness: positive from its start, where
+  /// alpha's sign is opposite the pitch rate's, through 0 where the body axis meets the velocity
+  /// (state events are crossings from > 0 to <= 0).
+  double realignment_witness(double alpha_rad) const { return s_.mode.pitch_rate_rad_s < 0.0 ? alpha_rad : -alpha_rad; }
   /// Witness k alone at (t, y), bit for bit `witness`'s g[k]: after lift-off, off the cached point,
   /// from the altitude or the heating only (FlightDynamics::altitude_m, heating_w_m2) instead of
   /// the whole kinematics, which locating an event or searching a dip would otherwise evaluate at
@@ -241,7 +248,9 @@ class FlightRun {
   void apply_state_event(int event);
   /// Applies every time event at the current instant, in kind order, and ends the flight at final burnout.
   void apply_time_events();
-  void apply(const TimeEvent& e, double pitch_now_rad);
+  /// `pitch_now_rad`: delta before the instant's events, `alpha_after_rad`: alpha a pitch event's
+  /// end leaves (delta minus the relative flight-path angle), each NaN where no event needs it.
+  void apply(const TimeEvent& e, double pitch_now_rad, double alpha_after_rad);
 
   const FlightConfig& c_;
   const std::shared_ptr<const VehicleRun> vehicle_;

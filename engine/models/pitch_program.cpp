@@ -66,6 +66,7 @@ std::optional<FieldViolation> PitchProgram::violation() const {
     if (auto v = secondary[i].violation()) return prefixed("secondary[" + std::to_string(i) + "]", std::move(v));
   }
   if (primary.start_after_s) return FieldViolation{"primary.start_after_s", *primary.start_after_s, "unset: only a secondary event follows another"};
+  if (auto v = range_violation("realignment_rate_rad_s", realignment_rate_rad_s, kRealignmentRate)) return v;
   const int i = first_overlap();
   if (i < 0) return std::nullopt;
   const std::vector<PitchEvent> all = resolved();

@@ -39,6 +39,13 @@ struct PitchEvent {
 struct PitchProgram {
   PitchEvent primary;
   std::vector<PitchEvent> secondary;  ///< in time order, not overlapping, after the primary
+  /// How the body axis returns to the relative velocity when a pitch event ends into the gravity
+  /// turn: 0 is the thesis's model, at once (alpha jumps to 0: on configuration A's optimum from
+  /// -3 deg); otherwise it pitches at this rate [rad/s] toward the velocity, the attitude
+  /// continuous and alpha tracked, until alpha is 0 (a located event), so that a design cannot rest
+  /// on an instantaneous turn.
+  double realignment_rate_rad_s = 0.0;
+  static constexpr ValueRange kRealignmentRate = ranges::kNonNegative;
 
   /// All events in time order (primary first) with their starts resolved: a chained event starts
   /// its gap after the event before it ends. The ends of `until_burnout` events stay infinite.
@@ -51,7 +58,7 @@ struct PitchProgram {
   /// overlaps it; a chained one never overlaps the event before it), or -1 if there is none.
   int first_overlap() const;
   /// The first rule broken, the field named by its path from here ("secondary[2].start_s"): each
-  /// event's ranges; the primary event may not run until burnout; events in time order and
+  /// event's ranges, realignment_rate_rad_s; the primary event may not run until burnout; events in time order and
   /// disjoint (the one statement of that rule's message). None when every rule holds.
   std::optional<FieldViolation> violation() const;
   /// The name of event `i` of events(): "pitch.primary", "pitch.secondary[0]", ... (its study key).

@@ -9,14 +9,6 @@
 
 namespace theo {
 
-double constraint_violation(const NlpValues& v, double equality_tolerance, double inequality_tolerance) {
-  if (!v.defined) return std::numeric_limits<double>::infinity();
-  double worst = 0.0;
-  for (double h : v.equality) worst = std::max(worst, std::abs(h) - equality_tolerance);
-  for (double g : v.inequality) worst = std::max(worst, g - inequality_tolerance);
-  return std::isnan(worst) ? std::numeric_limits<double>::infinity() : worst;
-}
-
 namespace {
 
 /// A point as the method sees it: values (with the undefined-point recovery applied) and, if

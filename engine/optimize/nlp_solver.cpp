@@ -10,6 +10,7 @@ const char* to_string(NlpTermination t) {
     case NlpTermination::SeedUndefined: return "seed_undefined";
     case NlpTermination::Failure: return "failure";
     case NlpTermination::Interrupted: return "interrupted";
+    case NlpTermination::Searched: return "searched";
   }
   return "failure";
 }

@@ -53,6 +53,7 @@ enum class NlpTermination {
   SeedUndefined,    ///< the model gives no values at the starting point
   Failure,          ///< the method gave up (roundoff, invalid step); message says why
   Interrupted,      ///< NlpOptions::stop was raised: the best point so far (the seed if none was flown)
+  Searched,         ///< a global search spent its budget: its best point seeds a local run
 };
 const char* to_string(NlpTermination t);
 

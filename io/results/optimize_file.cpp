@@ -90,7 +90,7 @@ void write_runs(const hdf5::File& f, const OptimizationRecord& rec) {
     t.add({v.key, hdf5::ElementType::float64, v.units, v.integer ? "enumerated value of the run" : "value at the run's best point"});
   }
   t.add(integer_column("termination", "why the run stopped: 0 converged, 1 infeasible, 2 evaluation_limit, "
-                                      "3 seed_undefined, 4 failure, 5 interrupted"));
+                                      "3 seed_undefined, 4 failure, 5 interrupted, 6 searched (a global search)"));
   t.add({"feasible", hdf5::ElementType::int8, "1", "1: the best point meets every target and limit"});
   t.add({"violation", hdf5::ElementType::float64, "1",
          "largest constraint excess at the best point (scaled: misses over their bands, limits over themselves)"});
@@ -114,6 +114,7 @@ void write_runs(const hdf5::File& f, const OptimizationRecord& rec) {
   for (std::size_t r = 0; r < rec.runs.size(); ++r) {
     const OptimizationRun& run = rec.runs[r];
     const hdf5::Group g = hdf5::Group::create(runs, "run_" + std::to_string(r));
+    g.set_attribute("method", std::string_view(run.method));
     g.set_attribute("seed_origin", std::string_view(run.seed_origin));
     g.set_attribute("termination", std::string_view(to_string(run.summary.termination)));
     g.set_attribute("message", std::string_view(run.summary.message));
@@ -156,6 +157,8 @@ void write_optimization_file(const std::filesystem::path& path, const Study& stu
     f.set_attribute("target_fraction", rec.target_fraction);
     f.set_attribute("options_given", std::string_view(rec.options_given));
     f.set_attribute("seed_source", std::string_view(rec.seed_source));
+    f.set_attribute("global_algorithm", std::string_view(rec.global_algorithm));
+    f.set_attribute("seed", static_cast<std::int64_t>(rec.seed));
     f.set_attribute("threads", static_cast<std::int64_t>(rec.threads));
     f.set_attribute("trajectories", static_cast<std::int64_t>(trajectory_count(rec)));
     f.set_attribute("wall_time_s", rec.wall_time_s);

@@ -4,7 +4,8 @@
 ///   /                    attributes: creator, file_kind = "optimization", format_version, engine
 ///                        version, study text, resolved study, overrides, created_utc, objective,
 ///                        algorithm, target_fraction, options_given, threads, seed_source,
-///                        trajectories, wall_time_s, best_run (-1: none), best_feasible; under
+///                        trajectories, wall_time_s, best_run (-1: none), best_feasible,
+///                        global_algorithm and seed; under
 ///                        MPI also mpi_ranks and mpi_hosts (one line per rank)
 ///   /evaluations/<col>   every trajectory flown, in a deterministic order (seed sweep cases first,
 ///                        then run by run in solver order): run (-1 for the seed sweep), iteration,
@@ -13,9 +14,10 @@
 ///   /runs/<col>          one row per run (integer combination x seed): run, each variable's seed
 ///                        and final value, termination code, feasible, violation, objective,
 ///                        trajectories; /runs attributes name the termination codes
-///   /runs/run_<k>/history/<col>   the run's solver calls: iteration, each variable, objective
-///                        (scaled, as the solver saw it), violation, defined; group attributes
-///                        seed_origin, termination, message (why it stopped)
+///   /runs/run_<k>/history/<col>   the run's solver calls (a global search: its generations, each
+///                        one's best point so far): iteration, each variable, objective (scaled,
+///                        as the solver saw it), violation, defined; group attributes method
+///                        ("slsqp", "cmaes", ...), seed_origin, termination, message (why it stopped)
 ///   /best                the best design re-flown with its full history (a `theo fly` group),
 ///                        attributes run and one per variable
 #include <filesystem>
@@ -38,6 +40,7 @@ struct OptimizationVariable {
 };
 
 struct OptimizationRun {
+  std::string method;                  ///< the local solver ("slsqp") or the global search ("cmaes")
   std::vector<double> integer_values;  ///< this run's combination, in integer-variable order
   std::string seed_origin;             ///< "study", "seed sweep case 12", "results.h5 row 345"
   std::vector<double> x0;              ///< continuous variables at the seed
@@ -55,6 +58,8 @@ struct SeedSweepFlight {
 struct OptimizationRecord {
   std::vector<OptimizationVariable> variables;  ///< continuous first, then integer
   std::string objective, algorithm, options_given, seed_source;
+  std::string global_algorithm = "none";  ///< the global search before the local runs ("none": seeds go straight to them)
+  std::uint64_t seed = 0;                 ///< the global searches' random streams (GlobalSearchOptions::seed)
   double target_fraction = 0.0;
   int threads = 1;           ///< oneTBB threads (per rank under MPI)
   int mpi_ranks = 0;         ///< MPI ranks of the run; 0: one process (no mpi_* attributes)

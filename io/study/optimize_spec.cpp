@@ -117,6 +117,7 @@ void read_constraints(const TomlSection& cs, const toml::table& table, OptimizeS
 std::optional<FieldViolation> OptimizeSpec::violation() const {
   if (auto v = design.violation()) return v;
   if (auto v = solver.violation()) return v;
+  if (auto v = global.violation()) return v;
   if (auto v = range_violation("seeds", double(seeds), kSeeds)) return v;
   if (!seed_sweep) return std::nullopt;
   for (const DesignDimension& axis : seed_sweep->space.dimensions()) {
@@ -147,6 +148,12 @@ OptimizeSpec read_optimize_spec(const Study& study) {
   spec.solver.max_evaluations =
       static_cast<std::size_t>(s.integer_at_least("max_evaluations", long(spec.solver.max_evaluations), 1));
   spec.seeds = static_cast<std::size_t>(s.integer_at_least("seeds", long(spec.seeds), 1));
+  GlobalSearchOptions& g = spec.global;
+  g.algorithm = s.string("global", g.algorithm);
+  g.max_evaluations = static_cast<std::size_t>(s.integer_at_least("global_evaluations", long(g.max_evaluations), 1));
+  g.islands = static_cast<std::size_t>(s.integer_at_least("islands", long(g.islands), 1));
+  g.penalty = s.number("penalty", g.penalty);
+  g.seed = static_cast<std::uint64_t>(s.integer_at_least("seed", long(g.seed), 0));
   spec.design.inequality_tolerance = spec.solver.inequality_tolerance;
   if (const auto cs = s.optional_section("constraints")) read_constraints(*cs, *(*opt)["constraints"].as_table(), spec);
   if (const auto ss = s.optional_section("seed_sweep")) {

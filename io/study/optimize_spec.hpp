@@ -8,6 +8,11 @@
 ///   algorithm = "slsqp"                   # or "auglag" (engine/optimize/nlp_solver.hpp)
 ///   max_evaluations = 3000                # trajectories per seed, gradients included
 ///   seeds = 4                             # best K cases of the seed sweep (or --seeds file) to optimize
+///   global = "cmaes"                      # or "sade", "none" (engine/optimize/global_search.hpp): a global
+///   islands = 2                           # search per island and integer combination first (the seed
+///   global_evaluations = 3000             # sweep's best cases in its first population), each
+///   penalty = 10.0                        # island's best point then polished by `algorithm`
+///   seed = 1                              # the searches' random streams (--seed overrides)
 ///   [optimize.variables]                  # any key of the design-parameter registry
 ///   "vehicle.stage1.propellant_mass_kg" = { min = 3.0e5, max = 9.0e5 }
 ///   "vehicle.boosters.count" = { values = [2, 3, 4] }   # integer keys: every combination optimized
@@ -22,6 +27,7 @@
 #include <vector>
 
 #include "engine/optimize/flight_design_problem.hpp"
+#include "engine/optimize/global_search.hpp"
 #include "engine/optimize/nlp_solver.hpp"
 #include "io/study/study.hpp"
 #include "io/study/sweep_spec.hpp"
@@ -34,13 +40,14 @@ struct OptimizeSpec {
   /// outermost) is a problem of its own.
   DesignSpace integers;
   NlpOptions solver;
+  GlobalSearchOptions global;           ///< "none": the seeds go straight to the local solver
   std::size_t seeds = 4;                ///< seeds optimized per integer combination
   std::optional<SweepSpec> seed_sweep;  ///< sweep axes over continuous variables, within their bounds
 
   static constexpr ValueRange kSeeds = ranges::kCount;
   /// The first rule broken, the field named by its path from [optimize] ("target_fraction",
   /// "max_evaluations", "variables.<key>.max", "seed_sweep.<key>", "seeds"): the design spec's,
-  /// the solver's, the seed count, and every seed-sweep axis a continuous variable with its
+  /// the solver's, the global search's ("global", "islands", ...), the seed count, and every seed-sweep axis a continuous variable with its
   /// values inside the variable's bounds. None when every rule holds.
   std::optional<FieldViolation> violation() const;
 };

@@ -45,6 +45,7 @@ constexpr KeyRename kEdgeKeys[] = {
     {"integrator.fixed_step_s", "integrator.step_s"},
     {"max_flight_time_s", "integrator.max_flight_time_s"},
     {"shroud.jettison_heating_w_m2", "shroud.jettison_heating_btu_ft2_s"},
+    {"pitch.realignment_rate_rad_s", "pitch.realignment_rate_deg_s"},
     {"*.rate_rad_s", "*.rate_deg_s"},
 };
 /// An unpowered body states its mass and reference area (read_unpowered_body).
@@ -284,6 +285,7 @@ PitchProgram read_pitch(const TomlSection& s) {
   PitchProgram p;
   p.primary = read_pitch_event(s.section("primary"), false);
   for (const TomlSection& e : s.section_array("secondary")) p.secondary.push_back(read_pitch_event(e, true));
+  p.realignment_rate_rad_s = s.number("realignment_rate_deg_s", p.realignment_rate_rad_s / kDeg) * kDeg;
   s.finish();
   return p;
 }

@@ -36,6 +36,8 @@ std::vector<StudyKey> make_keys() {
   const std::string required = "required";
   std::string algorithms;
   for (const std::string& a : nlp_algorithms()) algorithms += (algorithms.empty() ? "" : ", ") + a;
+  std::string global_algorithms;
+  for (const std::string& a : global_search_algorithms()) global_algorithms += (global_algorithms.empty() ? "" : ", ") + a;
   return {
       {"study", "name", "string", "", "", required, "the study's name, recorded in every output file"},
       {"study", "description", "string", "", "", "\"\"", "free text"},
@@ -105,6 +107,7 @@ std::vector<StudyKey> make_keys() {
       {"vehicle.stage1|stage2.throttle_events[i]", "level", "number", "1", ThrottleEvent::kLevel.text(), required, "fraction of rated vacuum thrust; the burn lasts as long as the propellant; design key"},
       {"pitch", "primary", "table", "", "", required, "the primary pitch event (ends the vertical rise)"},
       {"pitch", "secondary", "array of tables", "", "", "", "secondary pitch events, in time order, disjoint"},
+      {"pitch", "realignment_rate_deg_s", "number", "deg/s", PitchProgram::kRealignmentRate.text(), "0", "0: at a pitch event's end the body axis turns onto the velocity at once (thesis); else it pitches there at this rate, alpha tracked"},
       {"pitch.primary", "start_s", "number", "s", PitchEvent::kStart.text(), required, "mission time since ignition; design key"},
       {"pitch.primary", "duration_s", "number", "s", PitchEvent::kDuration.text(), required, "design key"},
       {"pitch.primary", "rate_deg_s", "number", "deg/s", PitchEvent::kRate.text(), required, "negative pitches over; design key"},
@@ -134,6 +137,11 @@ std::vector<StudyKey> make_keys() {
       {"optimize", "algorithm", "one of " + algorithms, "", "", optimize.solver.algorithm, "NLopt method"},
       {"optimize", "max_evaluations", "integer", "", NlpOptions::kMaxEvaluations.text(), number_text(double(optimize.solver.max_evaluations)), "trajectories per seed, gradients included"},
       {"optimize", "seeds", "integer", "", OptimizeSpec::kSeeds.text(), number_text(double(optimize.seeds)), "best cases of the seed sweep (or --seeds file) optimized per integer combination"},
+      {"optimize", "global", "one of " + global_algorithms, "", "", optimize.global.algorithm, "a global search (pagmo2) before the local solver: its best points are the seeds"},
+      {"optimize", "global_evaluations", "integer", "", GlobalSearchOptions::kMaxEvaluations.text(), number_text(double(optimize.global.max_evaluations)), "trajectories per global search (island)"},
+      {"optimize", "islands", "integer", "", GlobalSearchOptions::kIslands.text(), number_text(double(optimize.global.islands)), "independent global searches per integer combination, each polished"},
+      {"optimize", "penalty", "number", "1", GlobalSearchOptions::kPenalty.text(), shown(optimize.global.penalty), "merit = objective + penalty x violation (scaled units)"},
+      {"optimize", "seed", "integer", "", ">= 0", number_text(double(optimize.global.seed)), "random streams of the global searches (theo optimize --seed overrides)"},
       {"optimize", "variables", "table", "", "", required, "what the optimizer varies"},
       {"optimize", "seed_sweep", "table", "", "", "", "a coarse sweep over continuous variables whose best cases seed the optimizer"},
       {"optimize", "constraints", "table", "", "", "", "bounds on result columns"},

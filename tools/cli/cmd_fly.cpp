@@ -38,6 +38,12 @@ struct FlyArgs {
   bool overwrite = false;
 };
 
+/// Which realignment the flight used at its pitch events' ends ([pitch] realignment_rate_deg_s).
+std::string realignment_text(const PitchProgram& p) {
+  if (p.realignment_rate_rad_s == 0.0) return "ends onto the velocity at once (thesis)";
+  return "ends pitching onto the velocity at " + fixed_text(p.realignment_rate_rad_s * units::kDegPerRad, 2) + " deg/s";
+}
+
 void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
   const double deg = units::kDegPerRad;
   const double psf = 1.0 / units::kPascalPerPsf;
@@ -90,7 +96,8 @@ void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
   t.row("worst miss / tolerance", fixed_text(r.worst_miss_fraction, 3), "-",
         r.success_at_tolerance_edge ? "success AT THE EDGE of a tolerance band" : "");
   t.row("lift-off", fixed_text(r.liftoff_time_s, 3), "s", "");
-  t.row("primary pitch", fixed_text(r.primary_pitch_start_s, 3) + " - " + fixed_text(r.primary_pitch_end_s, 3), "s", "");
+  t.row("primary pitch", fixed_text(r.primary_pitch_start_s, 3) + " - " + fixed_text(r.primary_pitch_end_s, 3), "s",
+        realignment_text(st.flight.pitch));
   t.row("booster separation", fixed_text(r.booster_separation_s, 3), "s", "");
   t.row("stage separation", fixed_text(r.stage_separation_s, 3), "s", "");
   t.row("shroud jettison", fixed_text(r.shroud_jettison_s, 3), "s", "");

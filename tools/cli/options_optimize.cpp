@@ -22,6 +22,10 @@ void register_optimize(CLI::App& app, Action& action, run::TaskRanks* ranks) {
          "under MPI: spread a gradient's flights over idle ranks only if the part given away would take at least "
          "this long (default " + number_text(run::kDefaultMinSpread_s * 1e3) + "; 0: always)")
       ->check(CLI::Range(0.0, 1.0e6));
+  cmd->add_option_function<std::uint64_t>(
+      "--seed", [a](std::uint64_t seed) { a->seed = seed; },
+      "random streams of the global search (default: optimize.seed); the same seed gives the same file on any "
+      "thread or rank count");
   cmd->add_flag("--overwrite", a->overwrite, "replace an existing results file");
   cmd->add_option("--set", a->sets, "override a study value: key.path=value (repeatable)");
   cmd->callback([a, &action, ranks] { action = [a, ranks] { return file_commands().optimize(*a, ranks); }; });

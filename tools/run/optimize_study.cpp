@@ -12,6 +12,7 @@
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
+#include "engine/optimize/global_search.hpp"
 #include "engine/optimize/seed_ranking.hpp"
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/files/atomic_output.hpp"
@@ -222,6 +223,24 @@ TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combina
   return encode_run_outcome(run);
 }
 
+/// One global search (a task on any rank): island `island` of its combination, its flights and
+/// the objective at its best point.
+TaskBytes search_island(const OptimizeSpec& spec, const std::vector<Combination>& combos, const TaskBytes& input,
+                        const std::atomic<bool>* stop) {
+  const SearchTask task = decode_search_task(input);
+  const FlightDesignProblem& problem = *combos.at(task.combination).problem;
+  GlobalSearchOptions options = spec.global;
+  options.stop = stop;
+  OptimizationRun run;
+  run.summary = make_global_search(options, spec.solver)
+                    ->search(problem.nlp(), task.starts,
+                             search_stream_seed(spec.global.seed, task.combination, task.island));
+  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
+  run.objective = run.summary.evaluated.empty() ? NAN
+                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
+  return encode_run_outcome(run);
+}
+
 /// A run interrupted before it started: its seed, no trajectory.
 NlpSummary not_started(const std::vector<double>& x0) {
   NlpSummary s;
@@ -248,6 +267,65 @@ std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, Ob
   return best;
 }
 
+/// Runs `inputs` (one per run of `rec.runs` from `first` on) through `tasks`, filling each run as it
+/// finishes; a run that never started is recorded `interrupted` at its seed.
+void run_tasks(const char* phase, const std::vector<TaskBytes>& inputs, const TaskWork& work, const PieceWork& pieces,
+               std::size_t first, OptimizationRecord& rec, TaskRanks& tasks, std::ostream& progress) {
+  std::vector<bool> ran(inputs.size(), false);
+  std::size_t finished = 0;
+  tasks.lead(phase, inputs, work, pieces, interrupt_flag(), [&](std::size_t i, TaskBytes bytes, int) {
+    OptimizationRun& run = rec.runs[first + i];
+    decode_run_outcome(bytes, run);
+    ran[i] = true;
+    progress << "  run " << first + i << " done (" << ++finished << "/" << inputs.size()
+             << "): " << to_string(run.summary.termination) << ", " << run.summary.evaluations << " trajectories\n";
+  });
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (ran[i]) continue;
+    rec.runs[first + i].summary = not_started(rec.runs[first + i].x0);
+    rec.runs[first + i].objective = NAN;
+  }
+}
+
+/// The global phase: `islands` searches per integer combination, each a run of the record, their
+/// first populations holding that combination's `seeds`; returns the seeds of the local runs:
+/// each search's best point (none from a search that flew nothing).
+std::vector<Seed> global_searches(const OptimizeSpec& spec, const std::vector<Combination>& combos,
+                                  const std::vector<Seed>& seeds, const TaskWork& search, OptimizationRecord& rec,
+                                  std::vector<std::size_t>& run_combination, TaskRanks& tasks, std::ostream& out,
+                                  std::ostream& progress) {
+  out << "global search (" << spec.global.algorithm << ", seed " << spec.global.seed << "): " << spec.global.islands
+      << " island(s) x " << combos.size() << " combination(s), up to " << spec.global.max_evaluations
+      << " trajectories each\n";
+  out.flush();
+  const std::size_t first = rec.runs.size();
+  std::vector<TaskBytes> inputs;
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    SearchTask task{k, 0, {}};
+    for (const Seed& s : seeds) {
+      if (s.combination == k) task.starts.push_back(s.x);
+    }
+    for (std::size_t island = 0; island < spec.global.islands; ++island) {
+      task.island = island;
+      inputs.push_back(encode_search_task(task));
+      OptimizationRun run;
+      run.method = spec.global.algorithm;
+      run.integer_values = combos[k].integer_values;
+      run.seed_origin = "island " + std::to_string(island) + " (" + std::to_string(task.starts.size()) + " seeds)";
+      run.x0 = task.starts.empty() ? spec.design.variables.point_in(combos[k].problem->base()) : task.starts.front();
+      rec.runs.push_back(std::move(run));
+      run_combination.push_back(k);
+    }
+  }
+  run_tasks("global searches", inputs, search, {}, first, rec, tasks, progress);
+  std::vector<Seed> polish;
+  for (std::size_t r = first; r < rec.runs.size(); ++r) {
+    if (rec.runs[r].summary.evaluated.empty()) continue;
+    polish.push_back({run_combination[r], rec.runs[r].summary.x, "run " + std::to_string(r) + "'s best"});
+  }
+  return polish;
+}
+
 /// The integer combinations of `spec`, each with its design problem (every rank builds the same).
 std::vector<Combination> combinations(const Study& st, const OptimizeSpec& spec) {
   std::vector<Combination> combos;
@@ -271,6 +349,8 @@ OptimizationRecord new_record(const OptimizeRequest& request, const OptimizeSpec
   }
   rec.objective = to_string(spec.design.objective);
   rec.algorithm = spec.solver.algorithm;
+  rec.global_algorithm = spec.global.algorithm;
+  rec.seed = spec.global.seed;
   rec.target_fraction = spec.design.target_fraction;
   rec.threads = threads;
   rec.options_given = request.options_given;
@@ -293,6 +373,8 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
   exit_code = 0;
   Study st = load_study(request.study, request.sets);
   OptimizeSpec spec = read_optimize_spec(st);
+  if (request.seed) spec.global.seed = *request.seed;
+  const bool global = spec.global.algorithm != "none";
   const bool distributed = tasks.size() > 1;
   const int threads = request.threads > 0 ? request.threads : oneapi::tbb::info::default_concurrency();
   const bool seed_sweep = !request.study_seed && request.seeds_file.empty() && spec.seed_sweep;
@@ -305,11 +387,15 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     return optimize_from_seed(spec, combos, tasks, request.spread_min_s, in, halt);
   };
   const PieceWork fly_point = [&](const TaskBytes& in) { return fly_design_point(combos, in); };
+  const TaskWork search = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return search_island(spec, combos, in, halt);
+  };
   if (tasks.rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
     const InterruptHandlers handlers;
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
     combos = combinations(st, spec);
     exit_code = seed_sweep ? tasks.follow(fly_block, {}, stop) : 0;
+    if (exit_code == 0 && global) exit_code = tasks.follow(search, {}, stop);
     if (exit_code == 0) exit_code = tasks.follow(optimize_run, fly_point, stop);
     return std::nullopt;
   }
@@ -346,42 +432,33 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     }
   }
   if (seeds.empty()) throw ConfigError(st.file.string() + ": optimize.seed_sweep: no case reached burnout: widen the sweep");
+  std::vector<std::size_t> run_combination;  ///< each run's integer combination
+  if (global) seeds = global_searches(spec, combos, seeds, search, rec, run_combination, tasks, out, progress);
   out << "optimizing " << seeds.size() << " seed(s), up to " << spec.solver.max_evaluations << " trajectories each\n";
   out.flush();
 
-  rec.runs.resize(seeds.size());
+  const std::size_t first_local = rec.runs.size();
   std::vector<TaskBytes> inputs;
-  std::vector<bool> ran(seeds.size(), false);
-  for (std::size_t r = 0; r < seeds.size(); ++r) {
-    OptimizationRun& run = rec.runs[r];
-    run.integer_values = combos[seeds[r].combination].integer_values;
-    run.seed_origin = seeds[r].origin;
-    run.x0 = seeds[r].x;
-    inputs.push_back(encode_run_task({seeds[r].combination, run.x0}));
+  for (const Seed& seed : seeds) {
+    OptimizationRun run;
+    run.method = spec.solver.algorithm;
+    run.integer_values = combos[seed.combination].integer_values;
+    run.seed_origin = seed.origin;
+    run.x0 = seed.x;
+    inputs.push_back(encode_run_task({seed.combination, run.x0}));
+    rec.runs.push_back(std::move(run));
+    run_combination.push_back(seed.combination);
   }
-  std::size_t finished = 0;
-  tasks.lead("runs", inputs, optimize_run, fly_point, stop, [&](std::size_t r, TaskBytes bytes, int) {
-    OptimizationRun& run = rec.runs[r];
-    decode_run_outcome(bytes, run);
-    ran[r] = true;
-    progress << "  run " << r << " done (" << ++finished << "/" << seeds.size()
-             << "): " << to_string(run.summary.termination) << ", " << run.summary.evaluations << " trajectories\n";
-  });
+  run_tasks("runs", inputs, optimize_run, fly_point, first_local, rec, tasks, progress);
   handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
   bool interrupted = false;  // some run was cut short (a signal after the last run finished cuts none)
-  for (std::size_t r = 0; r < seeds.size(); ++r) {
-    if (!ran[r]) {
-      rec.runs[r].summary = not_started(rec.runs[r].x0);
-      rec.runs[r].objective = NAN;
-    }
-    interrupted = interrupted || rec.runs[r].summary.termination == NlpTermination::Interrupted;
-  }
+  for (const OptimizationRun& run : rec.runs) interrupted = interrupted || run.summary.termination == NlpTermination::Interrupted;
 
   rec.best_run = best_run(rec.runs, spec.design.objective.sense);
   FlightConfig best_base = st.flight;
   if (rec.best_run) {
     const OptimizationRun& best = rec.runs[*rec.best_run];
-    const FlightDesignProblem& problem = *combos[seeds[*rec.best_run].combination].problem;
+    const FlightDesignProblem& problem = *combos[run_combination[*rec.best_run]].problem;
     rec.best_history.interval_s = st.output.history_interval_s;
     rec.best_result = fly(problem.config_at(best.summary.x), &rec.best_history);
     rec.best_feasible = best.summary.feasible && problem.meets_everything(rec.best_result);

@@ -3,6 +3,9 @@
 /// (io/study/optimize_spec.hpp) on this process's threads or a run's ranks (TaskRanks), written
 /// to one results file (io/results/optimize_file.hpp) by the rule of io/files/atomic_output.hpp.
 ///
+/// With a global search ([optimize] global), the seeds below fill the first population of each
+/// island's search (a task of its own, one per island and integer combination), and each search's
+/// best point seeds a local run instead; the searches are recorded as runs too.
 /// Seeds (the first that applies): `study_seed` (the study's own values), `seeds_file` (its best
 /// `top` cases), the study's [optimize.seed_sweep] (flown first, its best `top` cases), the study's
 /// values. The seed sweep's blocks of cases and the runs (one per seed) are independent tasks,
@@ -11,6 +14,7 @@
 /// starts, running optimizations stop at their next trajectory, the file is written with those
 /// runs "interrupted" (not when the seed sweep was cut short: then nothing).
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -31,6 +35,7 @@ struct OptimizeRequest {
   bool study_seed = false, overwrite = false;
   int threads = 0;                    ///< oneTBB threads (per rank); 0: all cores
   double spread_min_s = kDefaultMinSpread_s;  ///< TaskRanks::share's min_spread_s
+  std::optional<std::uint64_t> seed;  ///< --seed: the global searches' streams (else optimize.seed)
   std::string options_given;          ///< the command as given, recorded in the file
 };
 

@@ -63,6 +63,26 @@ RunTask decode_run_task(const std::vector<std::uint8_t>& bytes) {
   return task;
 }
 
+std::vector<std::uint8_t> encode_search_task(const SearchTask& task) {
+  ByteWriter w;
+  w.put(task.combination);
+  w.put(task.island);
+  w.put<std::uint64_t>(task.starts.size());
+  for (const auto& x : task.starts) w.put_vector(x);
+  return w.take();
+}
+
+SearchTask decode_search_task(const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes, "global search task");
+  SearchTask task;
+  task.combination = r.get<std::uint64_t>();
+  task.island = r.get<std::uint64_t>();
+  task.starts.resize(r.get<std::uint64_t>());
+  for (auto& x : task.starts) x = r.get_vector<double>();
+  expect_end(r, "global search task");
+  return task;
+}
+
 std::vector<std::uint8_t> encode_run_outcome(const OptimizationRun& run) {
   const NlpSummary& s = run.summary;
   ByteWriter w;

@@ -30,7 +30,16 @@ struct RunTask {
 std::vector<std::uint8_t> encode_run_task(const RunTask& task);
 RunTask decode_run_task(const std::vector<std::uint8_t>& bytes);
 
-/// What a run produces: `summary`, `flights` and `objective` of an OptimizationRun (the caller
+/// One global search: island `island` of integer combination `combination`, its first population
+/// holding `starts` (continuous variables).
+struct SearchTask {
+  std::uint64_t combination = 0, island = 0;
+  std::vector<std::vector<double>> starts;
+};
+std::vector<std::uint8_t> encode_search_task(const SearchTask& task);
+SearchTask decode_search_task(const std::vector<std::uint8_t>& bytes);
+
+/// What a run (a local solve or a global search) produces: `summary`, `flights` and `objective` of an OptimizationRun (the caller
 /// knows its seed and combination).
 std::vector<std::uint8_t> encode_run_outcome(const OptimizationRun& run);
 /// Fills `run.summary`, `run.flights` and `run.objective` from `bytes`.
