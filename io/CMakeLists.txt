@@ -17,8 +17,8 @@ target_include_directories(theo_hdf5 PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE
 target_link_libraries(theo_hdf5 PUBLIC theo_core ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 
 add_library(theo_results STATIC
-  results/flight_output.cpp results/optimize_file.cpp results/sweep_chunk.cpp results/sweep_file.cpp
-  results/sweep_filter_output.cpp results/sweep_output.cpp)
+  results/flight_output.cpp results/optimize_designs.cpp results/optimize_file.cpp results/results_file.cpp
+  results/sweep_chunk.cpp results/sweep_file.cpp results/sweep_filter_output.cpp results/sweep_output.cpp)
 target_include_directories(theo_results PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(theo_results PUBLIC theo_study theo_hdf5)
 add_dependencies(theo_results theo_version)

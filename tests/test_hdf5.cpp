@@ -152,6 +152,27 @@ TEST_CASE("hdf5: whole datasets round-trip every element type", "[hdf5]") {
   CHECK(Dataset::open(h, "empty").read<double>().empty());
 }
 
+TEST_CASE("hdf5: dataset_names lists a group's datasets in creation order, not its groups", "[hdf5]") {
+  TempDir dir;
+  const fs::path path = dir / "names.h5";
+  {
+    File f = File::create(path);
+    {
+      Group g = Group::create(f, "runs");
+      for (const char* name : {"run", "seed.z", "b", "a"}) {
+        Dataset::create<double>(g, name, std::vector<double>{1.0}, {"1", name});
+      }
+      Group::create(g, "run_0");
+      Dataset::create<double>(g, "trajectories", std::vector<double>{2.0}, {"1", "last"});
+    }
+    f.close();
+  }
+  const File f = File::open(path, FileMode::read_only);
+  CHECK(Group::open(f, "runs").dataset_names() == std::vector<std::string>{"run", "seed.z", "b", "a", "trajectories"});
+  CHECK(Group::open(f, "runs/run_0").dataset_names().empty());
+  CHECK(f.dataset_names().empty());
+}
+
 TEST_CASE("hdf5: extendible datasets append, read ranges and truncate", "[hdf5]") {
   TempDir dir;
   File f = File::create(dir / "ext.h5");

@@ -1,5 +1,6 @@
 """`theo` loads what a command needs (tools/cli/program_modules.hpp): `--help`, a single flight
-printed as JSON or written as CSV, `atmosphere` and `budget` load neither HDF5, NLopt nor Open MPI;
+printed as JSON (a study's own or a case of its grid) or written as CSV, `atmosphere` and `budget`
+load neither HDF5, NLopt nor Open MPI;
 a command on a results file loads the file-commands module (libtheo_files.so) and with it HDF5;
 the MPI module only under an MPI launcher (tests/mpi/ run it). Read from the dynamic loader's own
 log (LD_DEBUG=libs). Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR."""
@@ -33,6 +34,7 @@ try:
     light = {
         "--help": ["--help"],
         "fly --json": ["fly", VALIDATION, "--json"],
+        "fly --case": ["fly", BUNDLED, "--case", "3", "--json"],
         "fly --csv": ["fly", VALIDATION, "--csv", os.path.join(tmp, "h.csv")],
         "atmosphere": ["atmosphere", "--altitude", "0:10000:1000"],
         "budget": ["budget", "--dv", "10300", "--payload", "60000", "--isp", "300,448", "--inert-fraction", "0.06,0.08"],

@@ -463,8 +463,8 @@ def test_refusals(study, a1, result_keys):
     refused(["sweep", study, "-o", path("x.h5"), "--resume", "--overwrite"], "exclude")
     # filter/export/fly --from on a file that is not a sweep file.
     refused(["filter", other], other, "not a THEO sweep file")
-    refused(["export", other, "--csv", path("o.csv")], other, "not a THEO sweep file")
-    refused(["fly", "--from", other, "--case", "0"], other, "not a THEO sweep file")
+    refused(["export", other, "--csv", path("o.csv")], other, "not a THEO sweep or optimization file")
+    refused(["fly", "--from", other, "--case", "0"], other, "not a THEO sweep or optimization file")
     # Grid above case_limit: refused without --yes (no file written), accepted with it.
     limited = path("limited.h5")
     refused(["sweep", study, "-o", limited, "--set", "sweep.case_limit=100"],

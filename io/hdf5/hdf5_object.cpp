@@ -140,6 +140,20 @@ bool Location::contains(const std::string& relative) const {
   }
 }
 
+std::vector<std::string> Location::dataset_names() const {
+  std::vector<std::string> names;
+  // A negative return stops the iteration and makes H5Literate fail.
+  const auto each = [](hid_t group, const char* link, const H5L_info_t*, void* data) -> herr_t {
+    const hid_t object = H5Oopen(group, link, H5P_DEFAULT);
+    if (object < 0) return -1;
+    if (H5Iget_type(object) == H5I_DATASET) static_cast<std::vector<std::string>*>(data)->emplace_back(link);
+    return H5Oclose(object);
+  };
+  hsize_t next = 0;
+  if (H5Literate(id(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &next, each, &names) < 0) fail("list the datasets");
+  return names;
+}
+
 namespace detail {
 
 Handle new_link_properties(const Object& context) {

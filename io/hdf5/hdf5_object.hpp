@@ -62,6 +62,9 @@ class Location : public Object {
   std::string child_path(std::string_view relative) const;
   /// Whether a link `relative` ("a/b/c" allowed) exists below this location.
   bool contains(const std::string& relative) const;
+  /// The names of the datasets directly below this location, in the order they were created
+  /// (THEO's groups track it: a table's columns come back in its order).
+  std::vector<std::string> dataset_names() const;
 
  protected:
   using Object::Object;

@@ -18,7 +18,7 @@
 #include "engine/flight/flight_result_columns.hpp"
 #include "io/files/atomic_output.hpp"
 #include "io/results/flight_output.hpp"
-#include "engine/design/design_parameters.hpp"
+#include "io/results/results_file.hpp"
 #include "io/study/sweep_spec.hpp"
 #include "theo/version.hpp"
 
@@ -159,10 +159,7 @@ SweepWriter SweepWriter::create(const std::filesystem::path& path, const Study& 
 }
 
 void require_sweep_file(const hdf5::File& f, const std::string& context) {
-  const auto is = [&](const char* name, const char* value) {
-    return f.has_attribute(name) && f.attribute<std::string>(name) == value;
-  };
-  if (!is("creator", "THEO") || !is("file_kind", "sweep")) throw ConfigError(context + ": not a THEO sweep file");
+  if (results_kind(f) != ResultsKind::sweep) throw ConfigError(context + ": not a THEO sweep file");
 }
 
 namespace {
@@ -417,56 +414,6 @@ SweepRows read_sweep_rows(const hdf5::File& file, const std::vector<std::string>
 
 SweepRows read_sweep_rows(const hdf5::File& file) {
   return read_sweep_rows(file, sweep_column_names(file), 0, sweep_row_count(file));
-}
-
-namespace {
-
-/// The recorded resolved study lists [sweep.axes] in key order, but read_sweep_spec enumerates the
-/// axes in the order their keys appear (the study's order). Re-key the axes in the file's grid
-/// order (/grid axis_order) so the rebuilt study enumerates the same cases as the file's rows.
-void order_sweep_axes(toml::table& root, const hdf5::File& file) {
-  toml::table* sweep = root["sweep"].as_table();
-  toml::table* axes = sweep ? (*sweep)["axes"].as_table() : nullptr;
-  if (!axes || !file.contains("grid")) return;
-  const hdf5::Group grid = hdf5::Group::open(file, "grid");
-  if (!grid.has_attribute("axis_order")) return;
-  std::istringstream is(grid.attribute<std::string>("axis_order"));
-  std::string text;
-  std::size_t found = 0;
-  for (std::string name; std::getline(is, name);) {
-    for (auto&& [key, node] : *axes) {
-      const std::string k(key.str());
-      if (canonical_design_key(k) != name) continue;
-      if (k.find_first_of("\"\\\n") != std::string::npos) return;  // not a sweepable key anyway
-      text += "\"" + k + "\" = 0\n";
-      ++found;
-    }
-  }
-  if (found != axes->size()) return;  // read_sweep_spec will report what does not fit
-  toml::table ordered = toml::parse(text);  // keys with source positions in grid order
-  for (auto&& [key, node] : ordered) ordered.insert_or_assign(key, std::move(*axes->get(key.str())));
-  sweep->insert_or_assign("axes", std::move(ordered));
-}
-
-}  // namespace
-
-Study study_from_sweep_file(const hdf5::File& file) {
-  // The resolved study (bases merged, overrides applied, absolute paths) is what was flown.
-  const std::string study_file = file.attribute<std::string>("study_file");
-  toml::table table;
-  try {
-    table = toml::parse(file.attribute<std::string>("resolved_study"), study_file);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(file.file_path() + ": recorded resolved_study does not parse: " + std::string(e.description()));
-  }
-  order_sweep_axes(table, file);
-  Study st = build_study(std::move(table), study_file);
-  st.text = file.attribute<std::string>("study_text");
-  std::istringstream is(file.attribute<std::string>("overrides"));
-  for (std::string line; std::getline(is, line);) {
-    if (!line.empty()) st.overrides.push_back(line);
-  }
-  return st;
 }
 
 }  // namespace theo

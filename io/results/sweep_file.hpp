@@ -141,7 +141,4 @@ SweepRows read_sweep_rows(const hdf5::File& file);
 /// Throws ConfigError "<context>: not a THEO sweep file" unless `file` is one (creator THEO, file_kind sweep).
 void require_sweep_file(const hdf5::File& file, const std::string& context);
 
-/// Rebuilds the study recorded in a sweep file from its resolved_study attribute.
-Study study_from_sweep_file(const hdf5::File& file);
-
 }  // namespace theo

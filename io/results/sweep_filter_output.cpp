@@ -2,11 +2,14 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+
 #include "engine/core/config_error.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/flight/target_check.hpp"
 #include "engine/core/units.hpp"
 #include "io/results/flight_output.hpp"
+#include "io/results/results_file.hpp"
 #include "io/results/sweep_file.hpp"
 #include "io/study/sweep_spec.hpp"
 
@@ -26,6 +29,27 @@ std::vector<std::int64_t> as_int64(const std::vector<std::uint64_t>& v) {
 }
 
 }  // namespace
+
+std::string top_group(const hdf5::File& f, const std::string& name) {
+  const auto it = std::find(kTopCases.begin(), kTopCases.end(), name);
+  if (it == kTopCases.end()) {
+    throw ConfigError(f.file_path() + ": --top " + name + ": a sweep's /top holds " + kTopCases[0] + " and " +
+                      kTopCases[1]);
+  }
+  if (!f.contains("top")) {
+    throw ConfigError(f.file_path() + ": no /top group: the sweep is not complete (theo sweep --resume writes it)");
+  }
+  const std::string path = "top/" + name;
+  if (!f.contains(path)) {
+    const char* why = it == kTopCases.begin() ? "no case reached burnout" : "no case is successful within the limits";
+    throw ConfigError(f.file_path() + ": no /" + path + " (" + why + ")");
+  }
+  return path;
+}
+
+std::uint64_t top_case_index(const hdf5::File& f, const std::string& name) {
+  return static_cast<std::uint64_t>(hdf5::Group::open(f, top_group(f, name)).attribute<std::int64_t>("case_index"));
+}
 
 FilterSelection select_sweep_cases(const hdf5::File& f, const SuccessTolerances& tol) {
   const std::uint64_t n = sweep_row_count(f);
@@ -136,9 +160,12 @@ FilterSelection write_sweep_filter(const std::filesystem::path& source, const st
     // Re-fly the top cases with full histories.
     remove_if_present(f, "top");
     const hdf5::Group top = hdf5::Group::create(f, "top");
-    const Study study = study_from_sweep_file(f);
+    const Study study = recorded_study(f);
     const SweepSpec spec = read_sweep_spec(study);
-    for (const auto& [name, index] : {std::pair{"best_miss", sel.best_miss}, std::pair{"min_glow", sel.min_glow}}) {
+    const std::array<std::optional<std::uint64_t>, kTopCases.size()> top_rows{sel.best_miss, sel.min_glow};
+    for (std::size_t k = 0; k < kTopCases.size(); ++k) {
+      const std::optional<std::uint64_t>& index = top_rows[k];
+      const char* name = kTopCases[k];
       if (!index) continue;
       const FlightConfig cfg = spec.space.case_config(study.flight, *index);
       FlightHistory history;

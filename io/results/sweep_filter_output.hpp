@@ -7,8 +7,11 @@
 ///   /filter/successful/<column>    copies of the successful rows (every /cases column)
 ///   /top/best_miss, /top/min_glow  a `theo fly` group each (history + result) with attribute
 ///                                  case_index; absent when there is no such case
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "engine/models/mission.hpp"
 #include "engine/sweep/sweep_filter.hpp"
@@ -16,6 +19,17 @@
 #include "io/hdf5/hdf5.hpp"
 
 namespace theo {
+
+/// The groups of /top, in the order they are written: the case with the smallest normalized miss
+/// and the lightest successful case within limits (FilterSelection::best_miss, min_glow).
+inline constexpr std::array<const char*, 2> kTopCases{"best_miss", "min_glow"};
+
+/// The HDF5 path of /top case `name` of the sweep file `file` ("top/min_glow"); ConfigError naming
+/// the file when `name` is none of kTopCases or the sweep has no such case (no case reached
+/// burnout; none is successful within the limits).
+std::string top_group(const hdf5::File& file, const std::string& name);
+/// The /cases row of /top case `name` (its case_index attribute); ConfigError as top_group.
+std::uint64_t top_case_index(const hdf5::File& file, const std::string& name);
 
 /// Filters the sweep file `source` (closed: finished, or interrupted and not killed) with `tol`
 /// and returns the selection. The result goes to `target` by the atomic rule

@@ -94,4 +94,14 @@ SweepSpec read_sweep_spec(const Study& study) {
   return spec;
 }
 
+FlightConfig sweep_case_config(const Study& study, std::uint64_t case_index) {
+  const SweepSpec spec = read_sweep_spec(study);
+  const std::uint64_t n = spec.grid().case_count();
+  if (case_index >= n) {
+    throw ConfigError("--case " + std::to_string(case_index) + ": the grid has " + std::to_string(n) + " cases (0 .. " +
+                      std::to_string(n - 1) + ")");
+  }
+  return spec.space.case_config(study.flight, case_index);
+}
+
 }  // namespace theo

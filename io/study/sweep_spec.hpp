@@ -38,5 +38,10 @@ SweepSpec read_sweep_spec(const Study& study);
 /// the same table as a TomlSection (its key path prefixes every message).
 SweepSpec read_sweep_axes(const Study& study, const toml::table& axes_table, const TomlSection& axes_s);
 
+/// The study's configuration at case `case_index` of its [sweep] grid: row `case_index` of its
+/// sweep file (`theo fly --case N`). ConfigError "--case N: the grid has M cases (0 .. M-1)" when
+/// there is no such case.
+FlightConfig sweep_case_config(const Study& study, std::uint64_t case_index);
+
 
 }  // namespace theo

@@ -1,5 +1,5 @@
 #pragma once
-/// Small text-output helpers shared by the `theo` commands: aligned tables and JSON strings. Numbers
+/// Small text-output helpers shared by the `theo` commands: aligned tables, JSON strings, CSV lines. Numbers
 /// are written by engine/core/number_text.hpp (the one formatter).
 #include <ostream>
 #include <string>
@@ -9,6 +9,10 @@ namespace theo::cli {
 
 /// JSON string literal with escapes.
 std::string json_string(const std::string& s);
+
+/// One CSV line (RFC 4180) of `fields`, ending in "\n": a field holding a comma, a quote or a line
+/// break is quoted, its quotes doubled. Numbers are given as number_text (exact).
+std::string csv_line(const std::vector<std::string>& fields);
 
 /// Column-aligned text table; the first row is the header.
 class Table {

@@ -12,6 +12,7 @@
 #include "engine/flight/flight_result.hpp"
 #include "engine/core/units.hpp"
 #include "io/hdf5/hdf5.hpp"
+#include "io/results/results_file.hpp"
 #include "io/results/sweep_file.hpp"
 
 namespace theo::cli {
@@ -125,7 +126,7 @@ SweepPlaneFile read_sweep_plane_file(const std::filesystem::path& path) {
   out.tolerance_source = "thesis defaults (the file records no study)";
   if (f.has_attribute("study_text") && f.has_attribute("study_file") && f.has_attribute("overrides")) {
     try {
-      out.tolerances = study_from_sweep_file(f).flight.tolerances;
+      out.tolerances = recorded_study(f).flight.tolerances;
       out.tolerance_source = "the study recorded in the file";
     } catch (const std::exception& e) {
       out.tolerance_source = std::string("thesis defaults (the recorded study could not be rebuilt: ") +

@@ -1,5 +1,6 @@
-/// `theo fly STUDY.toml [--set key=value ...] [--json] [-o flight.h5] [--csv flight.csv] [--overwrite]`
-/// Reading a sweep file (--from) and writing the HDF5 history (-o) are file commands
+/// `theo fly STUDY.toml [--set key=value ...] [--case N] [--json] [-o flight.h5] [--csv flight.csv] [--overwrite]`
+/// `theo fly --from RESULTS.h5 [--case N | --top NAME | --run K] ...` (tools/cli/fly_from.hpp)
+/// Reading a results file (--from) and writing the HDF5 history (-o) are file commands
 /// (tools/cli/file_commands.hpp): a flight that needs neither never loads HDF5.
 /// Outputs follow io/files/atomic_output.hpp: written beside, renamed into place; an existing file is
 /// replaced only with --overwrite; an input (the study, --from) is never written.
@@ -33,8 +34,7 @@ struct FlyArgs {
   std::vector<std::string> sets;
   bool json = false;
   std::string hdf5, csv;
-  std::string from;        ///< sweep results file whose case to re-fly
-  long long case_index = -1;
+  FlyFrom from;  ///< a results file's flight to fly again (from.file empty: the study's; --case applies to both)
   bool overwrite = false;
 };
 
@@ -120,21 +120,26 @@ void print_json(std::ostream& os, const Study& st, const FlightResult& r) {
   os << "}\n";
 }
 
-/// The study to fly: the study file, or the study recorded in a sweep file (--from).
+/// The study to fly, its configuration at the flight asked for: the study file (at --case N of its
+/// grid), or the flight a results file names (--from).
 Study fly_study(const FlyArgs& a) {
-  if (a.from.empty()) {
-    if (a.study.empty()) throw ConfigError("fly: give a study file, or --from RESULTS.h5 --case N");
-    return load_study(a.study, a.sets);
+  if (a.from.file.empty()) {
+    if (a.study.empty()) throw ConfigError("fly: give a study file, or --from RESULTS.h5");
+    if (!a.from.top.empty() || a.from.run >= 0) {
+      throw ConfigError("fly: --top and --run name a flight of --from RESULTS.h5");
+    }
+    Study st = load_study(a.study, a.sets);
+    if (a.from.case_index >= 0) st.flight = sweep_case_config(st, static_cast<std::uint64_t>(a.from.case_index));
+    return st;
   }
   if (!a.study.empty()) throw ConfigError("fly: give either a study file or --from, not both");
-  if (!a.sets.empty()) throw ConfigError("fly --from: --set is not allowed: the case is flown as it was swept");
-  if (a.case_index < 0) throw ConfigError("fly --from " + a.from + ": --case N is required");
-  return file_commands().study_of_sweep_file(a.from);
+  if (!a.sets.empty()) throw ConfigError("fly --from: --set is not allowed: the flight is flown as the file flew it");
+  return file_commands().study_to_fly(a.from);
 }
 
 int run_fly(const FlyArgs& a) {
   // Outputs are checked and locked before anything is flown.
-  const std::vector<std::filesystem::path> inputs{a.study, a.from};
+  const std::vector<std::filesystem::path> inputs{a.study, a.from.file};
   std::optional<AtomicOutput> hdf5_out, csv_out;
   if (!a.hdf5.empty()) hdf5_out.emplace(a.hdf5, OutputRule{a.overwrite, inputs, "-o"});
   if (!a.csv.empty()) {
@@ -143,17 +148,8 @@ int run_fly(const FlyArgs& a) {
     }
     csv_out.emplace(a.csv, OutputRule{a.overwrite, inputs, "--csv"});
   }
-  Study st = fly_study(a);
+  const Study st = fly_study(a);
   print_warnings(st, std::cerr);
-  if (a.case_index >= 0) {
-    const SweepSpec spec = read_sweep_spec(st);
-    if (static_cast<std::uint64_t>(a.case_index) >= spec.grid().case_count()) {
-      throw ConfigError("--case " + std::to_string(a.case_index) + ": the grid has " +
-                        std::to_string(spec.grid().case_count()) + " cases (0 .. " +
-                        std::to_string(spec.grid().case_count() - 1) + ")");
-    }
-    st.flight = spec.space.case_config(st.flight, static_cast<std::uint64_t>(a.case_index));
-  }
   FlightHistory history;
   history.interval_s = st.output.history_interval_s;
   const bool want_history = !a.hdf5.empty() || !a.csv.empty();
@@ -180,8 +176,14 @@ void register_fly(CLI::App& app, Action& action) {
   auto args = std::make_shared<FlyArgs>();
   CLI::App* cmd = app.add_subcommand("fly", "Fly one trajectory and print its burnout summary");
   cmd->add_option("study", args->study, "study file (TOML)");
-  cmd->add_option("--from", args->from, "re-fly a case of this sweep results file (with --case)");
-  cmd->add_option("--case", args->case_index, "fly case N of the study's [sweep] grid (row N of a results file)")
+  cmd->add_option("--from", args->from.file,
+                  "fly again a flight of this results file: a sweep's case (--case, --top) or an optimization's "
+                  "best design (or --run)");
+  cmd->add_option("--case", args->from.case_index, "fly case N of the study's [sweep] grid (row N of a sweep file)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--top", args->from.top, "with --from SWEEP.h5: fly the case /top/NAME holds (best_miss: smallest "
+                                           "normalized miss, min_glow: lightest successful within limits)");
+  cmd->add_option("--run", args->from.run, "with --from OPTIMUM.h5: fly run K's final design instead of the best")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->sets, "override a study value: key.path=value (repeatable)");
   cmd->add_flag("--json", args->json, "print the burnout record as JSON");

@@ -1,5 +1,6 @@
 #pragma once
-/// `theo plot`: one flight file's time histories as a multi-panel PNG. Options parsed by
+/// `theo plot`: one flight's time histories as a multi-panel PNG: a flight file's, an optimization
+/// file's best design (/best) or a sweep file's /top case (--top NAME). Options parsed by
 /// tools/cli/options_plot.cpp; the action lives in the file-commands module
 /// (tools/cli/file_commands.hpp) with HDF5.
 #include <string>
@@ -8,7 +9,8 @@
 namespace theo::cli {
 
 struct PlotArgs {
-  std::string flight;
+  std::string flight;  ///< the file: a flight, optimization or sweep file
+  std::string top;     ///< --top NAME: the /top case of a sweep file
   std::string png;
   std::string csv;
   std::vector<std::string> panels;

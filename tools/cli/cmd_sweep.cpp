@@ -2,6 +2,7 @@
 /// `theo filter results.h5 [--altitude-tol F] [--velocity-tol F] [--fpa-tol-deg D] [--partial-fpa MIN:MAX]`
 /// `theo filter ... [--within-limits] [--top N]` (ranked table of the lightest successful cases)
 /// `theo export results.h5 --csv out.csv [--successful | --within-limits] [--top N]`
+/// `theo export optimum.h5 --csv out.csv [--best]` (tools/cli/export_optimization.hpp)
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 
@@ -23,6 +24,7 @@
 #include "engine/flight/flight_result_columns.hpp"
 #include "engine/sweep/case_ranking.hpp"
 #include "io/files/atomic_output.hpp"
+#include "io/results/results_file.hpp"
 #include "io/results/sweep_file.hpp"
 #include "io/results/sweep_filter_output.hpp"
 #include "io/results/sweep_output.hpp"
@@ -33,6 +35,7 @@
 #include "tools/run/sweep_study.hpp"
 #include "tools/cli/cli_tolerance_options.hpp"
 #include "tools/cli/cmd_sweep.hpp"
+#include "tools/cli/export_optimization.hpp"
 
 namespace theo::cli {
 
@@ -211,7 +214,7 @@ int run_filter_command(const FilterArgs& a) {
   {
     hdf5::File f = hdf5::File::open(a.file, hdf5::FileMode::read_only);
     require_sweep_file(f, a.file);
-    tol = study_from_sweep_file(f).flight.tolerances;
+    tol = recorded_study(f).flight.tolerances;
   }
   tol = a.tolerances.applied_to(tol);
   if (!a.partial.empty()) {
@@ -263,7 +266,12 @@ int export_ranked(const ExportArgs& a, const hdf5::File& f, const std::vector<st
 int run_export_command(const ExportArgs& a) {
   AtomicOutput csv(a.csv, {a.overwrite, {a.file}, "--csv"});
   hdf5::File f = hdf5::File::open(a.file, hdf5::FileMode::read_only);
-  require_sweep_file(f, a.file);
+  const ResultsKind kind = results_kind(f);
+  if (kind == ResultsKind::optimization) return export_optimization(a, f, csv);
+  if (kind != ResultsKind::sweep) throw ConfigError(a.file + ": not a THEO sweep or optimization file");
+  if (a.best) {
+    throw ConfigError(a.file + ": a sweep file: --best is for an optimization file (a sweep's lightest: --top N)");
+  }
   const std::vector<std::string> names = sweep_column_names(f);
   const std::uint64_t n = sweep_row_count(f);
   std::vector<std::uint64_t> pick;

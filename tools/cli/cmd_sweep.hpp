@@ -1,6 +1,7 @@
 #pragma once
 /// The commands on sweep results files: `theo sweep` (tools/run/sweep_study.hpp does the work),
-/// `theo filter` and `theo export`. Their options are parsed by tools/cli/options_sweep.cpp; the
+/// `theo filter` and `theo export` (which also takes an optimization file:
+/// tools/cli/export_optimization.hpp). Their options are parsed by tools/cli/options_sweep.cpp; the
 /// actions live in the file-commands module (tools/cli/file_commands.hpp) with HDF5.
 #include <cstddef>
 #include <string>
@@ -26,13 +27,14 @@ struct ExportArgs {
   std::string file, csv;
   bool successful = false, within_limits = false, overwrite = false;
   std::size_t top = 0;  ///< 0: every selected row, in row order
+  bool best = false;    ///< an optimization file's best design (else its runs)
 };
 
 /// `theo sweep`: flies the study (on `ranks` when given, MPI), prints the summary; the exit code.
 int run_sweep_command(run::SweepRequest request, run::TaskRanks* ranks);
 /// `theo filter`: re-applies tolerances (rewriting /filter and /top) and lists the lightest cases.
 int run_filter_command(const FilterArgs& args);
-/// `theo export`: cases to CSV.
+/// `theo export`: a sweep's cases, or an optimization's runs or best design, to CSV.
 int run_export_command(const ExportArgs& args);
 
 }  // namespace theo::cli

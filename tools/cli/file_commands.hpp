@@ -15,6 +15,7 @@
 #include "tools/cli/cmd_plot.hpp"
 #include "tools/cli/cmd_surface.hpp"
 #include "tools/cli/cmd_sweep.hpp"
+#include "tools/cli/fly_from.hpp"
 #include "tools/run/optimize_study.hpp"
 #include "tools/run/sweep_study.hpp"
 #include "tools/run/task_ranks.hpp"
@@ -29,8 +30,8 @@ struct FileCommands {
   int (*surface)(const SurfaceOptions& options);
   int (*intersect)(const IntersectOptions& options);
   int (*plot)(const PlotArgs& args);
-  /// `theo fly --from FILE`: the study a sweep file recorded (ConfigError unless it is one).
-  Study (*study_of_sweep_file)(const std::string& path);
+  /// `theo fly --from FILE`: the flight a sweep or optimization file names (tools/cli/fly_from.hpp).
+  Study (*study_to_fly)(const FlyFrom& from);
   /// `theo fly -o FILE`: the flight and its history, with the study's provenance.
   void (*write_flight_file)(const std::filesystem::path& path, const Study& study, const FlightHistory& history,
                             const FlightResult& result);

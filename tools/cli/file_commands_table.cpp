@@ -2,19 +2,12 @@
 /// theo_file_commands the `theo` program looks up: tools/cli/file_commands_loader.cpp).
 #include "io/hdf5/hdf5_library.hpp"
 #include "io/results/flight_output.hpp"
-#include "io/results/sweep_file.hpp"
 #include "tools/cli/cmd_optimize.hpp"
 #include "tools/cli/file_commands.hpp"
 
 namespace theo::cli {
 
 namespace {
-
-Study study_of_sweep_file(const std::string& path) {
-  const hdf5::File f = hdf5::File::open(path, hdf5::FileMode::read_only);
-  require_sweep_file(f, path);
-  return study_from_sweep_file(f);
-}
 
 bool g_loaded = false;
 
@@ -23,7 +16,7 @@ const FileCommands& table() {
     hdf5::defer_hdf5_termination();  // before any other HDF5 call
     g_loaded = true;
     return FileCommands{run_sweep_command, run_filter_command, run_export_command, run_optimize_command, run_surface,
-                        run_intersect,     run_plot,           study_of_sweep_file, write_flight_hdf5,
+                        run_intersect,     run_plot,           study_to_fly,       write_flight_hdf5,
                         hdf5::terminate_hdf5};
   }();
   return commands;

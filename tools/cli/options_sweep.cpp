@@ -44,13 +44,18 @@ void register_sweep(CLI::App& app, Action& action, run::TaskRanks* ranks) {
   filter->callback([fa, &action] { action = [fa] { return file_commands().filter(*fa); }; });
 
   auto ea = std::make_shared<ExportArgs>();
-  CLI::App* exp = app.add_subcommand("export", "Export a sweep file's cases to CSV");
-  exp->add_option("results", ea->file, "sweep results file")->required()->check(CLI::ExistingFile);
+  CLI::App* exp = app.add_subcommand("export", "Export a sweep file's cases, or an optimization file's runs or best "
+                                                "design, to CSV");
+  exp->add_option("results", ea->file, "sweep or optimization results file")->required()->check(CLI::ExistingFile);
   exp->add_option("--csv", ea->csv, "CSV file to write")->required();
   exp->add_flag("--successful", ea->successful, "only the cases in /filter/successful_index");
   exp->add_flag("--within-limits", ea->within_limits, "only the successful cases within the limits");
   exp->add_option("--top", ea->top, "only the N lightest of the selection, ranked by GLOW, with limit margins")
       ->check(CLI::Range(1, 1000000));
+  exp->add_flag("--best", ea->best,
+                "optimization file: one row, the best design (each variable, then its burnout record), instead of "
+                "one row per run (run, seed_origin, seeds, final values, termination, ...); variables in study "
+                "units (kg, deg/s), the record in SI");
   exp->add_flag("--overwrite", ea->overwrite, "replace an existing CSV file");
   exp->callback([ea, &action] { action = [ea] { return file_commands().export_csv(*ea); }; });
 }

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
-"""Plot one THEO flight file (`theo fly STUDY.toml -o FLIGHT.h5`): time histories of altitude,
-speed, flight-path angle, dynamic pressure, angle of attack, q*alpha, thrust and mass, with the
-structural limits the flight was checked against (thesis Figs. 7.10 / 7.21) and event markers.
+"""Plot one THEO flight (`theo fly STUDY.toml -o FLIGHT.h5`, or a flight group of another THEO file):
+time histories of altitude, speed, flight-path angle, dynamic pressure, angle of attack, q*alpha,
+thrust and mass, with the structural limits the flight was checked against (thesis Figs. 7.10 /
+7.21) and event markers.
 
-Usage: /usr/bin/python3 plot_flight.py FLIGHT.h5 [--png OUT.png] [--csv DATA.csv]
+Usage: /usr/bin/python3 plot_flight.py FLIGHT.h5 [--group GROUP] [--png OUT.png] [--csv DATA.csv]
                                        [--panels altitude,velocity,...] [--units si|thesis]
-Normally run by `theo plot`, which validates the file first.
+--group: the group holding the histories and /result (default flight; an optimization file's
+best, a sweep file's top/min_glow). Normally run by `theo plot`, which validates the file first.
 
 Limits come from the file's limit_* attributes (SI): the limits the flight was checked against,
 base studies, --set overrides and defaults included (io/results/flight_output.hpp). The alpha limit
@@ -56,15 +58,15 @@ def text_attribute(obj, name):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def read_flight(path):
+def read_flight(path, group):
     try:
         f = h5py.File(path, "r")
     except OSError as e:
         fail(f"{path}: cannot open as HDF5 ({e})")
     with f:
-        if "flight" not in f or "time_s" not in f["flight"] or "result" not in f["flight"]:
-            fail(f"{path}: not a THEO flight file (no /flight/time_s or /flight/result)")
-        g = f["flight"]
+        if group not in f or "time_s" not in f[group] or "result" not in f[group]:
+            fail(f"{path}: no THEO flight in /{group} (no /{group}/time_s or /{group}/result)")
+        g = f[group]
         columns = {name: np.asarray(g[name][()], dtype=float)
                    for name in g if isinstance(g[name], h5py.Dataset)}
         result = {name: float(g["result"][name][0]) for name in g["result"]}
@@ -267,6 +269,7 @@ def draw(path, meta, status, target, result, units, time, panels, spans, events)
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("flight")
+    parser.add_argument("--group", default="flight")
     parser.add_argument("--png")
     parser.add_argument("--csv")
     parser.add_argument("--panels", default=",".join(PANELS))
@@ -281,7 +284,7 @@ def main(argv):
     if not args.png and not args.csv:
         fail("nothing to do: give --png and/or --csv")
 
-    c, result, status, target, meta, limits = read_flight(args.flight)
+    c, result, status, target, meta, limits = read_flight(args.flight, args.group)
     time = c["time_s"]
     panels = build_panels(names, c, args.units, limits)
     alpha_applies = None
