@@ -34,7 +34,7 @@ theo_engine_layer(theo_sweep DEPENDS theo_design TBB::tbb SOURCES
 # optimize/: NLP solvers (NLopt), global searches (pagmo2) and the flight design problem.
 theo_engine_layer(theo_optimize DEPENDS theo_sweep NLopt::nlopt Pagmo::pagmo SOURCES
   optimize/auglag_solver.cpp optimize/cmaes_search.cpp optimize/flight_design_problem.cpp
-  optimize/global_search.cpp optimize/global_search_options.cpp optimize/nlopt_driver.cpp optimize/nlp_options.cpp
+  optimize/global_search.cpp optimize/global_search_options.cpp optimize/limit_relaxation.cpp optimize/nlopt_driver.cpp optimize/nlp_options.cpp
   optimize/nlp_problem.cpp optimize/nlp_solver.cpp
   optimize/pagmo_driver.cpp optimize/sade_search.cpp optimize/seed_ranking.cpp optimize/slsqp_solver.cpp)
 # analysis/: velocity budgets, optimal staging, surfaces and intersection curves (thesis Chapter 6).

@@ -77,8 +77,13 @@ def seed_sweep_and_file():
         assert ev["glow_kg"].chunks == (4096,) and ev["glow_kg"].compression == "gzip"
         for r in range(runs["run"].shape[0]):
             g = runs[f"run_{r}"]
-            assert g.attrs["termination"] in ("converged", "infeasible", "evaluation_limit", "failure")
             assert len(g.attrs["message"]) > 0
+            if g.attrs["method"] == "cmaes":  # the study's global search: its history is its generations
+                assert g.attrs["termination"] == "searched"
+                assert np.all(ev["gradient"][:][ev["run"][:] == r] == 0)
+                continue
+            assert g.attrs["method"] == "slsqp"
+            assert g.attrs["termination"] in ("converged", "infeasible", "evaluation_limit", "failure")
             # Every solver call of the run is in its history and in /evaluations.
             calls = np.sum((ev["run"][:] == r) & (ev["gradient"][:] == 0))
             assert g["history"]["objective"].shape[0] == calls
@@ -169,7 +174,8 @@ def seeds_from_file():
     for k, v in axes.items():
         sets += ["--set", f"sweep.axes.{k}={{values={v}}}"]
     run(["sweep", CONFIG_A, "-o", path("sweep.h5")] + sets)
-    out = run(["optimize", STUDY, "-o", path("from_file.h5"), "--seeds", path("sweep.h5"), "--top", "2"])
+    out = run(["optimize", STUDY, "-o", path("from_file.h5"), "--seeds", path("sweep.h5"), "--top", "2",
+               "--set", "optimize.global=none"])  # the two seeds straight to SLSQP
     with h5py.File(path("from_file.h5"), "r") as f:
         assert f["runs"]["run"].shape[0] == 2
         assert all(f["runs"][f"run_{r}"].attrs["seed_origin"].startswith(path("sweep.h5") + " row ") for r in (0, 1))
@@ -179,7 +185,7 @@ def seeds_from_file():
 
 
 def integer_combinations():
-    study = write_study("integer.toml", f'[study]\nname = "int"\nbase = "{STUDY}"\n[optimize]\nseeds = 2\n'
+    study = write_study("integer.toml", f'[study]\nname = "int"\nbase = "{STUDY}"\n[optimize]\nseeds = 2\nglobal = "none"\n'
                         '[optimize.variables]\n"vehicle.stage2.engine_count" = { values = [2, 3] }\n')
     run(["optimize", study, "-o", path("integer.h5")])
     with h5py.File(path("integer.h5"), "r") as f:

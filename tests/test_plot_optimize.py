@@ -24,7 +24,9 @@ rows = csv_rows(table)
 with h5py.File(h5, "r") as f:
     ev = f["evaluations"]
     runs = sorted({int(r["run"]) for r in rows})
-    assert runs == sorted(int(k[4:]) for k in f["runs"] if k.startswith("run_")) and len(runs) > 1, runs
+    # The local runs (the global searches' are generations, not solver calls: not drawn).
+    local = [int(k[4:]) for k in f["runs"] if k.startswith("run_") and f["runs"][k].attrs["method"] == "slsqp"]
+    assert runs == sorted(local) and len(runs) > 1, runs
     for k in runs:
         calls = (ev["run"][:] == k) & (ev["gradient"][:] == 0)
         glow = ev["glow_kg"][:][calls]

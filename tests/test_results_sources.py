@@ -194,9 +194,9 @@ try:
     integer = path("integer.h5")  # an integer variable: set before the continuous ones, as the optimizer does
     run(["optimize", OPTIMIZE, "--study-seed", "-o", integer, "--threads", "2",
          "--set", 'optimize.variables."vehicle.boosters.count"={values=[3,4]}', "--set", "optimize.max_evaluations=200"])
-    check_optimization(integer)
+    integer_runs = check_optimization(integer)
     check_export(opt, run_count)
-    check_export(integer, 2)
+    check_export(integer, integer_runs)
     sweep = small_sweep()
     check_top(sweep)
     check_plot(opt, sweep)

@@ -39,7 +39,7 @@ std::vector<fs::path> library() {
 
 TEST_CASE("configuration library: every study loads, flies to burnout, GLOW is its mass sum", "[study][library]") {
   const std::vector<fs::path> files = library();
-  REQUIRE(files.size() == 12);  // A, B, C x3, D x3, E x2, F, G
+  REQUIRE(files.size() == 14);  // A, B, C x3, D x3 and D 100 t core free, E x2, F, G and G core free
   std::set<std::string> names;
   for (const fs::path& f : files) {
     INFO(f.string());
@@ -75,7 +75,9 @@ TEST_CASE("configuration library: GLOW of each thesis design matches Table 8.1 /
       {"config_c_m550_60t", 1524120},   {"config_d_p80_130t", 2806800},
       {"config_d_p80_100t", 2301634},   {"config_d_p80_60t", 1438411},
       {"config_e_two_stage_130t", 2899915}, {"config_e_two_stage_100t", 2459514},
-      {"config_g_rsrm_v_1p5_stage", 3189645}};
+      {"config_g_rsrm_v_1p5_stage", 3189645},
+      // The core-free variants fly their parent's thesis design.
+      {"config_d_p80_100t_core_free", 2301634}, {"config_g_rsrm_v_1p5_stage_core_free", 3189645}};
   for (const fs::path& f : library()) {
     const theo::Study st = theo::load_study(f);
     const auto it = thesis_glow_kg.find(st.name);

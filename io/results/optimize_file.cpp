@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "io/results/optimize_file.hpp"
 
 #include <cstdio>
@@ -139,6 +140,69 @@ void write_runs(const hdf5::File& f, const OptimizationRecord& rec) {
   }
 }
 
+void write_certificate(const hdf5::File& f, const OptimizationRecord& rec) {
+  const OptimizationCertificate& c = *rec.certificate;
+  const hdf5::Group g = hdf5::Group::create(f, "certificate");
+  std::string binding;
+  for (const ConstraintState& s : c.constraints) {
+    if (s.state != "slack") binding += s.name + " (" + s.state + ")\n";
+  }
+  g.set_attribute("binding", std::string_view(binding));
+  std::string limits;
+  for (RelaxedLimit l : c.relaxed_limits) limits += std::string(limit_key(l)) + "\n";
+  g.set_attribute("relaxed_limits", std::string_view(limits));
+  std::size_t flown = 0;
+  for (const RelaxationRun& r : c.relaxation) flown += r.run.summary.evaluations;
+  g.set_attribute("trajectories", static_cast<std::int64_t>(flown));
+  {
+    const hdf5::Group constraints = hdf5::Group::create(g, "constraints");
+    std::vector<std::string> names, states;
+    std::vector<double> excess;
+    for (const ConstraintState& s : c.constraints) {
+      names.push_back(s.name);
+      states.push_back(s.state);
+      excess.push_back(s.excess);
+    }
+    hdf5::Dataset::create(constraints, "name", std::span<const std::string>(names),
+                          {"", "the constraint (FlightDesignProblem's names)"});
+    hdf5::Dataset::create<double>(constraints, "excess", excess,
+                                  {"1", "past its allowance: |miss|/band - target_fraction, or value/limit - 1; > 0 violated"});
+    hdf5::Dataset::create(constraints, "state", std::span<const std::string>(states),
+                          {"", "violated, active (within 1 % of its limit) or slack"});
+  }
+  const std::size_t n_cont = rec.runs.empty() ? 0 : rec.runs.front().x0.size();
+  Rows t;
+  t.add(integer_column("limit_index", "the relaxed limit: its line in the relaxed_limits attribute"));
+  t.add({"factor", hdf5::ElementType::float64, "1", "the relaxed limit over the study's"});
+  t.add({"limit", hdf5::ElementType::float64, "SI", "the relaxed limit (Pa, rad or Pa rad)"});
+  t.add({"study_limit", hdf5::ElementType::float64, "SI", "the study's value of that limit (Pa, rad or Pa rad)"});
+  t.add(integer_column("start", "the run whose final point seeded this one"));
+  t.add(integer_column("termination", "why the run stopped (codes as /runs)"));
+  t.add({"feasible", hdf5::ElementType::int8, "1", "1: meets every target, bound and limit, the relaxed one relaxed"});
+  t.add({"violation", hdf5::ElementType::float64, "1", "largest scaled constraint excess at the best point"});
+  t.add({"objective", hdf5::ElementType::float64, "", "the objective quantity at the best point (its own units)"});
+  t.add(integer_column("trajectories", "flights the run flew"));
+  for (std::size_t i = 0; i < n_cont; ++i) {
+    t.add({rec.variables[i].key, hdf5::ElementType::float64, rec.variables[i].units, "value at the run's best point"});
+  }
+  for (const RelaxationRun& r : c.relaxation) {
+    std::size_t k = 0;
+    const auto index = std::find(c.relaxed_limits.begin(), c.relaxed_limits.end(), r.limit_kind) - c.relaxed_limits.begin();
+    t.values[k++].push_back(double(index));
+    t.values[k++].push_back(r.factor);
+    t.values[k++].push_back(r.limit);
+    t.values[k++].push_back(r.study_limit);
+    t.values[k++].push_back(double(r.start));
+    t.values[k++].push_back(double(r.run.summary.termination));
+    t.values[k++].push_back(r.run.summary.feasible ? 1.0 : 0.0);
+    t.values[k++].push_back(r.run.summary.violation);
+    t.values[k++].push_back(r.run.objective);
+    t.values[k++].push_back(double(r.run.summary.evaluations));
+    for (double v : r.run.summary.x) t.values[k++].push_back(v);
+  }
+  t.write(g, "relaxation");
+}
+
 }  // namespace
 
 std::size_t trajectory_count(const OptimizationRecord& record) {
@@ -179,6 +243,7 @@ void write_optimization_file(const std::filesystem::path& path, const Study& stu
       vars.insert(vars.end(), run.integer_values.begin(), run.integer_values.end());
       for (std::size_t i = 0; i < vars.size(); ++i) best.set_attribute(rec.variables[i].key, vars[i]);
     }
+    if (rec.certificate) write_certificate(f, rec);
     f.close();
   }
 }

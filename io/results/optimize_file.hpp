@@ -20,6 +20,16 @@
 ///                        ("slsqp", "cmaes", ...), seed_origin, termination, message (why it stopped)
 ///   /best                the best design re-flown with its full history (a `theo fly` group),
 ///                        attributes run and one per variable
+///   /certificate         only when no design met every constraint (best_feasible 0): at /best (the
+///                        least-violation design), attributes binding (the violated and active
+///                        constraints, one per line), relaxed_limits (the violated [limits] keys,
+///                        one per line; "" when none is: the targets or bounds bind), trajectories;
+///                        /certificate/constraints/<col>: each constraint's name, excess and state;
+///                        /certificate/relaxation/<col>: one row per relaxation run (limit_index
+///                        into relaxed_limits, factor, limit in SI, study_limit in SI, start run,
+///                        termination, feasible, violation, objective, trajectories, each
+///                        continuous variable at its best point)
+///                        (engine/optimize/limit_relaxation.hpp). Its flights are not in /evaluations.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +37,7 @@
 
 #include "engine/flight/flight_history.hpp"
 #include "engine/flight/flight_result.hpp"
+#include "engine/optimize/limit_relaxation.hpp"
 #include "engine/optimize/nlp_solver.hpp"
 #include "io/study/study.hpp"
 
@@ -55,6 +66,24 @@ struct SeedSweepFlight {
   FlightResult result;
 };
 
+/// One relaxation run of a certificate: the local solve with one limit multiplied by `factor`,
+/// from the final point of run `start` (its flights are counted, not kept).
+struct RelaxationRun {
+  RelaxedLimit limit_kind = RelaxedLimit::dynamic_pressure;
+  double factor = 1.0;
+  double study_limit = 0.0;  ///< the study's value of the limit [SI]
+  double limit = 0.0;     ///< the relaxed limit [SI: Pa, rad, Pa rad]
+  std::size_t start = 0;  ///< the run of the record whose final point seeded it
+  OptimizationRun run;    ///< summary.feasible: meets everything under the relaxed limit
+};
+
+/// What an optimization reports when no design met every constraint (issue 26 §3).
+struct OptimizationCertificate {
+  std::vector<ConstraintState> constraints;  ///< at the least-violation design (/best)
+  std::vector<RelaxedLimit> relaxed_limits;  ///< violated_limits there; empty: the targets or bounds bind
+  std::vector<RelaxationRun> relaxation;     ///< by limit, then factor, then start
+};
+
 struct OptimizationRecord {
   std::vector<OptimizationVariable> variables;  ///< continuous first, then integer
   std::string objective, algorithm, options_given, seed_source;
@@ -73,9 +102,11 @@ struct OptimizationRecord {
   bool best_feasible = false;
   FlightHistory best_history;
   FlightResult best_result;
+  std::optional<OptimizationCertificate> certificate;  ///< only when best_feasible is false
 };
 
-/// Total trajectories in the record (seed sweep + every run's evaluations).
+/// Total trajectories in the record (seed sweep + every run's evaluations; the certificate's are
+/// its own attribute).
 std::size_t trajectory_count(const OptimizationRecord& record);
 
 /// Writes `record` to a new HDF5 file at `path`. Callers write to an AtomicOutput's temp_path()

@@ -37,7 +37,9 @@ def same_file(got, want, what):
     for k in a:
         assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape, \
             f"{what}: {k}: {a[k].dtype}{a[k].shape} vs {b[k].dtype}{b[k].shape}"
-        if a[k].tobytes() != b[k].tobytes():  # bitwise: NaN payloads included
+        if a[k].dtype == object:  # strings (h5py gives bytes objects): by value
+            assert list(a[k]) == list(b[k]), f"{what}: {k} differs"
+        elif a[k].tobytes() != b[k].tobytes():  # bitwise: NaN payloads included
             bad = [i for i in range(len(a[k])) if a[k][i:i + 1].tobytes() != b[k][i:i + 1].tobytes()]
             raise AssertionError(f"{what}: {k} differs at rows {bad[:10]} ({len(bad)} rows)")
 

@@ -47,7 +47,9 @@ def optimize(study, out, *more):
 def check_provenance(p, ranks):
     hosts = rank_lines(p, ranks)
     with h5py.File(p, "r") as f:
-        assert rank_total(hosts, "runs") == f["runs/run"].shape[0], f"{p}: {hosts}"
+        # The global searches are runs of the file too (one per island and combination).
+        runs = rank_total(hosts, "runs") + (rank_total(hosts, "global_searches") if "global_searches=" in hosts[0] else 0)
+        assert runs == f["runs/run"].shape[0], f"{p}: {hosts}"
     return hosts
 
 
@@ -85,9 +87,10 @@ def test_identical(ref):
 
 def test_one_run_spread():
     t0 = time.time()
-    cases = [("best seed, SLSQP", ["--top", "1"], "1"),
-             ("study seed, AUGLAG", ["--study-seed", *LONG_RUNS], "1"),
-             ("study seed, AUGLAG, 2 threads per rank", ["--study-seed", *LONG_RUNS], "2")]
+    local = ["--set", "optimize.global=none"]  # one local run, no global search before it
+    cases = [("best seed, SLSQP", ["--top", "1", *local], "1"),
+             ("study seed, AUGLAG", ["--study-seed", *LONG_RUNS, *local], "1"),
+             ("study seed, AUGLAG, 2 threads per rank", ["--study-seed", *LONG_RUNS, *local], "2")]
     refs = {}
     for label, more, threads in cases:
         key = " ".join(more)
@@ -117,8 +120,9 @@ def test_one_run_spread():
     # A threshold no gradient reaches: the owner flies every batch alone, without a round trip, and
     # the file is the same; the counts (kept batches reported to rank 0) still add up.
     out = path("one_run_np3_kept.h5")
-    run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", "1", "--spread-min-ms", "1e6", "--study-seed", *LONG_RUNS))
-    same_file(out, refs[" ".join(["--study-seed", *LONG_RUNS])], "one run on 3 ranks, nothing spread")
+    run(mpirun(3) + [THEO] + optimize(STUDY, out, "--threads", "1", "--spread-min-ms", "1e6", "--study-seed", *LONG_RUNS,
+                                    *local))
+    same_file(out, refs[" ".join(["--study-seed", *LONG_RUNS, *local])], "one run on 3 ranks, nothing spread")
     flights = rank_values(check_provenance(out, 3), "gradient_flights")
     with h5py.File(out, "r") as f:
         gradient = int(np.sum(f["evaluations/gradient"][:] == 1))
@@ -201,7 +205,7 @@ def check_interrupted_file(out, stdout):
 
 def test_interrupts():
     t0 = time.time()
-    long_budget = LONG_RUNS + ["--set", "optimize.max_evaluations=30000"]
+    long_budget = LONG_RUNS + ["--set", "optimize.max_evaluations=30000", "--set", "optimize.global=none"]
     for label, prefix in (("one process", []), ("mpirun -np 2", mpirun(2))):
         out = path(f"interrupted_{len(prefix)}.h5")
         proc = start(prefix + [THEO] + optimize(STUDY, out, "--threads", "1", *long_budget))

@@ -119,6 +119,65 @@ void print_result(const OptimizeSpec& spec, const OptimizationRecord& rec, const
   t.print(std::cout);
 }
 
+/// A relaxed limit in the units `fly` and `filter` print (psf, deg, deg psf), and those units.
+std::pair<double, const char*> limit_shown(RelaxedLimit limit, double si) {
+  switch (limit) {
+    case RelaxedLimit::dynamic_pressure: return {si / units::kPascalPerPsf, "psf"};
+    case RelaxedLimit::angle_of_attack: return {si * units::kDegPerRad, "deg"};
+    case RelaxedLimit::q_alpha: return {si * units::kDegPerRad / units::kPascalPerPsf, "deg psf"};
+  }
+  return {si, ""};
+}
+
+/// The certificate: which constraints bind at the closest miss, and for each relaxation factor
+/// its best run (feasible and lightest, else the least violation).
+void print_certificate(const OptimizationCertificate& c) {
+  std::cout << "\ncertificate: no design inside the bounds meets every constraint\n";
+  Table b;
+  b.row("constraint at the closest miss", "excess", "state");
+  for (const ConstraintState& s : c.constraints) {
+    if (s.state != "slack") b.row(s.name, fixed_text(s.excess, 4), s.state);
+  }
+  b.print(std::cout);
+  if (c.relaxed_limits.empty()) {
+    std::cout << "no structural limit is violated there: the targets or bounds bind, and no limit relaxation "
+                 "closes the design (more propellant, thrust or wider bounds would)\n";
+    return;
+  }
+  for (RelaxedLimit limit : c.relaxed_limits) {
+    std::vector<const RelaxationRun*> runs;
+    for (const RelaxationRun& r : c.relaxation) {
+      if (r.limit_kind == limit) runs.push_back(&r);
+    }
+    if (runs.empty()) continue;
+    const auto [study, units] = limit_shown(limit, runs.front()->study_limit);
+    std::cout << "cheapest relaxation of " << limit_key(limit) << " (study: " << fixed_text(study, 2) << " " << units
+              << "):\n";
+    Table t;
+    t.row("factor", std::string("limit [") + units + "]", "feasible", "objective", "violation", "from run",
+          "trajectories");
+    for (std::size_t i = 0; i < runs.size();) {
+      std::size_t best = i, end = i;
+      std::size_t flown = 0;
+      for (; end < runs.size() && runs[end]->factor == runs[i]->factor; ++end) {
+        const NlpSummary& a = runs[end]->run.summary;
+        const NlpSummary& m = runs[best]->run.summary;
+        const bool better = a.feasible != m.feasible ? a.feasible
+                            : a.feasible             ? runs[end]->run.objective < runs[best]->run.objective
+                                                     : a.violation < m.violation;
+        if (better) best = end;
+        flown += a.evaluations;
+      }
+      const RelaxationRun& r = *runs[best];
+      t.row(fixed_text(r.factor, 3), fixed_text(limit_shown(limit, r.limit).first, 2), r.run.summary.feasible ? "yes" : "no",
+            fixed_text(r.run.objective, 1), fixed_text(r.run.summary.violation, 4), std::to_string(r.start),
+            std::to_string(flown));
+      i = end;
+    }
+    t.print(std::cout);
+  }
+}
+
 }  // namespace
 
 int run_optimize_command(run::OptimizeRequest request, run::TaskRanks* ranks) {
@@ -131,6 +190,7 @@ int run_optimize_command(run::OptimizeRequest request, run::TaskRanks* ranks) {
   const OptimizationRecord& rec = summary->record;
   std::cout << "\n";
   print_result(summary->spec, rec, summary->best_base);
+  if (rec.certificate) print_certificate(*rec.certificate);
   const bool distributed = summary->ranks > 1;
   std::cout << "flew " << trajectory_count(rec) << " trajectories in " << duration_text(rec.wall_time_s) << " ("
             << fixed_text(rec.wall_time_s, 2) << " s) on "

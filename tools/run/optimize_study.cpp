@@ -3,6 +3,7 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "engine/core/number_text.hpp"
 #include "engine/flight/flight.hpp"
 #include "engine/optimize/global_search.hpp"
+#include "engine/optimize/limit_relaxation.hpp"
 #include "engine/optimize/seed_ranking.hpp"
 #include "engine/sweep/sweep_runner.hpp"
 #include "io/files/atomic_output.hpp"
@@ -241,6 +243,75 @@ TaskBytes search_island(const OptimizeSpec& spec, const std::vector<Combination>
   return encode_run_outcome(run);
 }
 
+/// One relaxation run of the certificate (a task on any rank): the local solve of its combination
+/// with one limit relaxed, from its start, flown on this rank (its gradients are not shared out).
+/// summary.feasible is the verdict under the relaxed limit (meets_everything); its flights are
+/// counted, not returned.
+TaskBytes relax_from_start(const OptimizeSpec& spec, const std::vector<Combination>& combos, const TaskBytes& input,
+                           const std::atomic<bool>* stop) {
+  const RelaxationTask task = decode_relaxation_task(input);
+  FlightConfig base = combos.at(task.combination).problem->base();
+  base.limits = relaxed(base.limits, kRelaxedLimits.at(task.limit), task.factor);
+  const FlightDesignProblem problem(std::move(base), spec.design);
+  NlpOptions options = spec.solver;
+  options.stop = stop;
+  OptimizationRun run;
+  run.summary = make_nlp_solver(options)->solve(problem.nlp(), task.x0);
+  if (!run.summary.evaluated.empty()) {
+    const FlightResult r = problem.result_at(run.summary.x);
+    run.summary.feasible = run.summary.feasible && problem.meets_everything(r);
+    run.objective = problem.objective_value(run.summary.x, r);
+  } else {
+    run.objective = NAN;
+  }
+  run.summary.evaluated.clear();
+  run.summary.history.clear();
+  return encode_run_outcome(run);
+}
+
+/// The certificate's relaxation runs: when the best run is not feasible, each relaxation factor of
+/// each limit violated at it, from the final points of the (up to) two least-violating local runs
+/// of its combination. None when no limit is violated (the record says which constraints bind
+/// either way).
+std::vector<TaskBytes> relaxation_tasks(const OptimizationRecord& rec, const std::vector<std::size_t>& run_combination,
+                                        std::size_t first_local, const std::vector<Combination>& combos,
+                                        OptimizationCertificate& certificate) {
+  const std::size_t best = *rec.best_run;
+  const std::size_t k = run_combination[best];
+  const FlightDesignProblem& problem = *combos[k].problem;
+  certificate.constraints = constraint_states(problem, problem.values_of(rec.runs[best].summary.x, rec.best_result));
+  certificate.relaxed_limits = violated_limits(certificate.constraints);
+  std::vector<std::size_t> starts;
+  for (std::size_t r = first_local; r < rec.runs.size(); ++r) {
+    if (run_combination[r] == k && rec.runs[r].summary.values.defined) starts.push_back(r);
+  }
+  std::stable_sort(starts.begin(), starts.end(), [&](std::size_t a, std::size_t b) {
+    return rec.runs[a].summary.violation < rec.runs[b].summary.violation;
+  });
+  if (starts.size() > 2) starts.resize(2);
+  std::vector<TaskBytes> inputs;
+  for (RelaxedLimit limit : certificate.relaxed_limits) {
+    const auto limit_index =
+        static_cast<std::uint64_t>(std::find(kRelaxedLimits.begin(), kRelaxedLimits.end(), limit) - kRelaxedLimits.begin());
+    for (double factor : kRelaxationFactors) {
+      for (std::size_t start : starts) {
+        RelaxationRun run;
+        run.limit_kind = limit;
+        run.factor = factor;
+        run.study_limit = limit_value(problem.base().limits, limit);
+        run.limit = run.study_limit * factor;
+        run.start = start;
+        run.run.method = rec.runs[start].method;
+        run.run.x0 = rec.runs[start].summary.x;
+        run.run.integer_values = rec.runs[start].integer_values;
+        inputs.push_back(encode_relaxation_task({k, limit_index, factor, run.run.x0}));
+        certificate.relaxation.push_back(std::move(run));
+      }
+    }
+  }
+  return inputs;
+}
+
 /// A run interrupted before it started: its seed, no trajectory.
 NlpSummary not_started(const std::vector<double>& x0) {
   NlpSummary s;
@@ -390,6 +461,9 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
   const TaskWork search = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
     return search_island(spec, combos, in, halt);
   };
+  const TaskWork relax = [&](std::size_t, const TaskBytes& in, const std::atomic<bool>* halt) {
+    return relax_from_start(spec, combos, in, halt);
+  };
   if (tasks.rank() != 0) {  // does what rank 0 hands out: the same phases in the same order
     const InterruptHandlers handlers;
     oneapi::tbb::global_control limit(oneapi::tbb::global_control::max_allowed_parallelism, threads);
@@ -397,6 +471,7 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     exit_code = seed_sweep ? tasks.follow(fly_block, {}, stop) : 0;
     if (exit_code == 0 && global) exit_code = tasks.follow(search, {}, stop);
     if (exit_code == 0) exit_code = tasks.follow(optimize_run, fly_point, stop);
+    if (exit_code == 0) exit_code = tasks.follow(relax, {}, stop);
     return std::nullopt;
   }
   // Checked and locked before flying (io/files/atomic_output.hpp); the file is written only at the end.
@@ -450,7 +525,6 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     run_combination.push_back(seed.combination);
   }
   run_tasks("runs", inputs, optimize_run, fly_point, first_local, rec, tasks, progress);
-  handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
   bool interrupted = false;  // some run was cut short (a signal after the last run finished cuts none)
   for (const OptimizationRun& run : rec.runs) interrupted = interrupted || run.summary.termination == NlpTermination::Interrupted;
 
@@ -464,6 +538,28 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     rec.best_feasible = best.summary.feasible && problem.meets_everything(rec.best_result);
     best_base = problem.base();
   }
+  // The certificate (every rank follows this phase; it has no tasks when the answer is feasible).
+  std::vector<TaskBytes> relaxations;
+  if (rec.best_run && !rec.best_feasible && !interrupted) {
+    rec.certificate.emplace();
+    relaxations = relaxation_tasks(rec, run_combination, first_local, combos, *rec.certificate);
+    if (!relaxations.empty()) {
+      out << "no design meets every constraint: relaxing " << rec.certificate->relaxed_limits.size()
+          << " violated limit(s) by " << relaxations.size() << " run(s)\n";
+      out.flush();
+    }
+  }
+  std::vector<bool> relaxed_ran(relaxations.size(), false);
+  tasks.lead("relaxations", relaxations, relax, {}, stop, [&](std::size_t i, TaskBytes bytes, int) {
+    decode_run_outcome(bytes, rec.certificate->relaxation[i].run);
+    relaxed_ran[i] = true;
+  });
+  for (std::size_t i = 0; i < relaxations.size(); ++i) {
+    RelaxationRun& r = rec.certificate->relaxation[i];
+    if (!relaxed_ran[i]) r.run.summary = not_started(r.run.x0);
+    interrupted = interrupted || r.run.summary.termination == NlpTermination::Interrupted;
+  }
+  handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
   if (distributed) {
     rec.mpi_ranks = tasks.size();
     rec.mpi_hosts = tasks.hosts();

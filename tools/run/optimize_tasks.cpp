@@ -83,6 +83,26 @@ SearchTask decode_search_task(const std::vector<std::uint8_t>& bytes) {
   return task;
 }
 
+std::vector<std::uint8_t> encode_relaxation_task(const RelaxationTask& task) {
+  ByteWriter w;
+  w.put(task.combination);
+  w.put(task.limit);
+  w.put(task.factor);
+  w.put_vector(task.x0);
+  return w.take();
+}
+
+RelaxationTask decode_relaxation_task(const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes, "relaxation task");
+  RelaxationTask task;
+  task.combination = r.get<std::uint64_t>();
+  task.limit = r.get<std::uint64_t>();
+  task.factor = r.get<double>();
+  task.x0 = r.get_vector<double>();
+  expect_end(r, "relaxation task");
+  return task;
+}
+
 std::vector<std::uint8_t> encode_run_outcome(const OptimizationRun& run) {
   const NlpSummary& s = run.summary;
   ByteWriter w;

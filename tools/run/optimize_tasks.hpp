@@ -39,6 +39,16 @@ struct SearchTask {
 std::vector<std::uint8_t> encode_search_task(const SearchTask& task);
 SearchTask decode_search_task(const std::vector<std::uint8_t>& bytes);
 
+/// One relaxation run of a certificate: integer combination `combination` from `x0` with limit
+/// `limit` (an index of kRelaxedLimits) multiplied by `factor`.
+struct RelaxationTask {
+  std::uint64_t combination = 0, limit = 0;
+  double factor = 1.0;
+  std::vector<double> x0;
+};
+std::vector<std::uint8_t> encode_relaxation_task(const RelaxationTask& task);
+RelaxationTask decode_relaxation_task(const std::vector<std::uint8_t>& bytes);
+
 /// What a run (a local solve or a global search) produces: `summary`, `flights` and `objective` of an OptimizationRun (the caller
 /// knows its seed and combination).
 std::vector<std::uint8_t> encode_run_outcome(const OptimizationRun& run);
