@@ -27,7 +27,7 @@ tmp = tempfile.mkdtemp(prefix="theo_brute_")
 axes = "\n".join(f'"{k}" = {{ min = {lo!r}, max = {hi!r}, step = {(hi - lo) / 6!r} }}' for k, (lo, hi) in VARIABLES.items())
 study = os.path.join(tmp, "grid.toml")
 with open(study, "w") as f:
-    f.write(f'[study]\nname = "brute_force_grid"\nbase = "{STUDY}"\n\n[sweep]\ncase_limit = 200000\n\n[sweep.axes]\n{axes}\n')
+    f.write(f'[study]\nname = "brute_force_grid"\nbase = "{STUDY}"\nremove = ["sweep"]\n\n[sweep]\ncase_limit = 200000\n\n[sweep.axes]\n{axes}\n')
 
 
 def timed(args):
