@@ -47,15 +47,11 @@ def optimize(theo, study, out, seed):
             rel = {k: c["relaxation"][k][()] for k in c["relaxation"]}
             o["curves"] = {}
             for i, key in enumerate(o["limits"]):
-                rows = np.flatnonzero(rel["limit_index"] == i)
-                curve = {}
-                for r in rows:
-                    factor = float(rel["factor"][r])
-                    point = (bool(rel["feasible"][r]), float(rel["objective"][r]), float(rel["limit"][r]))
-                    old = curve.get(factor)
-                    if old is None or (point[0], -point[1]) > (old[0], -old[1]):
-                        curve[factor] = point
-                o["curves"][key] = (float(rel["study_limit"][rows[0]]), sorted(curve.items()))
+                # The curve's points: the file's chosen run of each factor.
+                rows = np.flatnonzero((rel["limit_index"] == i) & (rel["chosen"] == 1))
+                curve = [(float(rel["factor"][r]), (bool(rel["feasible"][r]), float(rel["objective"][r]),
+                                                    float(rel["limit"][r]))) for r in rows]
+                o["curves"][key] = (float(rel["study_limit"][rows[0]]), curve)
     return o
 
 

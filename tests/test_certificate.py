@@ -7,7 +7,7 @@ max q limit lowered to 500 psf (the optimum rides 800 psf: no design inside the 
       max q is violated and among relaxed_limits; the printed report names it.
   (b) every relaxation row's limit is its factor times the study's limit (500 psf in Pa), and the
       factors are 1.025 ... 1.3 for each start.
-  (c) relaxing a constraint cannot raise the minimum: the feasible rows' GLOW does not rise with the
+  (c) each factor's chosen run is its lightest feasible one; relaxing a constraint cannot raise the minimum: the feasible rows' GLOW does not rise with the
       factor (0.1 %: local solves); and the row at factor 1.2 (600 psf) is the optimum of the same
       study flown with a 600 psf limit from the start, to 0.1 % of GLOW (an independent run).
   (d) a feasible optimization (that 600 psf run) writes no /certificate.
@@ -67,7 +67,15 @@ def main():
             assert list(rel["factor"][q_rows]) == [x for x in FACTORS for _ in range(starts)]
             assert np.all(rel["study_limit"][q_rows] == limit_pa)
             assert np.all(rel["limit"][q_rows] == limit_pa * rel["factor"][q_rows])
-            # (c) the curve: the lightest feasible design at each factor.
+            # (c) the curve: the lightest feasible design at each factor, the one the file marks chosen.
+            for x in FACTORS:
+                rows_x = q_rows[rel["factor"][q_rows] == x]
+                chosen = rows_x[rel["chosen"][rows_x] == 1]
+                assert len(chosen) == 1, (x, rel["chosen"][rows_x])
+                feasible_x = rows_x[rel["feasible"][rows_x] == 1]
+                if len(feasible_x):
+                    assert rel["feasible"][chosen[0]] == 1
+                    assert rel["objective"][chosen[0]] == rel["objective"][feasible_x].min()
             best = {}
             for i in q_rows:
                 if rel["feasible"][i]:

@@ -23,23 +23,10 @@ pagmo::algorithm cmaes_generation(unsigned seed) {
 
 constexpr PagmoMethod kCmaes{"cmaes", cmaes_population, cmaes_generation};
 
-class CmaesSearch final : public GlobalSearch {
- public:
-  CmaesSearch(GlobalSearchOptions options, NlpOptions local) : options_(std::move(options)), local_(std::move(local)) {}
-  NlpSummary search(const NlpProblem& problem, const std::vector<std::vector<double>>& starts,
-                    std::uint64_t stream_seed) const override {
-    return search_with_pagmo(kCmaes, problem, options_, local_, starts, stream_seed);
-  }
-
- private:
-  GlobalSearchOptions options_;
-  NlpOptions local_;
-};
-
 }  // namespace
 
 std::unique_ptr<GlobalSearch> make_cmaes_search(const GlobalSearchOptions& options, const NlpOptions& local) {
-  return std::make_unique<CmaesSearch>(options, local);
+  return make_pagmo_search(kCmaes, options, local);
 }
 
 }  // namespace theo

@@ -41,26 +41,27 @@ std::vector<ConstraintState> constraint_states(const FlightDesignProblem& proble
   const double backoff = problem.spec().inequality_tolerance;
   for (std::size_t i = 0; i < values.equality.size() && i < equalities.size(); ++i) {
     const double excess = std::abs(values.equality[i]) - fraction;
-    states.push_back({equalities[i], excess, excess > 0 ? "violated" : "slack"});
+    states.push_back({equalities[i], excess, excess > 0 ? "violated" : "slack", std::nullopt});
   }
   const std::vector<ResultBound>& bounds = problem.spec().constraints;
   for (std::size_t i = 0; i < values.inequality.size() && i < inequalities.size(); ++i) {
-    if (i >= 3) {  // a bound's min, then its max; an absent one is always met and not listed
-      const ResultBound& b = bounds[(i - 3) / 2];
-      if (!std::isfinite((i - 3) % 2 == 0 ? b.min : b.max)) continue;
+    if (i >= kRelaxedLimits.size()) {  // a bound's min, then its max; an absent one is always met and not listed
+      const ResultBound& b = bounds[(i - kRelaxedLimits.size()) / 2];
+      if (!std::isfinite((i - kRelaxedLimits.size()) % 2 == 0 ? b.min : b.max)) continue;
     }
     const double excess = values.inequality[i] - backoff;  // value / limit - 1 (FlightDesignProblem::values_of)
     const char* state = excess > 0 ? "violated" : excess > -kActiveMargin ? "active" : "slack";
-    states.push_back({inequalities[i], excess, state});
+    // The limits are the first inequalities, in kRelaxedLimits' order (FlightDesignProblem::values_of).
+    const std::optional<RelaxedLimit> limit = i < kRelaxedLimits.size() ? std::optional(kRelaxedLimits[i]) : std::nullopt;
+    states.push_back({inequalities[i], excess, state, limit});
   }
   return states;
 }
 
 std::vector<RelaxedLimit> violated_limits(const std::vector<ConstraintState>& states) {
-  // The limits are the first three inequalities, after the three equalities.
   std::vector<std::pair<double, RelaxedLimit>> violated;
-  for (std::size_t k = 0; k < kRelaxedLimits.size() && 3 + k < states.size(); ++k) {
-    if (states[3 + k].excess > 0) violated.emplace_back(states[3 + k].excess, kRelaxedLimits[k]);
+  for (const ConstraintState& s : states) {
+    if (s.limit && s.excess > 0) violated.emplace_back(s.excess, *s.limit);
   }
   std::stable_sort(violated.begin(), violated.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<RelaxedLimit> limits;

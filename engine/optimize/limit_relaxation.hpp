@@ -7,6 +7,7 @@
 /// large alpha excess for a small q excess). The curve is what a designer brings to the review: how
 /// much structure, or how much limit, the configuration needs.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct ConstraintState {
   double excess = 0.0;
   /// "violated" (excess > 0), "active" (an inequality within kActiveMargin of its limit) or "slack".
   std::string state;
+  /// The structural limit this constraint is, if it is one (a relaxation can raise it).
+  std::optional<RelaxedLimit> limit;
 };
 
 /// An inequality within this fraction of its limit is active: it shapes the design although it is met.

@@ -84,8 +84,6 @@ pagmo::vector_double unit_point(const NlpProblem& p, const std::vector<double>& 
   return u;
 }
 
-}  // namespace
-
 NlpSummary search_with_pagmo(const PagmoMethod& method, const NlpProblem& problem, const GlobalSearchOptions& options,
                              const NlpOptions& local, const std::vector<std::vector<double>>& starts,
                              std::uint64_t stream_seed) {
@@ -151,6 +149,28 @@ NlpSummary search_with_pagmo(const PagmoMethod& method, const NlpProblem& proble
   s.violation = constraint_violation(best.values, problem.equality_tolerance, local.inequality_tolerance);
   s.feasible = s.violation <= 0.0;
   return s;
+}
+
+class PagmoSearch final : public GlobalSearch {
+ public:
+  PagmoSearch(const PagmoMethod& method, GlobalSearchOptions options, NlpOptions local)
+      : method_(method), options_(std::move(options)), local_(std::move(local)) {}
+  NlpSummary search(const NlpProblem& problem, const std::vector<std::vector<double>>& starts,
+                    std::uint64_t stream_seed) const override {
+    return search_with_pagmo(method_, problem, options_, local_, starts, stream_seed);
+  }
+
+ private:
+  const PagmoMethod& method_;
+  GlobalSearchOptions options_;
+  NlpOptions local_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlobalSearch> make_pagmo_search(const PagmoMethod& method, const GlobalSearchOptions& options,
+                                                const NlpOptions& local) {
+  return std::make_unique<PagmoSearch>(method, options, local);
 }
 
 }  // namespace theo

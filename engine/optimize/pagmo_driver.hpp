@@ -6,6 +6,7 @@
 /// generations improve nothing, and the summary of the lowest-merit point.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include <pagmo/algorithm.hpp>
 
@@ -23,8 +24,9 @@ struct PagmoMethod {
   pagmo::algorithm (*one_generation)(unsigned seed);
 };
 
-NlpSummary search_with_pagmo(const PagmoMethod& method, const NlpProblem& problem, const GlobalSearchOptions& options,
-                             const NlpOptions& local, const std::vector<std::vector<double>>& starts,
-                             std::uint64_t stream_seed);
+/// The GlobalSearch that runs `method` (which must outlive it: the method files' constants) with
+/// `options`; `local` gives the tolerances that judge feasibility.
+std::unique_ptr<GlobalSearch> make_pagmo_search(const PagmoMethod& method, const GlobalSearchOptions& options,
+                                                const NlpOptions& local);
 
 }  // namespace theo

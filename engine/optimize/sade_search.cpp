@@ -19,23 +19,10 @@ pagmo::algorithm sade_generation(unsigned seed) {
 
 constexpr PagmoMethod kSade{"sade", sade_population, sade_generation};
 
-class SadeSearch final : public GlobalSearch {
- public:
-  SadeSearch(GlobalSearchOptions options, NlpOptions local) : options_(std::move(options)), local_(std::move(local)) {}
-  NlpSummary search(const NlpProblem& problem, const std::vector<std::vector<double>>& starts,
-                    std::uint64_t stream_seed) const override {
-    return search_with_pagmo(kSade, problem, options_, local_, starts, stream_seed);
-  }
-
- private:
-  GlobalSearchOptions options_;
-  NlpOptions local_;
-};
-
 }  // namespace
 
 std::unique_ptr<GlobalSearch> make_sade_search(const GlobalSearchOptions& options, const NlpOptions& local) {
-  return std::make_unique<SadeSearch>(options, local);
+  return make_pagmo_search(kSade, options, local);
 }
 
 }  // namespace theo

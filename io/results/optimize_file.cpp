@@ -143,11 +143,6 @@ void write_runs(const hdf5::File& f, const OptimizationRecord& rec) {
 void write_certificate(const hdf5::File& f, const OptimizationRecord& rec) {
   const OptimizationCertificate& c = *rec.certificate;
   const hdf5::Group g = hdf5::Group::create(f, "certificate");
-  std::string binding;
-  for (const ConstraintState& s : c.constraints) {
-    if (s.state != "slack") binding += s.name + " (" + s.state + ")\n";
-  }
-  g.set_attribute("binding", std::string_view(binding));
   std::string limits;
   for (RelaxedLimit l : c.relaxed_limits) limits += std::string(limit_key(l)) + "\n";
   g.set_attribute("relaxed_limits", std::string_view(limits));
@@ -182,6 +177,7 @@ void write_certificate(const hdf5::File& f, const OptimizationRecord& rec) {
   t.add({"violation", hdf5::ElementType::float64, "1", "largest scaled constraint excess at the best point"});
   t.add({"objective", hdf5::ElementType::float64, "", "the objective quantity at the best point (its own units)"});
   t.add(integer_column("trajectories", "flights the run flew"));
+  t.add({"chosen", hdf5::ElementType::int8, "1", "1: the best run of its limit and factor (the curve's point)"});
   for (std::size_t i = 0; i < n_cont; ++i) {
     t.add({rec.variables[i].key, hdf5::ElementType::float64, rec.variables[i].units, "value at the run's best point"});
   }
@@ -198,12 +194,34 @@ void write_certificate(const hdf5::File& f, const OptimizationRecord& rec) {
     t.values[k++].push_back(r.run.summary.violation);
     t.values[k++].push_back(r.run.objective);
     t.values[k++].push_back(double(r.run.summary.evaluations));
+    t.values[k++].push_back(r.chosen ? 1.0 : 0.0);
     for (double v : r.run.summary.x) t.values[k++].push_back(v);
   }
   t.write(g, "relaxation");
 }
 
 }  // namespace
+
+bool better_run(const OptimizationRun& a, const OptimizationRun& b, ObjectiveSense sense) {
+  if (a.summary.values.defined != b.summary.values.defined) return a.summary.values.defined;
+  if (a.summary.feasible != b.summary.feasible) return a.summary.feasible;
+  if (!a.summary.feasible) return a.summary.violation < b.summary.violation;
+  return sense == ObjectiveSense::Maximize ? a.objective > b.objective : a.objective < b.objective;
+}
+
+void choose_curve_points(OptimizationCertificate& certificate, ObjectiveSense sense) {
+  // The runs of one limit and factor are contiguous (OptimizationCertificate::relaxation's order).
+  std::vector<RelaxationRun>& runs = certificate.relaxation;
+  for (std::size_t first = 0, end = 0; first < runs.size(); first = end) {
+    std::size_t best = first;
+    for (end = first; end < runs.size() && runs[end].limit_kind == runs[first].limit_kind &&
+                      runs[end].factor == runs[first].factor;
+         ++end) {
+      if (better_run(runs[end].run, runs[best].run, sense)) best = end;
+    }
+    for (std::size_t k = first; k < end; ++k) runs[k].chosen = k == best;
+  }
+}
 
 std::size_t trajectory_count(const OptimizationRecord& record) {
   return std::accumulate(record.runs.begin(), record.runs.end(), record.seed_sweep.size(),

@@ -21,14 +21,14 @@
 ///   /best                the best design re-flown with its full history (a `theo fly` group),
 ///                        attributes run and one per variable
 ///   /certificate         only when no design met every constraint (best_feasible 0): at /best (the
-///                        least-violation design), attributes binding (the violated and active
-///                        constraints, one per line), relaxed_limits (the violated [limits] keys,
+///                        least-violation design), attributes relaxed_limits (the violated [limits] keys,
 ///                        one per line; "" when none is: the targets or bounds bind), trajectories;
 ///                        /certificate/constraints/<col>: each constraint's name, excess and state;
 ///                        /certificate/relaxation/<col>: one row per relaxation run (limit_index
 ///                        into relaxed_limits, factor, limit in SI, study_limit in SI, start run,
-///                        termination, feasible, violation, objective, trajectories, each
-///                        continuous variable at its best point)
+///                        termination, feasible, violation, objective, trajectories, chosen (1: the
+///                        best run of its limit and factor, the curve's point), each continuous
+///                        variable at its best point)
 ///                        (engine/optimize/limit_relaxation.hpp). Its flights are not in /evaluations.
 #include <filesystem>
 #include <optional>
@@ -75,6 +75,8 @@ struct RelaxationRun {
   double limit = 0.0;     ///< the relaxed limit [SI: Pa, rad, Pa rad]
   std::size_t start = 0;  ///< the run of the record whose final point seeded it
   OptimizationRun run;    ///< summary.feasible: meets everything under the relaxed limit
+  /// The point of the curve: the best run (better_run) of its limit and factor.
+  bool chosen = false;
 };
 
 /// What an optimization reports when no design met every constraint (issue 26 §3).
@@ -104,6 +106,14 @@ struct OptimizationRecord {
   FlightResult best_result;
   std::optional<OptimizationCertificate> certificate;  ///< only when best_feasible is false
 };
+
+/// Whether `a` is a better answer than `b`: a flight that reached burnout first, then a feasible
+/// one, then the better objective by `sense` (feasible) or the smaller violation (infeasible). The
+/// one rule that picks the best run of a record and each point of a certificate's curve.
+bool better_run(const OptimizationRun& a, const OptimizationRun& b, ObjectiveSense sense);
+
+/// Marks each relaxation run of `certificate` that is the best (better_run) of its limit and factor.
+void choose_curve_points(OptimizationCertificate& certificate, ObjectiveSense sense);
 
 /// Total trajectories in the record (seed sweep + every run's evaluations; the certificate's are
 /// its own attribute).

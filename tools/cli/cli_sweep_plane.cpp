@@ -153,6 +153,14 @@ std::size_t resolve_axis(const SweepPlaneFile& file, const std::string& name, co
                     " in " + file.path.string() + " (axes: " + list_axes(file) + ")");
 }
 
+std::pair<std::size_t, std::size_t> resolve_plane_axes(const SweepPlaneFile& file, const std::string& x,
+                                                       const std::string& y) {
+  const std::size_t ix = resolve_axis(file, x, "--x");
+  const std::size_t iy = resolve_axis(file, y, "--y");
+  if (ix == iy) throw ConfigError("--x and --y are the same axis " + file.axes[ix].name);
+  return {ix, iy};
+}
+
 std::size_t resolve_value(const FileAxis& axis, double value, const std::string& option) {
   const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
   const double tolerance = 1e-9 * std::max({std::abs(*hi - *lo), std::abs(*hi), std::abs(*lo), 1e-300});

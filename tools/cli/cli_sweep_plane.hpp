@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/analysis/poly_surface.hpp"
@@ -41,6 +42,10 @@ SweepPlaneFile read_sweep_plane_file(const std::filesystem::path& path);
 /// Index of the axis called `name` (exact key, else a unique dotted suffix such as
 /// "primary.duration_s" or "duration_s"); ConfigError listing the axes otherwise.
 std::size_t resolve_axis(const SweepPlaneFile& file, const std::string& name, const std::string& option);
+
+/// The free axes --x `x` and --y `y` (resolve_axis each); ConfigError when they are the same axis.
+std::pair<std::size_t, std::size_t> resolve_plane_axes(const SweepPlaneFile& file, const std::string& x,
+                                                       const std::string& y);
 
 /// Index of `value` among `axis.values` (relative tolerance 1e-9 of the axis span); ConfigError
 /// listing the available values otherwise.

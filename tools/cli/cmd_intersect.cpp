@@ -80,9 +80,7 @@ int run_intersect(const IntersectOptions& o) {
   AtomicOutput* cands_out = outputs.claim(o.candidates_path, "--candidates");
   AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
   const SweepPlaneFile file = read_sweep_plane_file(o.plane.file);
-  const std::size_t x = resolve_axis(file, o.plane.x, "--x");
-  const std::size_t y = resolve_axis(file, o.plane.y, "--y");
-  if (x == y) throw ConfigError("--x and --y are the same axis " + file.axes[x].name);
+  const auto [x, y] = resolve_plane_axes(file, o.plane.x, o.plane.y);
   std::vector<std::size_t> free_axes{x, y};
   std::optional<std::size_t> group;
   if (!o.group_by.empty()) {

@@ -156,23 +156,13 @@ void print_certificate(const OptimizationCertificate& c) {
     Table t;
     t.row("factor", std::string("limit [") + units + "]", "feasible", "objective", "violation", "from run",
           "trajectories");
-    for (std::size_t i = 0; i < runs.size();) {
-      std::size_t best = i, end = i;
-      std::size_t flown = 0;
-      for (; end < runs.size() && runs[end]->factor == runs[i]->factor; ++end) {
-        const NlpSummary& a = runs[end]->run.summary;
-        const NlpSummary& m = runs[best]->run.summary;
-        const bool better = a.feasible != m.feasible ? a.feasible
-                            : a.feasible             ? runs[end]->run.objective < runs[best]->run.objective
-                                                     : a.violation < m.violation;
-        if (better) best = end;
-        flown += a.evaluations;
-      }
-      const RelaxationRun& r = *runs[best];
-      t.row(fixed_text(r.factor, 3), fixed_text(limit_shown(limit, r.limit).first, 2), r.run.summary.feasible ? "yes" : "no",
-            fixed_text(r.run.objective, 1), fixed_text(r.run.summary.violation, 4), std::to_string(r.start),
-            std::to_string(flown));
-      i = end;
+    for (const RelaxationRun* r : runs) {
+      if (!r->chosen) continue;
+      std::size_t flown = 0;  // every run of the factor
+      for (const RelaxationRun* o : runs) flown += o->factor == r->factor ? o->run.summary.evaluations : 0;
+      t.row(fixed_text(r->factor, 3), fixed_text(limit_shown(limit, r->limit).first, 2),
+            r->run.summary.feasible ? "yes" : "no", fixed_text(r->run.objective, 1),
+            fixed_text(r->run.summary.violation, 4), std::to_string(r->start), std::to_string(flown));
     }
     t.print(std::cout);
   }

@@ -55,9 +55,7 @@ int run_surface(const SurfaceOptions& o) {
   AtomicOutput* csv_out = outputs.claim(o.csv_path, "--csv");
   AtomicOutput* plot_out = outputs.claim(o.plot_path, "--plot");
   const SweepPlaneFile file = read_sweep_plane_file(o.plane.file);
-  const std::size_t x = resolve_axis(file, o.plane.x, "--x");
-  const std::size_t y = resolve_axis(file, o.plane.y, "--y");
-  if (x == y) throw ConfigError("--x and --y are the same axis " + file.axes[x].name);
+  const auto [x, y] = resolve_plane_axes(file, o.plane.x, o.plane.y);
   const std::vector<std::size_t> fixed_at = resolve_fixes(file, o.plane.fixes, {x, y});
   const Plane p = extract_plane(file, x, y, fixed_at);
   const FileAxis& ax = file.axes[x];

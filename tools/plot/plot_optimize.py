@@ -33,8 +33,8 @@ def iterates(f):
 
 
 def relaxation_curves(f):
-    """{limit key: [(factor, feasible, GLOW kg)]} of /certificate: each factor's best run (feasible and
-    lightest, else the least violation); {} without a certificate."""
+    """{limit key: [(factor, feasible, GLOW kg)]} of /certificate: the chosen run of each factor (the
+    file's rule: feasible and lightest, else the least violation); {} without a certificate."""
     if "certificate" not in f or "relaxation" not in f["certificate"]:
         return {}
     c = f["certificate"]
@@ -43,13 +43,8 @@ def relaxation_curves(f):
     rel = {k: c["relaxation"][k][()] for k in c["relaxation"]}
     curves = {}
     for i, key in enumerate(keys):
-        best = {}
-        for r in np.flatnonzero(rel["limit_index"] == i):
-            point = (bool(rel["feasible"][r]), -float(rel["violation"][r]), -float(rel["objective"][r]))
-            factor = float(rel["factor"][r])
-            if factor not in best or point > best[factor]:
-                best[factor] = point
-        curves[key] = [(x, p[0], -p[2]) for x, p in sorted(best.items())]
+        rows = np.flatnonzero((rel["limit_index"] == i) & (rel["chosen"] == 1))
+        curves[key] = [(float(rel["factor"][r]), bool(rel["feasible"][r]), float(rel["objective"][r])) for r in rows]
     return curves
 
 

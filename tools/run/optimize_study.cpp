@@ -199,6 +199,17 @@ TaskBytes fly_design_point(const std::vector<Combination>& combos, const TaskByt
   return encode_flights({fly(combos.at(point.combination).problem->config_at(point.x0))});
 }
 
+/// A run's outcome as a task's output: `summary`, the flight of each evaluation (kept by `problem`)
+/// and the objective at its best point (NaN when it flew nothing).
+TaskBytes run_outcome(const FlightDesignProblem& problem, NlpSummary summary) {
+  OptimizationRun run;
+  run.summary = std::move(summary);
+  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
+  run.objective = run.summary.evaluated.empty() ? NAN
+                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
+  return encode_run_outcome(run);
+}
+
 /// One run (a task on any rank): the solve from its seed, its flights and objective; each
 /// gradient's neighbours are shared out through `tasks` (fly_design_point). Ends `interrupted` at
 /// its next trajectory once `stop` is raised.
@@ -217,12 +228,7 @@ TaskBytes optimize_from_seed(const OptimizeSpec& spec, const std::vector<Combina
     for (std::size_t i = 0; i < xs.size(); ++i) values.push_back(problem.record(xs[i], decode_flights(flown[i]).at(0)));
     return values;
   };
-  OptimizationRun run;
-  run.summary = make_nlp_solver(options)->solve(nlp, task.x0);
-  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
-  run.objective = run.summary.evaluated.empty() ? NAN
-                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
-  return encode_run_outcome(run);
+  return run_outcome(problem, make_nlp_solver(options)->solve(nlp, task.x0));
 }
 
 /// One global search (a task on any rank): island `island` of its combination, its flights and
@@ -233,14 +239,9 @@ TaskBytes search_island(const OptimizeSpec& spec, const std::vector<Combination>
   const FlightDesignProblem& problem = *combos.at(task.combination).problem;
   GlobalSearchOptions options = spec.global;
   options.stop = stop;
-  OptimizationRun run;
-  run.summary = make_global_search(options, spec.solver)
-                    ->search(problem.nlp(), task.starts,
-                             search_stream_seed(spec.global.seed, task.combination, task.island));
-  for (const NlpEvaluation& e : run.summary.evaluated) run.flights.push_back(problem.result_at(e.x));
-  run.objective = run.summary.evaluated.empty() ? NAN
-                                                : problem.objective_value(run.summary.x, problem.result_at(run.summary.x));
-  return encode_run_outcome(run);
+  return run_outcome(problem, make_global_search(options, spec.solver)
+                                  ->search(problem.nlp(), task.starts,
+                                           search_stream_seed(spec.global.seed, task.combination, task.island)));
 }
 
 /// One relaxation run of the certificate (a task on any rank): the local solve of its combination
@@ -323,17 +324,12 @@ NlpSummary not_started(const std::vector<double>& x0) {
   return s;
 }
 
-/// Best run: feasible with the best objective, else the smallest violation.
+/// Best run (better_run) among those that flew, if any did.
 std::optional<std::size_t> best_run(const std::vector<OptimizationRun>& runs, ObjectiveSense sense) {
   std::optional<std::size_t> best;
-  const auto better = [&](const OptimizationRun& a, const OptimizationRun& b) {
-    if (a.summary.feasible != b.summary.feasible) return a.summary.feasible;
-    if (!a.summary.feasible) return a.summary.violation < b.summary.violation;
-    return sense == ObjectiveSense::Maximize ? a.objective > b.objective : a.objective < b.objective;
-  };
   for (std::size_t r = 0; r < runs.size(); ++r) {
     if (!runs[r].summary.values.defined) continue;  // seed undefined, or interrupted before a flight
-    if (!best || better(runs[r], runs[*best])) best = r;
+    if (!best || better_run(runs[r], runs[*best], sense)) best = r;
   }
   return best;
 }
@@ -559,6 +555,7 @@ std::optional<OptimizeSummary> run_optimize_study(const OptimizeRequest& request
     if (!relaxed_ran[i]) r.run.summary = not_started(r.run.x0);
     interrupted = interrupted || r.run.summary.termination == NlpTermination::Interrupted;
   }
+  if (rec.certificate) choose_curve_points(*rec.certificate, spec.design.objective.sense);
   handlers.reset();  // as the sweep: a second Ctrl-C while writing ends the process (the next writer removes the temporary)
   if (distributed) {
     rec.mpi_ranks = tasks.size();
