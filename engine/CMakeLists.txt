@@ -1,6 +1,6 @@
 # engine/: physics, integration, events, trajectory, design space, sweep scheduling, optimization
 # math. No I/O. One static library per layer; each links only the layers below it:
-#   core <- models <- flight (with integrators) <- design <- sweep <- optimize;   core <- analysis
+#   core <- models <- flight (with integrators, guidance) <- design <- sweep <- optimize;   core <- analysis
 function(theo_engine_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(${name} STATIC ${L_SOURCES})
@@ -21,9 +21,12 @@ theo_engine_layer(theo_models DEPENDS theo_core SOURCES
   models/pitch_program.cpp models/planet.cpp models/propulsion.cpp models/vehicle.cpp models/wind_profile.cpp)
 # integrators/: ODE methods, step control, dense output, events (header templates and options).
 theo_engine_layer(theo_integrators DEPENDS theo_core SOURCES integrators/integrator_options.cpp)
+# guidance/: closed-loop guidance laws and their conic predictions (pure math on states).
+theo_engine_layer(theo_guidance DEPENDS theo_core SOURCES
+  guidance/conic_propagation.cpp guidance/guidance_config.cpp guidance/upfg.cpp)
 # flight/: the equations of motion, one trajectory, its record and history.
-theo_engine_layer(theo_flight DEPENDS theo_models theo_integrators SOURCES
-  flight/flight.cpp flight/flight_config.cpp flight/flight_dynamics.cpp flight/flight_history.cpp
+theo_engine_layer(theo_flight DEPENDS theo_models theo_integrators theo_guidance SOURCES
+  flight/flight.cpp flight/flight_config.cpp flight/flight_dynamics.cpp flight/flight_guidance.cpp flight/flight_history.cpp
   flight/flight_result.cpp flight/flight_result_columns.cpp flight/shared_rise.cpp flight/target_check.cpp)
 # design/: the design-parameter registry, design points and spaces, grids.
 theo_engine_layer(theo_design DEPENDS theo_flight SOURCES

@@ -225,6 +225,7 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
   const bool lifted_off = s_.mode.lifted_off;
   const FlightPoint& p = lifted_off ? kinematic_point(t, y) : point(t, y);
   for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2, p.alpha_rad);
+  if (s_.mode.attitude == Attitude::Guided) [[unlikely]] g[kPhase] = cutoff_witness(y);
   if (!lifted_off) {
     g[kPhase] = dyn_.pad_weight_minus_thrust_n(p);
     g[kJettison] = g[kGroundImpact] = 1.0;  // no heating or fall on the pad
@@ -232,6 +233,7 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
 }
 
 double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
+  if (k == kPhase && s_.mode.attitude == Attitude::Guided) [[unlikely]] return cutoff_witness(y);
   if (!s_.mode.lifted_off || cached(t, y)) {
     std::array<double, kWitnessCount> g;
     witness(t, y, g);
@@ -253,7 +255,9 @@ void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<
   const FlightPoint& p = point(t, y);
   const double altitude_rate_m_s = dyn_.altitude_rate_m_s(p);
   // Alpha while realigning (d|alpha|/dt signed as alpha), else the constant 1.
-  gdot[kPhase] = s_.mode.realigning ? realignment_witness(std::copysign(cache_rates().abs_alpha_rad_s, p.alpha_rad)) : 0.0;
+  gdot[kPhase] = s_.mode.realigning ? realignment_witness(std::copysign(cache_rates().abs_alpha_rad_s, p.alpha_rad))
+                 : s_.mode.attitude == Attitude::Guided ? cutoff_witness_rate(p)
+                                                         : 0.0;
   gdot[kJettison] = s_.mode.shroud_attached ? cache_rates().heating_w_m2_s : 0.0;
   gdot[kGroundImpact] = altitude_rate_m_s;
   gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
@@ -288,6 +292,7 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_aft
           throttle_change_throttle(e.index);
       break;
     case TimeEventKind::PitchEnd:
+      if (mode.attitude == Attitude::Guided) break;  // guidance steers: the program's events are over
       if (e.index == 0) {
         mode.pitch_in_launch_plane = false;
         out.primary_pitch_end_s = t;
@@ -303,6 +308,7 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_aft
       }
       break;
     case TimeEventKind::PitchStart: {
+      if (mode.attitude == Attitude::Guided) break;
       const PitchEvent& ev = pitch_events_[e.index];
       mode.start_pitch(t, pitch_now_rad, ev.rate_rad_s);  // delta is continuous at an event start
       if (e.index == 0) out.primary_pitch_start_s = t;
@@ -343,7 +349,12 @@ void FlightRun::start() {  // on a fresh run: s_ is default-constructed
   out.glow_kg = veh.glow_kg();
   out.liftoff_time_s = out.primary_pitch_start_s = out.primary_pitch_end_s = kNaN;
   out.booster_separation_s = out.stage_separation_s = out.shroud_jettison_s = kNaN;
+  out.guidance_start_s = out.guidance_cutoff_s = kNaN;
   out.status = FlightStatus::Burnout;
+  if (c_.guidance.closed_loop()) {
+    out.guidance_status = GuidanceStatus::NotEngaged;
+    if (c_.guidance.start == GuidanceStart::Time) s_.guidance.next_cycle_s = c_.guidance.start_s;
+  }
 
   FlightMode& mode = s_.mode;
   mode.boosters_attached = veh.boosters.has_value();
@@ -389,7 +400,13 @@ void FlightRun::apply_state_event(int event) {
     return;
   }
   sample(s_.t_s, s_.y);
-  if (event == kPhase && !s_.mode.lifted_off) {
+  if (event == kPhase && s_.mode.attitude == Attitude::Guided) {  // the target speed: cutoff
+    s_.mode.stage1_burning = s_.mode.stage2_burning = false;
+    s_.out.guidance_cutoff_s = s_.t_s;
+    s_.out.guidance_status = GuidanceStatus::Cutoff;
+    s_.history_events |= kEventGuidanceCutoff;
+    s_.done = true;
+  } else if (event == kPhase && !s_.mode.lifted_off) {
     s_.mode.lifted_off = true;
     s_.out.liftoff_time_s = s_.t_s;
     s_.history_events |= kEventLiftoff;
@@ -469,7 +486,8 @@ double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
   // CL = CL_alpha(M) alpha [deg]: its kinks scale with alpha, which the pitch events make. Without
   // knots to land on (a constant or knot-free table) the Mach rate is not needed at all; the track
   // is reset at every mode change, so skipping it here changes no later prediction.
-  const bool lift_knots = s_.mode.attitude == Attitude::Pitching && !aero.lift_slope_knots().empty();
+  const bool lift_knots = (s_.mode.attitude == Attitude::Pitching || s_.mode.attitude == Attitude::Guided) &&
+                          !aero.lift_slope_knots().empty();
   if (aero.drag_knots().empty() && !lift_knots) return t_limit;
   MachTrack& track = s_.mach_track;
   if (t != track.t_s) {
@@ -545,7 +563,7 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
   Witnesses witness_fn{*this};
   auto on_step_fn = [this](const ode::DenseStep<kStateSize>& d) { on_step(d); };
   while (!s_.done) {
-    const double t_target = events_[s_.next_event].t_s;
+    const double t_target = std::min(events_[s_.next_event].t_s, s_.guidance.next_cycle_s);
     if (!s_.inside_segment) {
       // The integrator evaluates the start point anyway (cached): keep it where the tracker will
       // need it after the first step (whose end point then holds the cache).
@@ -570,7 +588,10 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
         s_.out.status = FlightStatus::IntegratorFailure;
         s_.done = true;
         continue;
-      case ode::SegmentEnd::StateEvent: apply_state_event(seg.event); continue;
+      case ode::SegmentEnd::StateEvent:
+        apply_state_event(seg.event);
+        engage_guidance_if_due();
+        continue;
       case ode::SegmentEnd::Paused: s_.inside_segment = true; return true;
       case ode::SegmentEnd::ReachedEnd: break;
     }
@@ -580,7 +601,11 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
       s_.inside_segment = true;
       return true;
     }
-    apply_time_events();
+    if (events_[s_.next_event].t_s <= s_.t_s) {
+      apply_time_events();
+      engage_guidance_if_due();
+    }
+    if (!s_.done && s_.guidance.next_cycle_s <= s_.t_s) guidance_cycle();
   }
   return false;
 }
@@ -611,6 +636,17 @@ FlightResult FlightRun::finish() {
   out.inertial_fpa_rad = s.inertial_fpa_rad;
   out.relative_azimuth_rad = s.relative_azimuth_rad;
   out.mass_kg = p.mass_kg;
+  if (s_.guidance.engaged && out.guidance_status == GuidanceStatus::NotEngaged) {
+    // Engaged without a cutoff: to final burnout (too little dV), or ended otherwise.
+    out.guidance_status = out.status == FlightStatus::Burnout ? GuidanceStatus::Depleted : GuidanceStatus::Interrupted;
+  }
+  // What is left above the final dry mass: payload, the last element's inert mass, the shroud if
+  // still on (every other element is dropped at its burnout by then).
+  out.propellant_remaining_kg =
+      out.status == FlightStatus::Burnout
+          ? p.mass_kg - (c_.vehicle.payload_mass_kg + c_.vehicle.final_stage_inert_mass_kg() +
+                         (s_.mode.shroud_attached ? c_.vehicle.shroud_mass_kg : 0.0))
+          : kNaN;
 
   const double gm = c_.planet.gm_m3_s2();
   const OrbitElements el = orbit_elements(p.r, p.v, gm);

@@ -7,6 +7,7 @@
 #include "engine/models/aerodynamics.hpp"
 #include "engine/models/atmosphere.hpp"
 #include "engine/models/initial_state.hpp"
+#include "engine/guidance/guidance_config.hpp"
 #include "engine/integrators/integrator_options.hpp"
 #include "engine/models/mission.hpp"
 #include "engine/models/pitch_program.hpp"
@@ -40,6 +41,8 @@ struct FlightConfig {
   IntegratorOptions integrator;
   /// When the shroud is dropped, and the heating indicator's k.
   ShroudJettison shroud;
+  /// Open loop (the pitch program to burnout) or closed-loop guidance of the upper stage.
+  GuidanceConfig guidance;
   /// The flight stops with status time_limit at this mission time [s].
   double max_flight_time_s = 3000.0;
   static constexpr ValueRange kMaxFlightTime = ranges::kPositive;
@@ -49,10 +52,17 @@ struct FlightConfig {
   /// each part's own `violation()` (the wind; the vehicle; the launch site and pitch program, or the initial
   /// state; target, tolerances, limits, integrator, shroud), max_flight_time_s, then the rule
   /// across parts: a tolerance from booster separation on needs a vehicle with boosters (without,
-  /// it would never apply, silently). None when every rule holds.
+  /// it would never apply, silently); closed-loop guidance's own ranges and a start event this
+  /// vehicle has (booster separation: boosters and a core; stage separation: two stages; shroud
+  /// jettison: a shroud; a time: after the primary pitch event, in a flight from the pad).
+  /// None when every rule holds.
   std::optional<FieldViolation> violation() const;
   /// Throws ConfigError naming the field, its value and the rule (FieldViolation).
   void validate() const;
+
+ private:
+  /// The guidance rules of violation(), for a closed-loop configuration.
+  std::optional<FieldViolation> guidance_violation() const;
 };
 
 }  // namespace theo

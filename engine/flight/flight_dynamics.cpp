@@ -137,6 +137,9 @@ void FlightDynamics::kinematics(double t, const FlightStateVector& y, const Flig
     case Attitude::GravityTurn:
       if (moving) body_axis = v_air_hat;
       break;
+    case Attitude::Guided:
+      body_axis = mode.steering.command(t).normalized();
+      break;
     case Attitude::Pitching: {
       const double turned_rad = mode.pitch_rate_rad_s * (t - mode.pitch_start_s);  // delta - delta_0
       v_up_m_s = v_air.dot(up);
@@ -348,6 +351,9 @@ KinematicRates FlightDynamics::kinematic_rates(const FlightPoint& p, const Fligh
     // b = cos(delta) h + sin(delta) up, delta' = the pitch rate.
     body_rate = mode.pitch_rate_rad_s * (p.pitch_cos * p.up - p.pitch_sin * h) + p.pitch_cos * h_rate +
                 p.pitch_sin * up_rate;
+  } else if (mode.attitude == Attitude::Guided) {
+    // b = u / |u| with u = lambda + lambda_dot (t - t_lambda), u' = lambda_dot.
+    body_rate = unit_vector_rate(p.body_axis, mode.steering.command(p.t_s).norm(), mode.steering.lambda_rate_1_s);
   }
   const Eigen::Vector3d v_hat_rate = (a_air - out.airspeed_m_s2 * p.v_air_hat) * (1.0 / speed);
   if (p.alpha_sine > kMinimumAlphaSine) {

@@ -24,6 +24,7 @@
 #include "engine/models/aerodynamics.hpp"
 #include "engine/models/atmosphere_state.hpp"
 #include "engine/flight/flight_config.hpp"
+#include "engine/guidance/upfg.hpp"
 #include "engine/models/local_frame.hpp"
 #include "engine/integrators/ode.hpp"
 #include "engine/models/propulsion.hpp"
@@ -47,7 +48,9 @@ inline constexpr int r = 0, v = 3, mass = 6, dv_prop = 7, dv_steer = 8, dv_drag 
 inline constexpr int fed_back = 7;
 }
 
-enum class Attitude : std::int8_t { Vertical, Pitching, GravityTurn };
+/// Vertical rise, a pitch event (or a realignment), the gravity turn (alpha = 0), or closed-loop
+/// guidance's thrust direction (FlightMode::steering).
+enum class Attitude : std::int8_t { Vertical, Pitching, GravityTurn, Guided };
 
 /// Earth-relative speed [m/s] above which the vehicle counts as moving (v_rel has a direction);
 /// the same for v_rel's horizontal part (the pitch plane follows it).
@@ -72,6 +75,9 @@ struct FlightMode {
   /// Pitching toward the relative velocity at the realignment rate after a pitch event's end
   /// (PitchProgram::realignment_rate_rad_s), until alpha is 0.
   bool realigning = false;
+  /// The thrust direction while Guided: unit(steering.command(t)), in inertial axes (the law's
+  /// solution of the last guidance cycle).
+  UpfgSteering steering;
 
   /// Enters a pitch event at t [s] from pitch angle delta [rad] at `rate` [rad/s] (sets the four
   /// pitch fields together, so the angle and its sine and cosine cannot disagree).
@@ -196,6 +202,8 @@ class FlightDynamics {
   /// dy/dt at (t, y) in `mode`.
   void derivative(const FlightPoint& p, const FlightMode& mode, FlightStateVector& dydt) const;
   const FlightConfig& config() const { return c_; }
+  /// Core stage `stage`'s (1 or 2) engines at each of its throttles.
+  const StageEngines& stage_engines(int stage) const { return stage == 1 ? stage1_ : stage2_; }
   /// The boosters' curves as this flight's right-hand side reads them (nullopt: no boosters).
   const std::optional<BoosterCurve>& booster_curve() const { return booster_curve_; }
 

@@ -84,6 +84,7 @@ FlightSample make_sample(const FlightPoint& p, const FlightStateVector& y, const
             : mode.attitude == Attitude::Vertical ? 1.0
             : mode.realigning                      ? 4.0
             : mode.attitude == Attitude::Pitching ? 2.0
+            : mode.attitude == Attitude::Guided   ? 5.0
                                                   : 3.0;
   return s;
 }
@@ -140,13 +141,14 @@ std::span<const HistoryColumn> history_columns() {
       {"velocity_north_m_s", "m/s", "Earth-relative velocity, geodetic north", &S::velocity_north_m_s},
       {"velocity_east_m_s", "m/s", "Earth-relative velocity, east", &S::velocity_east_m_s},
       {"velocity_down_m_s", "m/s", "Earth-relative velocity, down along the ellipsoid normal", &S::velocity_down_m_s},
-      {"phase", "1", "0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning with the velocity at the realignment rate", &S::phase},
+      {"phase", "1", "0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning with the velocity at the realignment rate, 5 closed-loop guidance", &S::phase},
       {"downrange_m", "m",
        "great-circle distance over the ground from the start point (Earth-fixed angle times the ellipsoid radius under the start)",
        &S::downrange_m},
       {"events", "1",
        "bits of the events this row follows: 1 lift-off, 2 pitch event start, 4 pitch event end, 8 realigned, "
-       "16 throttle change, 32 booster separation, 64 stage separation, 128 stage 2 ignition, 256 shroud jettison",
+       "16 throttle change, 32 booster separation, 64 stage separation, 128 stage 2 ignition, 256 shroud jettison, "
+       "512 guidance engaged, 1024 guidance cutoff on target",
        &S::events},
   }};
   return columns;

@@ -22,6 +22,8 @@ enum HistoryEvent : int {
   kEventStageSeparation = 64,     ///< stage-1 burnout (dropped where more flies on)
   kEventStage2Ignition = 128,
   kEventShroudJettison = 256,
+  kEventGuidanceStart = 512,      ///< closed-loop guidance takes over the attitude
+  kEventGuidanceCutoff = 1024,    ///< the engine cut off on the target (guidance)
 };
 
 struct FlightSample {
@@ -39,7 +41,7 @@ struct FlightSample {
   double x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s;
   double earth_fixed_x_m, earth_fixed_y_m, earth_fixed_z_m;
   double velocity_north_m_s, velocity_east_m_s, velocity_down_m_s;  ///< Earth-relative, geodetic NED
-  double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning
+  double phase;  ///< 0 pad, 1 vertical rise, 2 pitch event, 3 gravity turn, 4 realigning, 5 guided
   /// Great-circle distance over the ground from the start point [m]: the angle between the
   /// Earth-fixed positions now and at t = 0 times the ellipsoid radius under the start.
   double downrange_m;

@@ -11,6 +11,20 @@ std::string_view to_string(FlightStatus s) {
     case FlightStatus::NonFinite: return "non_finite";
     case FlightStatus::PitchBeforeLiftoff: return "pitch_before_liftoff";
     case FlightStatus::IntegratorFailure: return "integrator_failure";
+    case FlightStatus::GuidanceFailure: return "guidance_failure";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(GuidanceStatus s) {
+  switch (s) {
+    case GuidanceStatus::OpenLoop: return "open_loop";
+    case GuidanceStatus::NotEngaged: return "not_engaged";
+    case GuidanceStatus::Cutoff: return "cutoff";
+    case GuidanceStatus::Depleted: return "depleted";
+    case GuidanceStatus::NoConvergence: return "no_convergence";
+    case GuidanceStatus::BoostersAttached: return "boosters_attached";
+    case GuidanceStatus::Interrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -15,8 +15,23 @@ enum class FlightStatus : std::int8_t {
   NonFinite = 4,           ///< the state became NaN or infinite
   PitchBeforeLiftoff = 5,  ///< the primary pitch event started while still on the pad
   IntegratorFailure = 6,   ///< step size collapsed or the step limit was reached
+  /// Closed-loop guidance could not steer: its law found no solution (GuidanceStatus says why).
+  GuidanceFailure = 7,
 };
 std::string_view to_string(FlightStatus s);
+
+/// What closed-loop guidance did (FlightConfig::guidance). A guided flight that cuts off on the
+/// target ends with FlightStatus::Burnout: its burnout record is the cutoff's.
+enum class GuidanceStatus : std::int8_t {
+  OpenLoop = 0,          ///< no closed-loop guidance configured: the pitch program to burnout
+  NotEngaged = 1,        ///< configured, but the flight ended before its start event
+  Cutoff = 2,            ///< engaged and cut off when the target speed was reached
+  Depleted = 3,          ///< engaged, but the propellant ran out before the target speed (too little dV)
+  NoConvergence = 4,     ///< its law found no finite solution (at engagement or at a cycle)
+  BoostersAttached = 5,  ///< its start came with the boosters still burning, which the law does not model
+  Interrupted = 6,       ///< engaged, but the flight ended otherwise before the cutoff (FlightStatus says how)
+};
+std::string_view to_string(GuidanceStatus s);
 
 /// How close burnout came to the target (thesis §2.5.1).
 enum class TargetClass : std::int8_t { Fail = 0, Partial = 1, Success = 2 };
@@ -93,6 +108,16 @@ struct FlightResult {
   double booster_separation_s = 0.0;
   double stage_separation_s = 0.0;
   double shroud_jettison_s = 0.0;
+
+  // Closed-loop guidance (NaN where it did not happen).
+  GuidanceStatus guidance_status = GuidanceStatus::OpenLoop;
+  double guidance_start_s = 0.0;   ///< engagement [s]
+  double guidance_cutoff_s = 0.0;  ///< the cutoff on target [s]
+  std::int64_t guidance_cycles = 0;  ///< guidance cycles after engagement (each re-solves the law)
+  /// Propellant left in the final stage at the end of powered flight [kg]: the flight performance
+  /// reserve a guided cutoff leaves (0 to rounding at a final burnout; NaN where powered flight
+  /// did not end with the final stage alone: a failure, or the time limit).
+  double propellant_remaining_kg = 0.0;
 
   // Velocity budget (thesis Eq. 4.13–4.14) [m/s], integrated from lift-off.
   double dv_orbit_m_s = 0.0;       ///< circular speed at the target altitude (thesis dV_LEO)

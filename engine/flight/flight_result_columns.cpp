@@ -14,7 +14,7 @@ namespace theo {
 std::span<const ResultColumn> result_columns() {
   static const std::array columns = std::to_array<ResultColumn>({
       {"status", "1", "0 burnout, 1 no_liftoff, 2 ground_impact, 3 time_limit, 4 non_finite, "
-                      "5 pitch_before_liftoff, 6 integrator_failure",
+                      "5 pitch_before_liftoff, 6 integrator_failure, 7 guidance_failure",
        ColumnKind::Integer, [](const FlightResult& r) { return double(r.status); }},
       {"target_class", "1", "0 fail, 1 partial, 2 success (thesis 2.5.1 tolerances)",
        ColumnKind::Integer, [](const FlightResult& r) { return double(r.target_class); }},
@@ -67,6 +67,16 @@ std::span<const ResultColumn> result_columns() {
       THEO_REAL(booster_separation_s, "s", "booster separation (NaN: none)"),
       THEO_REAL(stage_separation_s, "s", "stage 1 separation (NaN: none)"),
       THEO_REAL(shroud_jettison_s, "s", "shroud jettison (NaN: never)"),
+      {"guidance_status", "1",
+       "0 open_loop, 1 not_engaged, 2 cutoff (on the target speed), 3 depleted (propellant out first), "
+       "4 no_convergence, 5 boosters_attached, 6 interrupted (the flight ended otherwise: status)",
+       ColumnKind::Integer, [](const FlightResult& r) { return double(r.guidance_status); }},
+      THEO_REAL(guidance_start_s, "s", "closed-loop guidance engaged (NaN: never)"),
+      THEO_REAL(guidance_cutoff_s, "s", "guidance's engine cutoff on the target (NaN: none)"),
+      THEO_INT(guidance_cycles, "1", "guidance cycles flown after engagement"),
+      THEO_REAL(propellant_remaining_kg, "kg",
+                "propellant left in the final stage at the end of powered flight: the reserve a guided cutoff "
+                "leaves (NaN: powered flight did not end with the final stage alone)"),
       THEO_REAL(dv_orbit_m_s, "m/s", "velocity budget: circular speed at the target altitude"),
       THEO_REAL(dv_steering_m_s, "m/s", "velocity budget: steering loss"),
       THEO_REAL(dv_drag_m_s, "m/s", "velocity budget: drag loss"),

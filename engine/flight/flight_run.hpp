@@ -72,6 +72,16 @@ struct AxialStep {
   FlightCursors cursors;
 };
 
+/// Closed-loop guidance's part of a flight's state (FlightConfig::guidance).
+struct GuidanceRun {
+  bool engaged = false;
+  /// The next instant the law is re-solved [s] (before engagement with start = Time: the start);
+  /// +infinity for none (open loop, not started by time, or the steering held to the cutoff).
+  double next_cycle_s = std::numeric_limits<double>::infinity();
+  UpfgTarget target;  ///< the cutoff state, re-aimed at the predicted cutoff point every cycle
+  UpfgMemory memory;  ///< what the last cycle left for the next
+};
+
 /// Everything of one flight that changes as it flies. Two flights of one configuration in equal
 /// states fly on identically, bit for bit: nothing else they hold changes.
 struct FlightRunState {
@@ -104,6 +114,7 @@ struct FlightRunState {
   StepEndSlopes axial_slopes;
   bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
   MachTrack mach_track;
+  GuidanceRun guidance;
   /// Start of the current integration segment [s] and its full point, kept where the tracker
   /// evaluates that start afresh (after an event instant); NaN otherwise.
   double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
@@ -275,6 +286,31 @@ class FlightRun {
   void apply_state_event(int event);
   /// Applies every time event at the current instant, in kind order, and ends the flight at final burnout.
   void apply_time_events();
+  /// Engages closed-loop guidance if its start event has just happened (after an event instant).
+  void engage_guidance_if_due();
+  /// Takes the attitude over: the law's first solution, iterated at this instant until it settles
+  /// (or the flight ends with the reason it cannot be guided).
+  void engage_guidance();
+  /// A guidance cycle at its instant: engagement with start = Time, else the law re-solved from
+  /// the state (held from the first solution whose time to go is below terminal_s on).
+  void guidance_cycle();
+  /// The burn phases from now as the law models them (into `burns`; the count returned): the
+  /// burning core stage at its throttle, with the propellant it has left, then stage 2 if it follows.
+  std::size_t guidance_burns(std::array<GuidedBurn, 2>& burns);
+  /// Aims the target at the ellipsoid radius under `r_m` (the predicted cutoff point) plus the
+  /// target altitude, at the circular speed there, flight-path angle 0 (TargetOrbit's success).
+  void aim_guidance_target(const Eigen::Vector3d& r_m);
+  /// Flies the law's solution from now: the Guided attitude, a discontinuity of the right-hand side.
+  void steer(const UpfgSteering& steering);
+  /// Ends the flight: guidance failed for `why`.
+  void end_guidance(GuidanceStatus why);
+  /// The cutoff witness while guided: the target speed at the current radius's target (the circular
+  /// speed at the ellipsoid radius under r plus the target altitude, as the success check takes
+  /// it) minus |v|, positive until the target speed is reached.
+  double cutoff_witness(const FlightStateVector& y) const;
+  /// Its rate at a full point: -v_hat . a plus the target speed's change as the ellipsoid radius
+  /// under the vehicle changes.
+  double cutoff_witness_rate(const FlightPoint& p) const;
   /// `pitch_now_rad`: delta before the instant's events, `alpha_after_rad`: alpha a pitch event's
   /// end leaves (delta minus the relative flight-path angle), each NaN where no event needs it.
   void apply(const TimeEvent& e, double pitch_now_rad, double alpha_after_rad);

@@ -537,6 +537,28 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     fc.shroud.heating_k_factor = sh->number("heating_k_factor", fc.shroud.heating_k_factor);
     sh->finish();
   }
+  if (auto gs = root.optional_section("guidance")) {
+    GuidanceConfig& g = fc.guidance;
+    g.mode = choice(*gs, "guidance", "mode") == "upfg" ? GuidanceMode::Upfg : GuidanceMode::OpenLoop;
+    if (!g.closed_loop()) {
+      for (const char* key : {"start", "start_s", "cycle_s", "terminal_s"}) {
+        if (gs->has(key)) gs->fail(key, "only with mode = \"upfg\" (the open loop flies the pitch program)");
+      }
+    }
+    const std::string start = choice(*gs, "guidance", "start");
+    g.start = start == "booster_separation" ? GuidanceStart::BoosterSeparation
+              : start == "stage_separation" ? GuidanceStart::StageSeparation
+              : start == "time"             ? GuidanceStart::Time
+                                            : GuidanceStart::ShroudJettison;
+    if (g.start == GuidanceStart::Time) {
+      g.start_s = gs->number("start_s");
+    } else if (gs->has("start_s")) {
+      gs->fail("start_s", "only with start = \"time\" (start is \"" + start + "\")");
+    }
+    g.cycle_s = gs->number("cycle_s", g.cycle_s);
+    g.terminal_s = gs->number("terminal_s", g.terminal_s);
+    gs->finish();
+  }
   if (auto out = root.optional_section("output")) {
     st.output.history_interval_s = out->number("history_interval_s", st.output.history_interval_s);
     out->finish();

@@ -32,6 +32,7 @@ std::vector<StudyKey> make_keys() {
   const IntegratorOptions integ;
   const OutputOptions output;
   const ShroudJettison shroud;
+  const GuidanceConfig guidance;
   const OptimizeSpec optimize;
   const std::string required = "required";
   std::string algorithms;
@@ -144,6 +145,11 @@ std::vector<StudyKey> make_keys() {
       {"integrator", "max_flight_time_s", "number", "s", FlightConfig::kMaxFlightTime.text(), shown(fc.max_flight_time_s), "the flight ends with status time_limit here"},
       {"shroud", "jettison_heating_btu_ft2_s", "number", "BTU/ft^2/s", ShroudJettison::kJettisonHeating.text(), shown(shroud.jettison_heating_w_m2, 1.0 / units::kWattPerM2PerBtuPerFt2S), "jettison when k q V falls to this after its peak (thesis 3.2.4)"},
       {"shroud", "heating_k_factor", "number", "1", ShroudJettison::kHeatingKFactor.text(), shown(shroud.heating_k_factor), "k of the heating indicator k q V (thesis Eq. 3.5)"},
+      {"guidance", "mode", "one of open_loop, upfg", "", "", "open_loop", "open_loop: the pitch program to burnout (the thesis); upfg: Unified Powered Flight Guidance (Space Shuttle) steers from `start` to a cutoff on the target (altitude, circular speed, flight-path angle 0, in the plane flown at engagement); the pitch program's later events are not flown"},
+      {"guidance", "start", "one of shroud_jettison, stage_separation, booster_separation, time", "", "", "shroud_jettison", "the event guidance takes the attitude over at (the boosters must be gone by then)"},
+      {"guidance", "start_s", "number", "s", GuidanceConfig::kStart.text(), required, "engagement time with start = \"time\" (after the primary pitch event)"},
+      {"guidance", "cycle_s", "number", "s", GuidanceConfig::kCycle.text(), shown(guidance.cycle_s), "the law is re-solved from the state every cycle (0.5-2 s, as real ones run)"},
+      {"guidance", "terminal_s", "number", "s", GuidanceConfig::kTerminal.text(), shown(guidance.terminal_s), "the steering is held from the first cycle whose time to go is below this to the cutoff"},
       {"output", "history_interval_s", "number", "s", ">= 1e-3 and >= max_flight_time_s / 1e7", shown(output.history_interval_s), "sample spacing of recorded histories; events are always sampled"},
       {"sweep", "case_limit", "integer", "", ">= 1", number_text(double(SweepSpec{}.case_limit)), "larger grids need --yes"},
       {"sweep", "axes", "table", "", "", required, "one axis per design key"},

@@ -108,6 +108,15 @@ void print_summary(std::ostream& os, const Study& st, const FlightResult& r) {
   t.row("booster separation", fixed_text(r.booster_separation_s, 3), "s", "");
   t.row("stage separation", fixed_text(r.stage_separation_s, 3), "s", "");
   t.row("shroud jettison", fixed_text(r.shroud_jettison_s, 3), "s", "");
+  if (st.flight.guidance.closed_loop()) {
+    const GuidanceConfig& g = st.flight.guidance;
+    t.row("guidance", std::string(to_string(r.guidance_status)), "-",
+          std::string(to_string(g.mode)) + " from " + std::string(to_string(g.start)) + ", cycle " +
+              fixed_text(g.cycle_s, 2) + " s, " + std::to_string(r.guidance_cycles) + " cycles");
+    t.row("  engaged / cutoff", fixed_text(r.guidance_start_s, 3) + " / " + fixed_text(r.guidance_cutoff_s, 3), "s", "");
+  }
+  t.row("propellant remaining", fixed_text(r.propellant_remaining_kg, 1), "kg",
+        "final stage, at the end of powered flight (the flight performance reserve)");
   t.row("dV orbit (circular)", fixed_text(r.dv_orbit_m_s, 1), "m/s", "thesis Eq. 4.13 budget");
   t.row("dV steering loss", fixed_text(r.dv_steering_m_s, 1), "m/s", "");
   t.row("dV drag loss", fixed_text(r.dv_drag_m_s, 1), "m/s", "");
