@@ -19,9 +19,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// engagement iterations move it to the law's own.
 constexpr double kFirstRangeAngle_rad = 20.0 * units::kRadPerDeg;
 /// Engagement: the law is iterated at the engagement instant until its time to go changes by less
-/// than this [s] from one iteration to the next, in at most kMaxSettleCycles (a real UPFG's
-/// pre-engagement convergence; settled solutions move by ~1e-6 s per iteration).
-constexpr double kSettle_s = 1e-3;
+/// than this fraction of itself from one iteration to the next, in at most kMaxSettleCycles (a
+/// real UPFG's pre-engagement convergence). Its slowest mode (the free downrange position) closes
+/// by a few per cent per iteration, so settling to the last millisecond would take ~150 iterations;
+/// the cycles in flight go on converging it (one iteration each) while the steering is still
+/// far from the cutoff.
+constexpr double kSettleFraction = 1e-3;
 constexpr int kMaxSettleCycles = 100;
 
 }  // namespace
@@ -105,7 +108,7 @@ void FlightRun::engage_guidance() {
   g.memory = upfg_first_guess(g.target, t, r, v, kFirstRangeAngle_rad);
   const UpfgCycle first = upfg_converge(
       std::span<const GuidedBurn>(burns.data(), n), g.target, GuidanceGravity{c_.planet.gm_m3_s2()}, t, r, v, gravity,
-      g.memory, kSettle_s, kMaxSettleCycles,
+      g.memory, kSettleFraction, kMaxSettleCycles,
       [this](UpfgTarget&, const UpfgMemory& m) { aim_guidance_target(m.r_predicted_m); });
   if (!first.valid) return end_guidance(GuidanceStatus::NoConvergence);
   steer(first.steering);

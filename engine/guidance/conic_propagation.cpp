@@ -9,6 +9,9 @@ namespace {
 /// log10(1/|z|) digits to cancellation there, the series' fourth terms are below 1e-16 of the first.
 constexpr double kSeriesLimit = 1e-3;
 constexpr int kMaxNewtonSteps = 50;
+/// |1 / semi-major axis| below which an orbit counts as parabolic for the first guess [1/m]
+/// (a semi-major axis beyond 1e12 m).
+constexpr double kParabolicAlpha_1_m = 1e-12;
 constexpr double kRelativeTolerance = 1e-13;
 constexpr double kAbsoluteTolerance_sqrt_m = 1e-12;
 }  // namespace
@@ -32,8 +35,20 @@ ConicState propagate_conic(const Eigen::Vector3d& r0_m, const Eigen::Vector3d& v
   const double sqrt_mu = std::sqrt(mu_m3_s2);
   const double radial_term = r0_m.dot(v0_m_s) / sqrt_mu;           // r0 . v0 / sqrt(mu) [sqrt(m)]
   const double alpha = 2.0 / r0 - v0_m_s.squaredNorm() / mu_m3_s2;  // 1 / semi-major axis [1/m]
-  double chi = anomaly_guess_sqrt_m != 0.0 ? anomaly_guess_sqrt_m : sqrt_mu * std::abs(alpha) * dt_s;
-  if (chi == 0.0) chi = sqrt_mu * dt_s / r0;  // a parabola: the first-order guess
+  double chi = anomaly_guess_sqrt_m;
+  if (chi == 0.0) {
+    if (alpha > kParabolicAlpha_1_m) {
+      chi = sqrt_mu * dt_s * alpha;  // an ellipse: the mean motion's share of the orbit
+    } else if (alpha < -kParabolicAlpha_1_m) {
+      // A hyperbola (Vallado, Fundamentals of Astrodynamics and Applications, 4th ed., Algorithm 8):
+      // chi grows with the log of the time, which the elliptic guess overshoots into overflow.
+      const double a = 1.0 / alpha, sign = dt_s >= 0.0 ? 1.0 : -1.0;
+      chi = sign * std::sqrt(-a) *
+            std::log((-2.0 * mu_m3_s2 * alpha * dt_s) /
+                     (r0_m.dot(v0_m_s) + sign * std::sqrt(-mu_m3_s2 * a) * (1.0 - r0 * alpha)));
+    }
+    if (!(std::isfinite(chi) && chi != 0.0)) chi = sqrt_mu * dt_s / r0;  // near a parabola: first order
+  }
   ConicState out;
   Stumpff cs{0.5, 1.0 / 6.0};
   double r = r0;

@@ -91,15 +91,16 @@ UpfgCycle upfg_cycle(std::span<const GuidedBurn> burns, const UpfgTarget& target
                      double t_s, const Eigen::Vector3d& r_m, const Eigen::Vector3d& v_m_s,
                      const Eigen::Vector3d& gravity_m_s2, UpfgMemory& memory);
 
-/// Cycles at one instant (no time passes) until the time to go settles to `tolerance_s`: the
-/// pre-engagement iterations a real UPFG runs before it steers. Before each cycle,
+/// Cycles at one instant (no time passes) until the time to go changes by at most
+/// `relative_tolerance` of itself from one cycle to the next: the pre-engagement iterations a real
+/// UPFG runs before it steers (the cycles in flight go on converging). Before each cycle,
 /// retarget(target, memory) may re-aim the target at the memory's predicted cutoff point (an
 /// ellipsoid's radius under it). Returns the last cycle, `valid` false if it did not settle within
 /// `max_cycles`.
 template <class Retarget>
 UpfgCycle upfg_converge(std::span<const GuidedBurn> burns, UpfgTarget& target, const GuidanceGravity& gravity,
                         double t_s, const Eigen::Vector3d& r_m, const Eigen::Vector3d& v_m_s,
-                        const Eigen::Vector3d& gravity_m_s2, UpfgMemory& memory, double tolerance_s, int max_cycles,
+                        const Eigen::Vector3d& gravity_m_s2, UpfgMemory& memory, double relative_tolerance, int max_cycles,
                         Retarget&& retarget) {
   UpfgCycle c;
   double t_go_before = -1.0;
@@ -107,7 +108,7 @@ UpfgCycle upfg_converge(std::span<const GuidedBurn> burns, UpfgTarget& target, c
     retarget(target, memory);
     c = upfg_cycle(burns, target, gravity, t_s, r_m, v_m_s, gravity_m_s2, memory);
     if (!c.valid) return c;
-    if (std::abs(c.t_go_s - t_go_before) <= tolerance_s) return c;
+    if (std::abs(c.t_go_s - t_go_before) <= relative_tolerance * c.t_go_s) return c;
     t_go_before = c.t_go_s;
   }
   c.valid = false;
