@@ -1,0 +1,106 @@
+/// Closed-loop guidance in the flight (engine/flight/flight_guidance.cpp) on configuration A's
+/// vehicle as the study ships it: the cutoff is an exact state event on the target speed, the
+/// cutoff state is on target within 1 % of every success band, the propellant left is what the
+/// stage's constant mass flow would still have burned, and every way guidance can fail ends the
+/// flight with its status.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "engine/core/config_error.hpp"
+#include "engine/core/units.hpp"
+#include "engine/flight/flight.hpp"
+#include "engine/flight/flight_history.hpp"
+#include "engine/integrators/ode.hpp"
+#include "io/study/study.hpp"
+
+namespace {
+
+using namespace theo;
+
+FlightConfig config_a(GuidanceStart start) {
+  FlightConfig c = load_study(std::filesystem::path(THEO_SOURCE_DIR) / "studies/configurations/config_a_upgraded.toml").flight;
+  c.guidance.mode = GuidanceMode::Upfg;
+  c.guidance.start = start;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("guided flight: cut off on the target speed, on target, the propellant left as the mass flow says",
+          "[guidance][flight]") {
+  for (GuidanceStart start : {GuidanceStart::ShroudJettison, GuidanceStart::StageSeparation, GuidanceStart::BoosterSeparation}) {
+    const FlightConfig c = config_a(start);
+    FlightHistory h;
+    const FlightResult r = fly(c, &h);
+    INFO("start " << to_string(start));
+    REQUIRE(r.status == FlightStatus::Burnout);
+    REQUIRE(r.guidance_status == GuidanceStatus::Cutoff);
+    CHECK(r.guidance_cutoff_s == r.time_s);
+    CHECK(r.target_class == TargetClass::Success);
+    // The cutoff event is located to kEventTimeTolerance of its time: the speed's miss is at
+    // most the acceleration there (thrust over the cutoff mass) times that.
+    const double acceleration_m_s2 = r.max_axial_acceleration_g * units::kStandardGravity_m_s2;
+    CHECK(std::abs(r.speed_miss_m_s) <= acceleration_m_s2 * ode::kEventTimeTolerance * r.time_s + 1e-9);
+    // On target within 1 % of each success band (20 m, 0.38 m/s, 0.005 deg at 400 km).
+    CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
+    CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+    // Stage 2 burns at one throttle: what is left is its mass flow times the time it would still
+    // have burned to its open-loop burnout (to the event's time tolerance and rounding).
+    const LiquidCluster& engines = c.vehicle.stage2->engines;
+    const double left_kg = engines.mass_flow_kg_s() * (c.vehicle.final_burnout_s() - r.guidance_cutoff_s);
+    CHECK(r.propellant_remaining_kg == Approx(left_kg).epsilon(1e-9).margin(1e-6));
+    CHECK(r.propellant_remaining_kg > 0.0);
+    // The history marks engagement and cutoff, and flies phase 5 (guided) between them.
+    int engaged_rows = 0, guided_rows = 0;
+    for (const FlightSample& s : h.samples) {
+      engaged_rows += (int(s.events) & kEventGuidanceStart) != 0;
+      guided_rows += s.phase == 5.0;
+    }
+    CHECK(engaged_rows == 1);
+    CHECK(guided_rows > r.guidance_cycles);
+    CHECK((int(h.samples.back().events) & kEventGuidanceCutoff) != 0);
+    CHECK(h.samples.back().time_s == r.guidance_cutoff_s);
+  }
+}
+
+TEST_CASE("guided flight: every failure ends with its status", "[guidance][flight]") {
+  SECTION("too little propellant: flown to burnout, depleted, off target") {
+    FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+    c.vehicle.stage2->set_propellant_mass(400000.0);
+    const FlightResult r = fly(c);
+    CHECK(r.status == FlightStatus::Burnout);
+    CHECK(r.guidance_status == GuidanceStatus::Depleted);
+    CHECK(r.target_class != TargetClass::Success);
+    CHECK(std::isnan(r.guidance_cutoff_s));
+    CHECK(std::abs(r.propellant_remaining_kg) < 1e-6);
+  }
+  SECTION("started while the boosters burn: refused in flight") {
+    FlightConfig c = config_a(GuidanceStart::Time);
+    c.guidance.start_s = 100.0;  // the RSRMs burn to 125 s
+    const FlightResult r = fly(c);
+    CHECK(r.status == FlightStatus::GuidanceFailure);
+    CHECK(r.guidance_status == GuidanceStatus::BoostersAttached);
+    CHECK(r.guidance_start_s == 100.0);
+  }
+  SECTION("the open loop burns its propellant to the end") {
+    FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+    c.guidance.mode = GuidanceMode::OpenLoop;
+    const FlightResult r = fly(c);
+    CHECK(r.guidance_status == GuidanceStatus::OpenLoop);
+    CHECK(std::abs(r.propellant_remaining_kg) < 1e-6);
+  }
+}
+
+TEST_CASE("guidance configuration: ranges and a start event the vehicle has", "[guidance][config]") {
+  FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+  c.guidance.cycle_s = 3.0;
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("guidance.cycle_s") && Catch::Contains("[0.5, 2]"));
+  c = config_a(GuidanceStart::StageSeparation);
+  c.vehicle.stage2.reset();
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("guidance.start") && Catch::Contains("no stage 1 to separate"));
+  c = config_a(GuidanceStart::Time);
+  c.guidance.start_s = 10.0;  // inside the primary pitch event
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("guidance.start_s") && Catch::Contains("primary pitch event"));
+}
