@@ -74,7 +74,11 @@ TEST_CASE("guided flight: every failure ends with its status", "[guidance][fligh
     CHECK(r.guidance_status == GuidanceStatus::Depleted);
     CHECK(r.target_class != TargetClass::Success);
     CHECK(std::isnan(r.guidance_cutoff_s));
-    CHECK(std::abs(r.propellant_remaining_kg) < 1e-6);
+    // Negative: the propellant that closes the speed deficit at burnout, m (exp(dv / v_e) - 1).
+    const LiquidCluster& engines = c.vehicle.stage2->engines;
+    const double exhaust_m_s = engines.vacuum_thrust_n() / engines.mass_flow_kg_s();
+    REQUIRE(r.speed_miss_m_s < 0.0);
+    CHECK(r.propellant_remaining_kg == Approx(-r.mass_kg * std::expm1(-r.speed_miss_m_s / exhaust_m_s)).epsilon(1e-12));
   }
   SECTION("started while the boosters burn: refused in flight") {
     FlightConfig c = config_a(GuidanceStart::Time);

@@ -647,6 +647,7 @@ FlightResult FlightRun::finish() {
           ? p.mass_kg - (c_.vehicle.payload_mass_kg + c_.vehicle.final_stage_inert_mass_kg() +
                          (s_.mode.shroud_attached ? c_.vehicle.shroud_mass_kg : 0.0))
           : kNaN;
+  if (out.guidance_status == GuidanceStatus::Depleted) out.propellant_remaining_kg = -guidance_shortfall_kg(p);
 
   const double gm = c_.planet.gm_m3_s2();
   const OrbitElements el = orbit_elements(p.r, p.v, gm);

@@ -1,6 +1,7 @@
 /// Closed-loop guidance's part of a flight (FlightRun's guidance members): engagement at the
 /// chosen event, the guidance cycles, the burn phases the law is given, and the cutoff witness.
 /// The law itself is engine/guidance/upfg.hpp.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -144,6 +145,16 @@ double FlightRun::cutoff_witness(const FlightStateVector& y) const {
   const Eigen::Vector3d r = y.segment<3>(idx::r);
   const double target_radius_m = c_.planet.surface_radius_m(r, r.norm()) + c_.target.altitude_m;
   return circular_speed_m_s(c_.planet.gm_m3_s2(), target_radius_m) - y.segment<3>(idx::v).norm();
+}
+
+double FlightRun::guidance_shortfall_kg(const FlightPoint& p) const {
+  const Vehicle& veh = c_.vehicle;
+  const int stage = veh.stage2 ? 2 : 1;
+  const StageEngines& engines = dyn_.stage_engines(stage);
+  const std::size_t throttle = std::size_t(stage == 2 ? s_.mode.stage2_throttle : s_.mode.stage1_throttle);
+  const double exhaust_m_s = engines.clusters[throttle].vacuum_thrust_n() / engines.mass_flows_kg_s[throttle];
+  const double deficit_m_s = std::max(0.0, cutoff_witness(s_.y));
+  return p.mass_kg * std::expm1(deficit_m_s / exhaust_m_s);
 }
 
 double FlightRun::cutoff_witness_rate(const FlightPoint& p) const {

@@ -115,8 +115,10 @@ struct FlightResult {
   double guidance_cutoff_s = 0.0;  ///< the cutoff on target [s]
   std::int64_t guidance_cycles = 0;  ///< guidance cycles after engagement (each re-solves the law)
   /// Propellant left in the final stage at the end of powered flight [kg]: the flight performance
-  /// reserve a guided cutoff leaves (0 to rounding at a final burnout; NaN where powered flight
-  /// did not end with the final stage alone: a failure, or the time limit).
+  /// reserve a guided cutoff leaves (0 to rounding at an open-loop final burnout; negative for a
+  /// guided flight that ran dry: minus the propellant its speed deficit needed,
+  /// FlightRun::guidance_shortfall_kg; NaN where powered flight did not end with the final stage
+  /// alone: a failure, or the time limit).
   double propellant_remaining_kg = 0.0;
 
   // Velocity budget (thesis Eq. 4.13–4.14) [m/s], integrated from lift-off.

@@ -76,7 +76,8 @@ std::span<const ResultColumn> result_columns() {
       THEO_INT(guidance_cycles, "1", "guidance cycles flown after engagement"),
       THEO_REAL(propellant_remaining_kg, "kg",
                 "propellant left in the final stage at the end of powered flight: the reserve a guided cutoff "
-                "leaves (NaN: powered flight did not end with the final stage alone)"),
+                "leaves (negative: a guided flight ran dry, minus the propellant its speed deficit needed; NaN: "
+                "powered flight did not end with the final stage alone)"),
       THEO_REAL(dv_orbit_m_s, "m/s", "velocity budget: circular speed at the target altitude"),
       THEO_REAL(dv_steering_m_s, "m/s", "velocity budget: steering loss"),
       THEO_REAL(dv_drag_m_s, "m/s", "velocity budget: drag loss"),

@@ -308,6 +308,13 @@ class FlightRun {
   /// speed at the ellipsoid radius under r plus the target altitude, as the success check takes
   /// it) minus |v|, positive until the target speed is reached.
   double cutoff_witness(const FlightStateVector& y) const;
+  /// The propellant a guided flight that ran dry lacked [kg]: what closes its speed deficit to the
+  /// cutoff's target speed at its burnout mass, m (exp(dv / v_e) - 1), at the final stage's vacuum
+  /// exhaust velocity v_e (its mass flow's, at the throttle it ended at). The burnout state's
+  /// altitude and flight-path angle are taken as they are: a first-order measure, continuous with
+  /// the propellant left where the flight cuts off (0 at the boundary), which a reserve
+  /// constraint and a Monte Carlo's quantiles read across both.
+  double guidance_shortfall_kg(const FlightPoint& p) const;
   /// Its rate at a full point: -v_hat . a plus the target speed's change as the ellipsoid radius
   /// under the vehicle changes.
   double cutoff_witness_rate(const FlightPoint& p) const;

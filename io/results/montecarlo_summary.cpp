@@ -17,6 +17,7 @@ const std::vector<MonteCarloOutput>& monte_carlo_outputs() {
       {"max_q_alpha_pa_rad", "max q|alpha|", "max q|alpha|", units::kDegPerRad, "Pa deg"},
       {"max_axial_acceleration_g", "max axial load", "max axial", 1.0, "g0"},
       {"mass_kg", "burnout mass", "mass", 1.0, "kg"},
+      {"propellant_remaining_kg", "propellant remaining", "propellant", 1.0, "kg"},
   };
   return outputs;
 }
