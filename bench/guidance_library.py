@@ -49,7 +49,9 @@ def best_design(theo, study, out):
         sys.exit(f"{study}: theo optimize exit {run.returncode}: {run.stderr}")
     with h5py.File(out, "r") as f:
         attrs = {k: float(v) for k, v in f["best"].attrs.items() if k != "run"}
-        return attrs, bool(f.attrs["best_feasible"]), float(f["best/result/glow_kg"][0])
+        resolved = f.attrs["resolved_study"]
+        return (attrs, bool(f.attrs["best_feasible"]), float(f["best/result/glow_kg"][0]),
+                tomllib.loads(resolved.decode() if isinstance(resolved, bytes) else resolved))
 
 
 def study_value(study, dotted):
@@ -75,6 +77,29 @@ def final_stage_key(study):
     return final_stage_key(os.path.join(os.path.dirname(study), base)) if base else "vehicle.stage2.propellant_mass_kg"
 
 
+def guided_optimum(theo, study, resolved, start, tmp):
+    """The study optimized with guidance: the pitch events after the guidance start (the secondary
+    events from the 3rd on: Table 2.3's 183 s and 258 s, after every library vehicle's shroud
+    jettison at 150-170 s) no longer variables, the propellant left >= 0. Returns (feasible, GLOW,
+    the best design's guidance status, its misses in units of 1 % of each band)."""
+    opt = resolved.get("optimize", {})
+    upper = ("pitch.secondary[2].", "pitch.secondary[3].")
+    removed = [f'optimize.{table}."{k}"' for table in ("variables", "seed_sweep")
+               for k in opt.get(table, {}) if k.startswith(upper)]
+    path = os.path.join(tmp, "guided.toml")
+    with open(path, "w") as f:
+        f.write(f'[study]\nname = "guided"\nbase = "{study}"\nremove = {json.dumps(removed)}\n'
+                f'[guidance]\nmode = "upfg"\nstart = "{start}"\n'
+                '[optimize.constraints]\npropellant_remaining_kg = { min = 0.0 }\n')
+    out = os.path.join(tmp, "guided.h5")
+    design, feasible, glow, _ = best_design(theo, path, out)
+    run = subprocess.run([theo, "fly", "--from", out, "--json"], capture_output=True, text=True, check=True)
+    g = json.loads(run.stdout)
+    tol = g["target_altitude_m"] * 0.005 * 0.01, g["target_speed_m_s"] * 0.005 * 0.01, np.radians(0.5) * 0.01
+    misses = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1], abs(g["fpa_miss_rad"]) / tol[2])
+    return feasible, glow, g["guidance_status"], misses, len(design)
+
+
 def library(theo, start):
     rows = []
     guided = [f'guidance.mode="upfg"', f'guidance.start="{start}"']
@@ -83,7 +108,7 @@ def library(theo, start):
             if not name.endswith(".toml"):
                 continue
             study = os.path.join(LIBRARY, name)
-            design, feasible, glow = best_design(theo, study, os.path.join(tmp, "opt.h5"))
+            design, feasible, glow, resolved = best_design(theo, study, os.path.join(tmp, "opt.h5"))
             sets = [f"{k}={int(v) if v.is_integer() else repr(v)}" for k, v in design.items()]
             open_loop = fly(theo, study, sets)
             g = fly(theo, study, sets + guided)
@@ -102,6 +127,7 @@ def library(theo, start):
                 row["misses"] = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1],
                                  abs(g["fpa_miss_rad"]) / tol[2])
             row["open_class"] = open_loop["target_class_name"]
+            row["guided_optimum"] = guided_optimum(theo, study, resolved, start, tmp)
             rows.append(row)
     return rows
 
@@ -146,6 +172,14 @@ def main():
         e = "—" if r["extra"] is None else f"{100 * r['extra']:+.3f} %"
         print(f"| {r['study']} | {'feasible' if r['feasible'] else 'certificate'} ({r['open_class']}) | "
               f"{r['glow']:,.0f} | {names.get(r['status'], r['status'])} | {m} | {e} |")
+    print("\nOptimized with guidance (the upper-stage rates no longer variables, propellant left >= 0), seed 1:\n")
+    print("| Study | open-loop GLOW kg | guided GLOW kg | difference | feasible | guidance | misses (h, v, γ) | variables |")
+    print("|---|---:|---:|---:|---|---|---|---:|")
+    for r in rows:
+        feasible, glow, status, misses, count = r["guided_optimum"]
+        print(f"| {r['study']} | {r['glow']:,.0f} | {glow:,.0f} | {100 * (glow / r['glow'] - 1):+.2f} % | "
+              f"{'yes' if feasible else 'no'} | {names.get(status, status)} | "
+              f"{', '.join(f'{x:.3f}' for x in misses)} | {count} |")
     rates = cost(theo)
     o, g = rates["open loop"], rates["guided"]
     print(f"\nCost (configuration A's vehicle, 441 cases, 1 thread, best of 3): open loop {o[0]:,.0f} traj/s, "
