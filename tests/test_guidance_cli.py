@@ -6,7 +6,8 @@ as it ships, and [guidance]'s bad inputs.
       least the study's reserve constraint (its optimum was sized for it, the shipped design is its
       seed: the record's own numbers are checked against the study's rules, not against constants);
       the text output names the guidance lines and the history CSV marks engagement and cutoff;
-  (b) bad [guidance] keys exit 2 with the file, the key and what was expected.
+  (b) bad [guidance] keys exit 2 with the file, the key and what was expected, and so does an
+      optimization whose variables set a pitch event guidance never flies.
 
 Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import json
@@ -58,4 +59,10 @@ refused('[guidance]\nstart = "time"\n', "guidance.start_s", "missing")
 refused('[guidance]\nstart = "time"\nstart_s = 5.0\n', "guidance.start_s", "primary pitch event")
 refused('[guidance]\nmode = "open_loop"\n', "guidance.start", 'only with mode = "upfg"')
 refused('[guidance]\nterminal_s = -1.0\n', "guidance.terminal_s")
+# An optimization whose variables set pitch events after the engagement: refused (they change nothing).
+OPEN = os.path.join(SRC, "studies", "optimize", "config_a_optimize.toml")
+path = tmp.write("unflown.toml", f'[study]\nname = "unflown"\nbase = "{OPEN}"\n[guidance]\nmode = "upfg"\n')
+out = run(["optimize", path, "-o", tmp.path("unflown.h5")], expect=2)
+assert 'unflown.toml: optimize.variables."pitch.secondary[2].rate_deg_s": its event starts at 183 s' in out, out
+assert "not flown" in out and not os.path.exists(tmp.path("unflown.h5")), out
 print("guidance CLI: ok")

@@ -144,6 +144,33 @@ std::optional<std::string> DesignSpace::pitch_overlap(const FlightConfig& base) 
   return std::nullopt;
 }
 
+std::optional<std::string> DesignSpace::unflown_under_guidance(const FlightConfig& base, double engagement_s) const {
+  if (base.initial_state) return std::nullopt;
+  const std::vector<PitchEvent> events = base.pitch.resolved();
+  const auto least = [&](std::size_t e, const char* field, double fallback) {
+    const auto k = index_of(PitchProgram::event_name(e) + "." + field);
+    return k ? extreme(dims_[*k], false) : fallback;
+  };
+  double end_before_s = 0.0;  // the earliest end of the event before
+  for (std::size_t e = 0; e < events.size(); ++e) {
+    const PitchEvent& ev = events[e];
+    const double start_s = ev.start_after_s ? end_before_s + least(e, "start_after_s", *ev.start_after_s)
+                                            : least(e, "start_s", ev.start_s);
+    const std::string prefix = PitchProgram::event_name(e) + ".";
+    if (start_s >= engagement_s) {
+      for (const DesignDimension& d : dims_) {
+        if (d.parameter.key().starts_with(prefix)) {
+          return quoted_key(d.parameter.key()) + ": its event starts at " + number_text(start_s) +
+                 " s at the earliest, when [guidance] has taken over (it engages at " + number_text(engagement_s) +
+                 " s in the study's own flight): the event is not flown, remove the variable";
+        }
+      }
+    }
+    end_before_s = start_s + (ev.until_burnout ? 0.0 : least(e, "duration_s", ev.duration_s));
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> DesignSpace::throttle_overlap(const FlightConfig& base) const {
   for (int n = 1; n <= 2; ++n) {
     const std::optional<CoreStage>& stage = n == 1 ? base.vehicle.stage1 : base.vehicle.stage2;

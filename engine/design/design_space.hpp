@@ -101,6 +101,12 @@ class DesignSpace {
   /// The same for each core stage's throttle events (in time order and disjoint): "throttle events
   /// overlap for KEY = V ...: ..." or nothing.
   std::optional<std::string> throttle_overlap(const FlightConfig& base) const;
+  /// The first dimension that sets a pitch event which cannot start before `engagement_s` [s]
+  /// anywhere in the space (its earliest start: the least of its start_s, or for a chained event
+  /// the earliest end before it plus its least gap): under closed-loop guidance engaged then, the
+  /// event is never flown, so the dimension changes nothing. A message naming the key, the
+  /// earliest start and the engagement, or none.
+  std::optional<std::string> unflown_under_guidance(const FlightConfig& base, double engagement_s) const;
 
  private:
   std::vector<DesignDimension> dims_;

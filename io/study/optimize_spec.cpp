@@ -4,6 +4,7 @@
 
 #include "engine/core/config_error.hpp"
 #include "engine/core/number_text.hpp"
+#include "engine/flight/flight.hpp"
 #include "engine/flight/flight_result_columns.hpp"
 #include "io/study/toml_section.hpp"
 
@@ -91,6 +92,16 @@ void read_variables(const Study& study, const TomlSection& vs, const toml::table
   for (const auto& overlap : {spec.design.variables.pitch_overlap(study.flight),
                               spec.design.variables.throttle_overlap(study.flight)}) {
     if (overlap) throw ConfigError(study.file.string() + ": optimize.variables: " + *overlap);
+  }
+  // Under closed-loop guidance the pitch program ends where guidance engages (the study's own
+  // flight says when): a variable of a later event would change nothing.
+  if (study.flight.guidance.closed_loop()) {
+    const double engagement_s = fly(study.flight).guidance_start_s;
+    if (std::isfinite(engagement_s)) {
+      if (auto unflown = spec.design.variables.unflown_under_guidance(study.flight, engagement_s)) {
+        throw ConfigError(study.file.string() + ": optimize.variables." + *unflown);
+      }
+    }
   }
 }
 
