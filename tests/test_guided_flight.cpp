@@ -65,6 +65,32 @@ TEST_CASE("guided flight: cut off on the target speed, on target, the propellant
   }
 }
 
+TEST_CASE("guided flight: from perturbed vehicles and starts, the same target", "[guidance][flight]") {
+  // Stage 2's thrust and Isp off by 2 to 6 sigma of the reference dispersions
+  // (studies/montecarlo/config_a_dispersions.toml: 1.5 % and 0.5 % at 3 sigma) and the rise's
+  // primary pitch rate by 10 %: guidance engages from other states and still cuts off on target
+  // within 1 % of each band.
+  struct Perturbation {
+    double thrust_factor, isp_factor, primary_rate_factor;
+  };
+  for (const Perturbation& d : {Perturbation{1.03, 1.0, 1.0}, Perturbation{0.97, 1.0, 1.0}, Perturbation{1.0, 1.01, 1.0},
+                                Perturbation{1.0, 0.99, 1.0}, Perturbation{1.0, 1.0, 1.1}, Perturbation{1.0, 1.0, 0.9}}) {
+    FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+    // A reserve: 5 t less payload than the study's (whose design cuts off ~100 kg of propellant
+    // before burnout) is ~110 m/s more; a 3 % thrust loss costs its low-thrust stage 2 ~30 m/s.
+    c.vehicle.payload_mass_kg -= 5000.0;
+    c.vehicle.stage2->engines.engine.vacuum_thrust_n *= d.thrust_factor;
+    c.vehicle.stage2->engines.engine.vacuum_isp_s *= d.isp_factor;
+    c.pitch.primary.rate_rad_s *= d.primary_rate_factor;
+    const FlightResult r = fly(c);
+    INFO("thrust x" << d.thrust_factor << ", Isp x" << d.isp_factor << ", primary rate x" << d.primary_rate_factor);
+    REQUIRE(r.guidance_status == GuidanceStatus::Cutoff);
+    CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
+    CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+    CHECK(std::abs(r.speed_miss_m_s) <= 1e-4);
+  }
+}
+
 TEST_CASE("guided flight: every failure ends with its status", "[guidance][flight]") {
   SECTION("too little propellant: flown to burnout, depleted, off target") {
     FlightConfig c = config_a(GuidanceStart::ShroudJettison);
