@@ -91,6 +91,24 @@ TEST_CASE("guided flight: from perturbed vehicles and starts, the same target", 
   }
 }
 
+TEST_CASE("guided flight: into a target plane of given inclination", "[guidance][flight]") {
+  // From 28.45 deg latitude the flight's own plane is 28.51 deg: 28.7 asks for a yaw of about 0.2
+  // deg, which the study's design affords (28.9 runs it dry).
+  FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+  c.guidance.inclination_rad = 28.7 * units::kRadPerDeg;
+  const FlightResult r = fly(c);
+  REQUIRE(r.guidance_status == GuidanceStatus::Cutoff);
+  CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
+  CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+  // The osculating inclination at cutoff, to 1e-3 deg (the law's conic leaves J2 out: 2.5e-4 deg).
+  CHECK(std::abs(r.inclination_rad - *c.guidance.inclination_rad) <= 1e-3 * units::kRadPerDeg);
+  // Below the latitude no plane of that inclination passes through the vehicle.
+  c.guidance.inclination_rad = 20.0 * units::kRadPerDeg;
+  const FlightResult low = fly(c);
+  CHECK(low.status == FlightStatus::GuidanceFailure);
+  CHECK(low.guidance_status == GuidanceStatus::UnreachablePlane);
+}
+
 TEST_CASE("guided flight: every failure ends with its status", "[guidance][flight]") {
   SECTION("too little propellant: flown to burnout, depleted, off target") {
     FlightConfig c = config_a(GuidanceStart::ShroudJettison);

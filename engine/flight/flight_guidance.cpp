@@ -99,7 +99,13 @@ void FlightRun::engage_guidance() {
   if (n == 0) return;  // nothing left to burn: the flight ends at this instant's burnout
   const FlightPoint& p = point(t, s_.y);
   const Eigen::Vector3d r = p.r, v = p.v, gravity = p.gravity;
-  g.target.plane_normal = -r.cross(v).normalized();  // the plane flown at engagement
+  const Eigen::Vector3d h_now = r.cross(v).normalized();
+  g.target.plane_normal = -h_now;  // the plane flown at engagement, unless an inclination is asked
+  if (c_.guidance.inclination_rad) {
+    const auto normal = plane_normal_of_inclination(r, *c_.guidance.inclination_rad, h_now);
+    if (!normal) return end_guidance(GuidanceStatus::UnreachablePlane);
+    g.target.plane_normal = *normal;
+  }
   aim_guidance_target(r);
   sample(t, s_.y);
   if (!(cutoff_witness(s_.y) > 0.0)) {  // already at the target speed: cut off at once

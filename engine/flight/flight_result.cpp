@@ -25,6 +25,7 @@ std::string_view to_string(GuidanceStatus s) {
     case GuidanceStatus::NoConvergence: return "no_convergence";
     case GuidanceStatus::BoostersAttached: return "boosters_attached";
     case GuidanceStatus::Interrupted: return "interrupted";
+    case GuidanceStatus::UnreachablePlane: return "unreachable_plane";
   }
   return "unknown";
 }

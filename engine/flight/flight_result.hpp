@@ -30,6 +30,7 @@ enum class GuidanceStatus : std::int8_t {
   NoConvergence = 4,     ///< its law found no finite solution (at engagement or at a cycle)
   BoostersAttached = 5,  ///< its start came with the boosters still burning, which the law does not model
   Interrupted = 6,       ///< engaged, but the flight ended otherwise before the cutoff (FlightStatus says how)
+  UnreachablePlane = 7,  ///< the target inclination is below the latitude at engagement: no such plane through it
 };
 std::string_view to_string(GuidanceStatus s);
 

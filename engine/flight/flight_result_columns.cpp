@@ -69,7 +69,8 @@ std::span<const ResultColumn> result_columns() {
       THEO_REAL(shroud_jettison_s, "s", "shroud jettison (NaN: never)"),
       {"guidance_status", "1",
        "0 open_loop, 1 not_engaged, 2 cutoff (on the target speed), 3 depleted (propellant out first), "
-       "4 no_convergence, 5 boosters_attached, 6 interrupted (the flight ended otherwise: status)",
+       "4 no_convergence, 5 boosters_attached, 6 interrupted (the flight ended otherwise: status), "
+       "7 unreachable_plane (the target inclination is below the latitude)",
        ColumnKind::Integer, [](const FlightResult& r) { return double(r.guidance_status); }},
       THEO_REAL(guidance_start_s, "s", "closed-loop guidance engaged (NaN: never)"),
       THEO_REAL(guidance_cutoff_s, "s", "guidance's engine cutoff on the target (NaN: none)"),

@@ -25,7 +25,9 @@ std::optional<FieldViolation> GuidanceConfig::violation() const {
     if (auto v = range_violation("start_s", start_s, kStart)) return v;
   }
   if (auto v = range_violation("cycle_s", cycle_s, kCycle)) return v;
-  return range_violation("terminal_s", terminal_s, kTerminal);
+  if (auto v = range_violation("terminal_s", terminal_s, kTerminal)) return v;
+  if (inclination_rad) return range_violation("inclination_rad", *inclination_rad, kInclination);
+  return std::nullopt;
 }
 
 }  // namespace theo

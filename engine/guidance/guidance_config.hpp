@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "engine/core/field_violation.hpp"
+#include "engine/core/units.hpp"
 
 namespace theo {
 
@@ -38,14 +39,21 @@ struct GuidanceConfig {
   /// time to go falls below this [s]: the solution's sensitivity to the state grows without bound
   /// as the time to go vanishes (every explicit guidance law freezes its steering there).
   double terminal_s = 8.0;
+  /// The target orbit's inclination [rad] (0 prograde equatorial .. pi): the law steers into the
+  /// plane of that inclination through the vehicle's position at engagement, of the two the one
+  /// nearer the plane flown (the ascending or descending pass). Absent: the plane flown at
+  /// engagement, no out-of-plane steering.
+  std::optional<double> inclination_rad;
 
   static constexpr ValueRange kStart = ranges::kPositive;
   /// 0.5-2 s, the cycles real explicit guidance runs at.
   static constexpr ValueRange kCycle{0.5, 2.0};
   static constexpr ValueRange kTerminal{0.0, 120.0};
+  static constexpr ValueRange kInclination{0.0, units::kPi, false, false, false, units::kDegPerRad, " deg"};
 
   bool closed_loop() const { return mode != GuidanceMode::OpenLoop; }
-  /// The first field outside its range (start_s with start = Time, cycle_s, terminal_s), or none.
+  /// The first field outside its range (start_s with start = Time, cycle_s, terminal_s,
+  /// inclination_rad), or none.
   std::optional<FieldViolation> violation() const;
 };
 

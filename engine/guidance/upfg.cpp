@@ -13,6 +13,7 @@ namespace {
 
 /// Phases the law models at most (a core stage and the one after it, with margin).
 constexpr std::size_t kMaxBurns = 4;
+constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& w) {
   const double n = w.norm();
@@ -69,6 +70,22 @@ ThrustIntegrals thrust_integrals(std::span<const GuidedBurn> burns, double v_go_
 bool finite(const Eigen::Vector3d& w) { return w.allFinite(); }
 
 }  // namespace
+
+std::optional<Eigen::Vector3d> plane_normal_of_inclination(const Eigen::Vector3d& r, double inclination_rad,
+                                                           const Eigen::Vector3d& h_now) {
+  // h = (sin i sin W, -sin i cos W, cos i) for the ascending node's right ascension W; h . r = 0
+  // gives rho sin(W - psi) sin i = -z cos i with rho, psi the polar form of r's x, y.
+  const double si = std::sin(inclination_rad), ci = std::cos(inclination_rad);
+  const double rho = std::hypot(r.x(), r.y()), psi = std::atan2(r.y(), r.x());
+  const double s = -r.z() * ci / (rho * si);
+  if (!(std::abs(s) <= 1.0)) return std::nullopt;
+  std::optional<Eigen::Vector3d> best;
+  for (const double node : {psi + std::asin(s), psi + kPi - std::asin(s)}) {
+    const Eigen::Vector3d h(si * std::sin(node), -si * std::cos(node), ci);
+    if (!best || -best->dot(h_now) < h.dot(h_now)) best = -h;
+  }
+  return best;
+}
 
 UpfgMemory upfg_first_guess(const UpfgTarget& target, double t_s, const Eigen::Vector3d& r_m,
                             const Eigen::Vector3d& v_m_s, double range_angle_rad) {

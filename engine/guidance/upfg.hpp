@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <span>
 
 namespace theo {
@@ -76,6 +77,13 @@ struct UpfgCycle {
   /// The phases' propellant cannot give |v_go|: the last phase would burn past its propellant.
   bool short_of_propellant = false;
 };
+
+/// -unit(h) (UPFG's i_y) of the orbit plane of inclination `inclination_rad` through position r
+/// [m] (inertial axes, z the planet's spin axis), of its two (RAAN solutions) the one whose angular
+/// momentum h is nearer `h_now` (unit); none where the latitude of r exceeds what the inclination
+/// reaches (|sin(latitude)| > sin(i)).
+std::optional<Eigen::Vector3d> plane_normal_of_inclination(const Eigen::Vector3d& r_m, double inclination_rad,
+                                                           const Eigen::Vector3d& h_now);
 
 /// The first memory for a burn from (r, v) at t toward `target`: a guess of the cutoff point
 /// `range_angle_rad` downrange in the target plane at the target's radius, v_go to the target

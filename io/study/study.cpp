@@ -37,6 +37,7 @@ constexpr KeyRename kEdgeKeys[] = {
     {"initial_state.geodetic_latitude_rad", "initial_state.geodetic_latitude_deg"},
     {"initial_state.longitude_rad", "initial_state.longitude_deg"},
     {"tolerances.flight_path_angle_rad", "tolerances.flight_path_angle_deg"},
+    {"guidance.inclination_rad", "guidance.inclination_deg"},
     {"tolerances.partial_fpa_min_rad", "tolerances.partial_fpa_min_deg"},
     {"tolerances.partial_fpa_max_rad", "tolerances.partial_fpa_max_deg"},
     {"limits.max_dynamic_pressure_pa", "limits.max_dynamic_pressure_psf"},
@@ -541,7 +542,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     GuidanceConfig& g = fc.guidance;
     g.mode = choice(*gs, "guidance", "mode") == "upfg" ? GuidanceMode::Upfg : GuidanceMode::OpenLoop;
     if (!g.closed_loop()) {
-      for (const char* key : {"start", "start_s", "cycle_s", "terminal_s"}) {
+      for (const char* key : {"start", "start_s", "cycle_s", "terminal_s", "inclination_deg"}) {
         if (gs->has(key)) gs->fail(key, "only with mode = \"upfg\" (the open loop flies the pitch program)");
       }
     }
@@ -558,6 +559,7 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
     }
     g.cycle_s = gs->number("cycle_s", g.cycle_s);
     g.terminal_s = gs->number("terminal_s", g.terminal_s);
+    if (const auto i = gs->optional_number("inclination_deg")) g.inclination_rad = *i * kDeg;
     gs->finish();
   }
   if (auto out = root.optional_section("output")) {

@@ -150,6 +150,7 @@ std::vector<StudyKey> make_keys() {
       {"guidance", "start_s", "number", "s", GuidanceConfig::kStart.text(), required, "engagement time with start = \"time\" (after the primary pitch event)"},
       {"guidance", "cycle_s", "number", "s", GuidanceConfig::kCycle.text(), shown(guidance.cycle_s), "the law is re-solved from the state every cycle (0.5-2 s, as real ones run)"},
       {"guidance", "terminal_s", "number", "s", GuidanceConfig::kTerminal.text(), shown(guidance.terminal_s), "the steering is held from the first cycle whose time to go is below this to the cutoff"},
+      {"guidance", "inclination_deg", "number", "deg", GuidanceConfig::kInclination.text(), "the plane flown", "the target orbit's inclination: the law steers into that plane through the position at engagement (the pass nearer the plane flown); it must be at least the latitude there"},
       {"output", "history_interval_s", "number", "s", ">= 1e-3 and >= max_flight_time_s / 1e7", shown(output.history_interval_s), "sample spacing of recorded histories; events are always sampled"},
       {"sweep", "case_limit", "integer", "", ">= 1", number_text(double(SweepSpec{}.case_limit)), "larger grids need --yes"},
       {"sweep", "axes", "table", "", "", required, "one axis per design key"},
