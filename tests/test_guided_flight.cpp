@@ -59,6 +59,10 @@ TEST_CASE("guided flight: cut off on the target speed, on target, the propellant
       guided_rows += s.phase == 5.0;
     }
     CHECK(engaged_rows == 1);
+    // The pitch program's events after engagement are not flown, so not marked.
+    for (const FlightSample& s : h.samples) {
+      if (s.time_s > r.guidance_start_s) CHECK((int(s.events) & (kEventPitchStart | kEventPitchEnd)) == 0);
+    }
     CHECK(guided_rows > r.guidance_cycles);
     CHECK((int(h.samples.back().events) & kEventGuidanceCutoff) != 0);
     CHECK(h.samples.back().time_s == r.guidance_cutoff_s);

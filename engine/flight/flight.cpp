@@ -325,8 +325,9 @@ int FlightRun::history_event(const TimeEvent& e) const {
     case TimeEventKind::Stage1Burnout: return s_.out.stage_separation_s == e.t_s ? kEventStageSeparation : 0;
     case TimeEventKind::Stage2Ignition: return kEventStage2Ignition;
     case TimeEventKind::ThrottleChange: return kEventThrottleChange;
-    case TimeEventKind::PitchEnd: return kEventPitchEnd;
-    case TimeEventKind::PitchStart: return kEventPitchStart;
+    // A pitch event under guidance is not flown (apply): not marked.
+    case TimeEventKind::PitchEnd: return s_.mode.attitude == Attitude::Guided ? 0 : kEventPitchEnd;
+    case TimeEventKind::PitchStart: return s_.mode.attitude == Attitude::Guided ? 0 : kEventPitchStart;
     case TimeEventKind::Stage2Burnout:  // the final burnout: the history's last row
     case TimeEventKind::TimeLimit: return 0;
   }

@@ -55,6 +55,8 @@ EVENTS = [
     (64, "stage_separation", "stage sep.", "tab:red", "-."),
     (128, "stage2_ignition", "stage 2 ignition", "tab:orange", "-."),
     (256, "shroud_jettison", "shroud jettison", "tab:gray", "--"),
+    (512, "guidance_start", "guidance engaged", "tab:cyan", "-"),
+    (1024, "guidance_cutoff", "guidance cutoff", "tab:blue", "-"),
 ]
 
 
