@@ -42,8 +42,8 @@ def exhaust_velocity(theo, study, sets):
         return float(burning["thrust_n"].iloc[-1] / burning["mass_flow_kg_s"].iloc[-1])
 
 
-def best_design(theo, study, out):
-    run = subprocess.run([theo, "optimize", study, "-o", out, "--threads", "2", "--seed", "1", "--overwrite"],
+def best_design(theo, study, out, seed=1):
+    run = subprocess.run([theo, "optimize", study, "-o", out, "--threads", "2", "--seed", str(seed), "--overwrite"],
                          capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit(f"{study}: theo optimize exit {run.returncode}: {run.stderr}")
@@ -92,12 +92,15 @@ def guided_optimum(theo, study, resolved, start, tmp):
                 f'[guidance]\nmode = "upfg"\nstart = "{start}"\n'
                 '[optimize.constraints]\npropellant_remaining_kg = { min = 0.0 }\n')
     out = os.path.join(tmp, "guided.h5")
+    # Seeds 2 and 3 first: the spread of the three; seed 1's file is the one flown below.
+    others = [best_design(theo, path, out, seed)[2] for seed in (2, 3)]
     design, feasible, glow, _ = best_design(theo, path, out)
+    spread = (max(others + [glow]) - min(others + [glow])) / glow
     run = subprocess.run([theo, "fly", "--from", out, "--json"], capture_output=True, text=True, check=True)
     g = json.loads(run.stdout)
     tol = g["target_altitude_m"] * 0.005 * 0.01, g["target_speed_m_s"] * 0.005 * 0.01, np.radians(0.5) * 0.01
     misses = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1], abs(g["fpa_miss_rad"]) / tol[2])
-    return feasible, glow, g["guidance_status"], misses, len(design)
+    return feasible, glow, g["guidance_status"], misses, len(design), spread
 
 
 def library(theo, start):
@@ -172,13 +175,15 @@ def main():
         e = "—" if r["extra"] is None else f"{100 * r['extra']:+.3f} %"
         print(f"| {r['study']} | {'feasible' if r['feasible'] else 'certificate'} ({r['open_class']}) | "
               f"{r['glow']:,.0f} | {names.get(r['status'], r['status'])} | {m} | {e} |")
-    print("\nOptimized with guidance (the upper-stage rates no longer variables, propellant left >= 0), seed 1:\n")
-    print("| Study | open-loop GLOW kg | guided GLOW kg | difference | feasible | guidance | misses (h, v, γ) | variables |")
-    print("|---|---:|---:|---:|---|---|---|---:|")
+    print("\nOptimized with guidance (the upper-stage rates no longer variables, propellant left >= 0), seed 1 "
+          "flown, seeds 1-3 compared:\n")
+    print("| Study | open-loop GLOW kg | guided GLOW kg | difference | seeds 1-3 spread | feasible | guidance | "
+          "misses (h, v, γ) | variables |")
+    print("|---|---:|---:|---:|---:|---|---|---|---:|")
     for r in rows:
-        feasible, glow, status, misses, count = r["guided_optimum"]
+        feasible, glow, status, misses, count, spread = r["guided_optimum"]
         print(f"| {r['study']} | {r['glow']:,.0f} | {glow:,.0f} | {100 * (glow / r['glow'] - 1):+.2f} % | "
-              f"{'yes' if feasible else 'no'} | {names.get(status, status)} | "
+              f"{100 * spread:.3f} % | {'yes' if feasible else 'no'} | {names.get(status, status)} | "
               f"{', '.join(f'{x:.3f}' for x in misses)} | {count} |")
     rates = cost(theo)
     o, g = rates["open loop"], rates["guided"]
