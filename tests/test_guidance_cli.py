@@ -6,6 +6,7 @@ as it ships, and [guidance]'s bad inputs.
       least the study's reserve constraint (its optimum was sized for it, the shipped design is its
       seed: the record's own numbers are checked against the study's rules, not against constants);
       the text output names the guidance lines and the history CSV marks engagement and cutoff;
+  (c) a guided Monte Carlo run is bitwise the same on 1 and 2 threads;
   (b) bad [guidance] keys exit 2 with the file, the key and what was expected, and so does an
       optimization whose variables set a pitch event guidance never flies.
 
@@ -13,6 +14,8 @@ Run by ctest under /usr/bin/python3 with THEO_BINARY and THEO_SOURCE_DIR set."""
 import json
 import math
 import os
+
+import h5py
 
 from theo_cli import ScratchDir, rows, run
 
@@ -65,4 +68,15 @@ path = tmp.write("unflown.toml", f'[study]\nname = "unflown"\nbase = "{OPEN}"\n[
 out = run(["optimize", path, "-o", tmp.path("unflown.h5")], expect=2)
 assert 'unflown.toml: optimize.variables."pitch.secondary[2].rate_deg_s": its event starts at 183 s' in out, out
 assert "not flown" in out and not os.path.exists(tmp.path("unflown.h5")), out
+# (c) A guided Monte Carlo is the same file, bit for bit, on 1 and 2 threads (the sweep engine's rule).
+DISPERSED = os.path.join(SRC, "studies", "guidance", "config_a_guided_dispersions.toml")
+files = []
+for threads in ("1", "2"):
+    files.append(tmp.path(f"mc{threads}.h5"))
+    run(["montecarlo", DISPERSED, "-o", files[-1], "--samples", "200", "--threads", threads])
+with h5py.File(files[0], "r") as a, h5py.File(files[1], "r") as b:
+    for name in a["cases"]:
+        assert a["cases"][name][()].tobytes() == b["cases"][name][()].tobytes(), name
+    # Every sample engaged and ended by guidance: on target, or run dry (the study's own design, not an optimum).
+    assert set(a["cases"]["guidance_status"][()].astype(int)) <= {2, 3}
 print("guidance CLI: ok")
