@@ -26,7 +26,6 @@ Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& w) {
 struct ThrustIntegrals {
   double l = 0, j = 0, s = 0, q = 0, p = 0, h = 0;
   double t_go_s = 0;
-  bool short_of_propellant = false;
 };
 
 ThrustIntegrals thrust_integrals(std::span<const GuidedBurn> burns, double v_go_m_s) {
@@ -41,10 +40,10 @@ ThrustIntegrals thrust_integrals(std::span<const GuidedBurn> burns, double v_go_
     const double l_phase = -ve * std::log1p(-b.burn_time_s / tau);
     const bool last = i + 1 == n;
     double li, tb;
-    if (l_left <= l_phase || last) {  // cutoff in this phase: its burn time from what is left
+    if (l_left <= l_phase || last) {  // cutoff in this phase: its burn time from what is left (past
+      // its propellant in the last phase when it has too little: the flight then runs dry, status depleted)
       li = l_left;
       tb = tau * -std::expm1(-li / ve);
-      out.short_of_propellant = tb > b.burn_time_s;
     } else {
       li = l_phase;
       tb = b.burn_time_s;
@@ -115,7 +114,6 @@ UpfgCycle upfg_cycle(std::span<const GuidedBurn> burns, const UpfgTarget& target
   // 2. Burn time and thrust integrals for |v_go|.
   const ThrustIntegrals ti = thrust_integrals(burns, m.v_go_m_s.norm());
   const double t_go = ti.t_go_s;
-  out.short_of_propellant = ti.short_of_propellant;
 
   // 3. Steering: lambda along v_go; lambda_dot turns the thrust so the burn's position integral
   // reaches the desired cutoff position, its downrange component left free (range-free ascent).

@@ -74,8 +74,6 @@ struct UpfgCycle {
   double t_go_s = 0.0;
   /// Every quantity finite and the time to go positive: a usable solution.
   bool valid = false;
-  /// The phases' propellant cannot give |v_go|: the last phase would burn past its propellant.
-  bool short_of_propellant = false;
 };
 
 /// -unit(h) (UPFG's i_y) of the orbit plane of inclination `inclination_rad` through position r
