@@ -98,6 +98,28 @@ std::string throttle_event_unavailable(const FlightConfig& shape, int index) {
   }
   return {};
 }
+/// Why throttle event `index` of `shape` has no field of `trigger`'s form (it is another form).
+std::string throttle_form_unavailable(const FlightConfig& shape, int index, ThrottleTrigger trigger) {
+  if (std::string why = throttle_event_unavailable(shape, index); !why.empty()) return why;
+  const ThrottleTrigger has = stage(shape, stage_of(index)).throttle_events[std::size_t(event_of(index))].trigger;
+  if (has == trigger) return {};
+  const auto form = [](ThrottleTrigger t) {
+    return t == ThrottleTrigger::Time ? "a time window (start_s, duration_s)"
+           : t == ThrottleTrigger::Mach ? "a Mach window (start_mach, end_mach)"
+                                        : "a dynamic-pressure window (above_dynamic_pressure_psf)";
+  };
+  return "vehicle.stage" + std::to_string(stage_of(index)) + ".throttle_events[" + std::to_string(event_of(index)) +
+         "] is " + form(has) + ", not " + form(trigger);
+}
+std::string timed_throttle_unavailable(const FlightConfig& shape, int index) {
+  return throttle_form_unavailable(shape, index, ThrottleTrigger::Time);
+}
+std::string mach_throttle_unavailable(const FlightConfig& shape, int index) {
+  return throttle_form_unavailable(shape, index, ThrottleTrigger::Mach);
+}
+std::string pressure_throttle_unavailable(const FlightConfig& shape, int index) {
+  return throttle_form_unavailable(shape, index, ThrottleTrigger::DynamicPressure);
+}
 ThrottleEvent& throttle_event(FlightConfig& c, int index) {
   return stage(c, stage_of(index)).throttle_events[std::size_t(event_of(index))];
 }
@@ -180,17 +202,29 @@ const DesignParameterRow kRows[] = {
      stage_unavailable, [](const FlightConfig& c, int n) { return stage(c, n).engines.throttle; },
      [](FlightConfig& c, int n, double v) { stage(c, n).engines.throttle = v; }},
     {"vehicle.stage#.throttle_events[#].start_s", "s", ThrottleEvent::kStart, 1.0, FirstChanged::Ignition,
-     RowIndex::StageThrottleEvent, throttle_event_unavailable,
+     RowIndex::StageThrottleEvent, timed_throttle_unavailable,
      [](const FlightConfig& c, int i) { return throttle_event(c, i).start_s; },
      [](FlightConfig& c, int i, double v) { throttle_event(c, i).start_s = v; }},
     {"vehicle.stage#.throttle_events[#].duration_s", "s", ThrottleEvent::kDuration, 1.0, FirstChanged::Ignition,
-     RowIndex::StageThrottleEvent, throttle_event_unavailable,
+     RowIndex::StageThrottleEvent, timed_throttle_unavailable,
      [](const FlightConfig& c, int i) { return throttle_event(c, i).duration_s; },
      [](FlightConfig& c, int i, double v) { throttle_event(c, i).duration_s = v; }},
     {"vehicle.stage#.throttle_events[#].level", "1", ThrottleEvent::kLevel, 1.0, FirstChanged::Ignition,
      RowIndex::StageThrottleEvent, throttle_event_unavailable,
      [](const FlightConfig& c, int i) { return throttle_event(c, i).level; },
      [](FlightConfig& c, int i, double v) { throttle_event(c, i).level = v; }},
+    {"vehicle.stage#.throttle_events[#].start_mach", "1", ThrottleEvent::kMach, 1.0, FirstChanged::Ignition,
+     RowIndex::StageThrottleEvent, mach_throttle_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).start_mach; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).start_mach = v; }},
+    {"vehicle.stage#.throttle_events[#].end_mach", "1", ThrottleEvent::kMach, 1.0, FirstChanged::Ignition,
+     RowIndex::StageThrottleEvent, mach_throttle_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).end_mach; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).end_mach = v; }},
+    {"vehicle.stage#.throttle_events[#].above_dynamic_pressure_psf", "psf", ThrottleEvent::kDynamicPressure,
+     units::kPascalPerPsf, FirstChanged::Ignition, RowIndex::StageThrottleEvent, pressure_throttle_unavailable,
+     [](const FlightConfig& c, int i) { return throttle_event(c, i).above_dynamic_pressure_pa; },
+     [](FlightConfig& c, int i, double v) { throttle_event(c, i).above_dynamic_pressure_pa = v; }},
     {"vehicle.stage#.vacuum_thrust_n", "N", LiquidEngineSpec::kVacuumThrust, 1.0, FirstChanged::Ignition,
      RowIndex::Stage, stage_unavailable,
      [](const FlightConfig& c, int n) { return stage(c, n).engines.engine.vacuum_thrust_n; },

@@ -152,6 +152,7 @@ std::optional<std::string> DesignSpace::throttle_overlap(const FlightConfig& bas
     // Each pair's worst case: the latest end of the one before (its latest start, longest
     // duration) against the earliest start of the next; separate dimensions, so a point of the space.
     for (std::size_t k = 1; k < events.size(); ++k) {
+      if (stage->state_throttled()) break;  // armed one after another in flight: no times to overlap
       std::string values;
       const auto worst = [&](std::size_t e, const char* field, bool largest, double fallback) {
         const std::string key = "vehicle.stage" + std::to_string(n) + ".throttle_events[" + std::to_string(e) + "]." + field;

@@ -17,6 +17,7 @@ namespace detail {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A Mach-table knot is a step end when its kink's error over the step, J h^2 / 8 (J: the jump of
 /// the acceleration's rate there [m/s^3], h the step), reaches this many times the error the step
@@ -45,9 +46,19 @@ FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> ve
 FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
                      bool with_pitch_program)
     : c_(c), vehicle_(std::move(vehicle)), dyn_(vehicle_->dynamics), history_(history),
-      pitch_events_(c.initial_state || !with_pitch_program ? std::vector<PitchEvent>{}
-                                                           : c.pitch.events(c.vehicle.final_burnout_s())),
-      events_(time_events()), ec_(error_control(false)), ec_after_boosters_(error_control(true)) {}
+      // An `until_burnout` event of a vehicle whose burnout is located ends there (end_until_burnout_pitch).
+      pitch_events_(c.initial_state || !with_pitch_program
+                        ? std::vector<PitchEvent>{}
+                        : c.pitch.events(c.vehicle.burnouts_known() ? c.vehicle.final_burnout_s() : kInf)),
+      events_(time_events()), located_burnouts_(!c.vehicle.burnouts_known()), ec_(error_control(false)),
+      ec_after_boosters_(error_control(true)) {}
+
+bool FlightRun::burnout_located(int stage) const {
+  const Vehicle& veh = c_.vehicle;
+  const bool stage1_located = veh.stage1 && veh.stage1->state_throttled();
+  if (stage == 1) return stage1_located;
+  return veh.stage2 && (veh.stage2->state_throttled() || stage1_located);
+}
 
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
@@ -67,7 +78,9 @@ std::vector<TimeEvent> FlightRun::time_events() const {
       if (e.end_s() < burnout_s) ev.push_back({e.end_s(), TimeEventKind::ThrottleChange, throttle_change_index(stage, 0)});
     }
   };
-  if (veh.stage1) {
+  // A located burnout (burnout_located) is no time event, nor are its stage's throttle changes
+  // (state events), nor stage 2's ignition at a located stage-1 burnout (apply_located_burnout).
+  if (veh.stage1 && !burnout_located(1)) {
     const double burnout_s = veh.stage1->burn_time_s();
     ev.push_back({burnout_s, TimeEventKind::Stage1Burnout, 0});
     add_throttle_events(1, *veh.stage1, burnout_s);
@@ -75,9 +88,11 @@ std::vector<TimeEvent> FlightRun::time_events() const {
   if (veh.stage2) {
     const double t_ign = veh.stage2_ignition_s();
     if (t_ign > 0) ev.push_back({t_ign, TimeEventKind::Stage2Ignition, 0});
-    const double burnout_s = t_ign + veh.stage2->burn_time_s(t_ign);
-    ev.push_back({burnout_s, TimeEventKind::Stage2Burnout, 0});
-    add_throttle_events(2, *veh.stage2, burnout_s);
+    if (!burnout_located(2)) {
+      const double burnout_s = t_ign + veh.stage2->burn_time_s(t_ign);
+      ev.push_back({burnout_s, TimeEventKind::Stage2Burnout, 0});
+      add_throttle_events(2, *veh.stage2, burnout_s);
+    }
   }
   for (int i = 0; i < static_cast<int>(pitch_events_.size()); ++i) {
     ev.push_back({pitch_events_[i].start_s, TimeEventKind::PitchStart, i});
@@ -218,13 +233,14 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
   }
 }
 
-[[gnu::always_inline]] inline void FlightRun::witness(double t, const FlightStateVector& y,
-                                                      std::array<double, kWitnessCount>& g) {
+template <int K>
+[[gnu::always_inline]] inline void FlightRun::witness(double t, const FlightStateVector& y, std::array<double, K>& g) {
   // Before lift-off the pad balance needs thrust and gravity; after it, every witness reads
-  // kinematic quantities only (heating, altitude), so event location costs no forces.
+  // kinematic quantities only (heating, altitude, Mach number, q), so event location costs no forces.
   const bool lifted_off = s_.mode.lifted_off;
   const FlightPoint& p = lifted_off ? kinematic_point(t, y) : point(t, y);
   for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2, p.alpha_rad);
+  if constexpr (K > kThrottle) g[kThrottle] = throttle_witness(p.mach, p.dynamic_pressure_pa);
   if (s_.mode.attitude == Attitude::Guided) [[unlikely]] g[kPhase] = cutoff_witness(y);
   if (!lifted_off) {
     g[kPhase] = dyn_.pad_weight_minus_thrust_n(p);
@@ -233,10 +249,14 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
 }
 
 double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
+  if (k == kThrottle) [[unlikely]] {
+    const FlightPoint& p = kinematic_point(t, y);  // the Mach number and q as `witness` reads them
+    return throttle_witness(p.mach, p.dynamic_pressure_pa);
+  }
   if (k == kPhase && s_.mode.attitude == Attitude::Guided) [[unlikely]] return cutoff_witness(y);
   if (!s_.mode.lifted_off || cached(t, y)) {
     std::array<double, kWitnessCount> g;
-    witness(t, y, g);
+    witness<kWitnessCount>(t, y, g);
     return g[k];
   }
   // Only the quantity g_k reads is computed (witness_in_flight ignores the others).
@@ -247,7 +267,8 @@ double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
                            reads_heating ? dyn_.heating_w_m2(y, s_.mode, s_.cursors) : kNaN, kNaN);
 }
 
-void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot) {
+template <int K>
+void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, K>& gdot) {
   if (!s_.mode.lifted_off) {
     gdot.fill(kNaN);
     return;
@@ -261,6 +282,93 @@ void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<
   gdot[kJettison] = s_.mode.shroud_attached ? cache_rates().heating_w_m2_s : 0.0;
   gdot[kGroundImpact] = altitude_rate_m_s;
   gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
+  if constexpr (K > kThrottle) gdot[kThrottle] = throttle_witness_rate(p);
+}
+
+const ThrottleEvent* FlightRun::armed_throttle_event() const {
+  const LocatedBurn& b = s_.burn;
+  if (b.stage == 0) return nullptr;
+  const std::vector<ThrottleEvent>& events = (b.stage == 1 ? c_.vehicle.stage1 : c_.vehicle.stage2)->throttle_events;
+  return b.next_event < events.size() ? &events[b.next_event] : nullptr;
+}
+
+double FlightRun::throttle_witness(double mach, double q_pa) const {
+  const ThrottleEvent* e = armed_throttle_event();
+  if (!e) return 1.0;
+  const bool inside = s_.burn.inside;
+  if (e->trigger == ThrottleTrigger::Mach) return (inside ? e->end_mach : e->start_mach) - mach;
+  return inside ? q_pa - e->above_dynamic_pressure_pa : e->above_dynamic_pressure_pa - q_pa;
+}
+
+double FlightRun::throttle_witness_rate(const FlightPoint& p) {
+  const ThrottleEvent* e = armed_throttle_event();
+  if (!e) return 0.0;
+  if (e->trigger == ThrottleTrigger::Mach) return -dyn_.mach_rate_1_s(p, s_.cursors);
+  const double q_rate_pa_s = cache_rates().dynamic_pressure_pa_s;
+  return s_.burn.inside ? q_rate_pa_s : -q_rate_pa_s;
+}
+
+void FlightRun::begin_located_burn(int stage) {
+  const CoreStage& st = *(stage == 1 ? c_.vehicle.stage1 : c_.vehicle.stage2);
+  const int throttle = stage == 1 ? s_.mode.stage1_throttle : s_.mode.stage2_throttle;
+  LocatedBurn& b = s_.burn;
+  b = LocatedBurn{};
+  b.stage = stage;
+  b.since_s = s_.t_s;
+  b.propellant_kg = st.propellant_mass_kg;
+  b.burnout_s = s_.t_s + st.propellant_mass_kg / dyn_.stage_engines(stage).mass_flows_kg_s[std::size_t(throttle)];
+  const FlightPoint& p = point(s_.t_s, s_.y);
+  apply_due_throttle_changes(p.mach, p.dynamic_pressure_pa);
+}
+
+void FlightRun::apply_throttle_change() {
+  LocatedBurn& b = s_.burn;
+  const std::vector<double>& flows_kg_s = dyn_.stage_engines(b.stage).mass_flows_kg_s;
+  int& throttle = b.stage == 1 ? s_.mode.stage1_throttle : s_.mode.stage2_throttle;
+  const double t = s_.t_s;
+  b.propellant_kg -= flows_kg_s[std::size_t(throttle)] * (t - b.since_s);
+  b.since_s = t;
+  throttle = b.inside ? 0 : int(b.next_event) + 1;
+  b.burnout_s = t + b.propellant_kg / flows_kg_s[std::size_t(throttle)];
+  if (b.inside) ++b.next_event;
+  b.inside = !b.inside;
+  if (history_) s_.history_events |= kEventThrottleChange;
+}
+
+void FlightRun::apply_due_throttle_changes(double mach, double q_pa) {
+  while (!s_.burn.inside && armed_throttle_event() && !(throttle_witness(mach, q_pa) > 0.0)) {
+    apply_throttle_change();                                                  // starts at once
+    if (!(throttle_witness(mach, q_pa) > 0.0)) apply_throttle_change();  // and is over at once
+  }
+}
+
+void FlightRun::apply_located_burnout() {
+  const Vehicle& veh = c_.vehicle;
+  const double t = s_.t_s;
+  const int stage = s_.burn.stage;
+  s_.burn = LocatedBurn{};
+  const auto apply_now = [&](TimeEventKind kind) {
+    const TimeEvent e{t, kind, 0};
+    apply(e, kNaN, kNaN);
+    if (history_) s_.history_events |= history_event(e);
+  };
+  if (stage == 2) return apply_now(TimeEventKind::Stage2Burnout);
+  // The flag the time event's flights take from the burn times before they fly.
+  if (veh.boosters) s_.out.stage1_dry_before_boosters = t < veh.boosters->burn_time_s();
+  apply_now(TimeEventKind::Stage1Burnout);
+  if (veh.stage2) apply_now(TimeEventKind::Stage2Ignition);  // begins stage 2's located burn
+}
+
+void FlightRun::end_until_burnout_pitch() {
+  for (int i = 0; i < static_cast<int>(pitch_events_.size()); ++i) {
+    const PitchEvent& e = pitch_events_[std::size_t(i)];
+    if (!(e.end_s() == kInf && e.start_s <= s_.t_s)) continue;  // none, or not started before the burnout
+    const double pitch_now = pitch_angle_rad(point(s_.t_s, s_.y));
+    const double alpha_after = pitch_now - air_path_angle_rad(point(s_.t_s, s_.y));
+    const TimeEvent end{s_.t_s, TimeEventKind::PitchEnd, i};
+    apply(end, pitch_now, alpha_after);
+    if (history_) s_.history_events |= history_event(end);
+  }
 }
 
 void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_after_rad) {
@@ -285,7 +393,10 @@ void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_aft
         out.stage_separation_s = t;
       }
       break;
-    case TimeEventKind::Stage2Ignition: mode.stage2_burning = true; break;
+    case TimeEventKind::Stage2Ignition:
+      mode.stage2_burning = true;
+      if (burnout_located(2)) begin_located_burn(2);
+      break;
     case TimeEventKind::Stage2Burnout: mode.stage2_burning = false; break;
     case TimeEventKind::ThrottleChange:
       (throttle_change_stage(e.index) == 1 ? mode.stage1_throttle : mode.stage2_throttle) =
@@ -359,7 +470,7 @@ void FlightRun::start() {  // on a fresh run: s_ is default-constructed
   FlightMode& mode = s_.mode;
   mode.boosters_attached = veh.boosters.has_value();
   mode.stage1_burning = veh.stage1.has_value();
-  mode.stage2_burning = veh.stage2 && !(veh.stage2_ignition_s() > 0);
+  mode.stage2_burning = veh.stage2 && veh.stage2_ignition_s() <= 0.0;  // none (NaN) after a located stage 1
   mode.shroud_attached = veh.shroud_mass_kg > 0;
 
   const EciState start = start_state(c_);
@@ -370,8 +481,13 @@ void FlightRun::start() {  // on a fresh run: s_ is default-constructed
   const double t = s_.t_s = 0.0;
   const FlightStateVector& y = s_.y;
   s_.below_alpha_ceiling = point(t, y).altitude_m < c_.limits.angle_of_attack_ceiling_m;
-  out.stage1_dry_before_boosters =
+  out.stage1_dry_before_boosters =  // a located stage 1's at its burnout (apply_located_burnout)
       veh.boosters && veh.stage1 && veh.stage1->burn_time_s() < veh.boosters->burn_time_s();
+  if (mode.stage1_burning && burnout_located(1)) {
+    begin_located_burn(1);
+  } else if (mode.stage2_burning && burnout_located(2)) {
+    begin_located_burn(2);
+  }
   // Thrust over apparent weight on the pad at ignition (NaN for a flight that starts in the air).
   const double thrust_n = point(t, y).thrust_n;
   out.liftoff_thrust_to_weight =
@@ -400,7 +516,15 @@ void FlightRun::apply_state_event(int event) {
     return;
   }
   sample(s_.t_s, s_.y);
-  if (event == kPhase && s_.mode.attitude == Attitude::Guided) {  // the target speed: cutoff
+  if (event == kThrottle) {
+    const FlightPoint& p = point(s_.t_s, s_.y);
+    const double mach = p.mach, q_pa = p.dynamic_pressure_pa;
+    const bool started = !s_.burn.inside;
+    apply_throttle_change();
+    // An end already passed at the located start: a window narrower than the location's tolerance.
+    if (started && throttle_witness(mach, q_pa) < 0.0) apply_throttle_change();
+    apply_due_throttle_changes(mach, q_pa);
+  } else if (event == kPhase && s_.mode.attitude == Attitude::Guided) {  // the target speed: cutoff
     s_.mode.stage1_burning = s_.mode.stage2_burning = false;
     s_.out.guidance_cutoff_s = s_.t_s;
     s_.out.guidance_status = GuidanceStatus::Cutoff;
@@ -442,6 +566,16 @@ void FlightRun::apply_time_events() {
   // delta minus the air-relative flight-path angle.
   const double alpha_after = realigns ? pitch_now - air_path_angle_rad(point(t, s_.y)) : kNaN;
   bool applied = false, rhs_continuous = true;
+  if (s_.burn.burnout_s <= t) {  // before the instant's time events, as a burnout time event is
+    if (!s_.mode.lifted_off) {
+      s_.out.status = FlightStatus::NoLiftoff;
+      s_.done = true;
+      return;
+    }
+    apply_located_burnout();
+    applied = true;
+    rhs_continuous = false;
+  }
   while (s_.next_event < events_.size() && events_[s_.next_event].t_s <= t) {
     const TimeEvent& e = events_[s_.next_event++];
     if (!s_.mode.lifted_off) {
@@ -460,6 +594,11 @@ void FlightRun::apply_time_events() {
     applied = true;
     rhs_continuous = rhs_continuous && keeps_rhs_continuous(e);
   }
+  const Vehicle& veh = c_.vehicle;
+  // (A stage 2 after a located stage 1 ignites at its burnout: its ignition is NaN here.)
+  const bool propulsion_left = s_.mode.boosters_attached || s_.mode.stage1_burning ||
+                               s_.mode.stage2_burning || (veh.stage2 && t < veh.stage2_ignition_s());
+  if (!propulsion_left && located_burnouts_) end_until_burnout_pitch();
   if (applied) {
     if (rhs_continuous && s_.mode.attitude == Attitude::Pitching) {
       set_rates_changed();
@@ -467,9 +606,6 @@ void FlightRun::apply_time_events() {
       set_mode_changed();
     }
   }
-  const Vehicle& veh = c_.vehicle;
-  const bool propulsion_left = s_.mode.boosters_attached || s_.mode.stage1_burning ||
-                               s_.mode.stage2_burning || (veh.stage2 && t < veh.stage2_ignition_s());
   if (!propulsion_left) s_.done = true;  // final burnout
   sample(t, s_.y);
 }
@@ -549,21 +685,32 @@ struct FlightRun::Rhs {
 };
 
 /// The witness functions the integrator calls, and their slopes (ode::integrate_segment).
+template <int K>
 struct FlightRun::Witnesses {
   FlightRun& run;
-  void operator()(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g) { run.witness(t, y, g); }
+  void operator()(double t, const FlightStateVector& y, std::array<double, K>& g) { run.witness<K>(t, y, g); }
   double value(double t, const FlightStateVector& y, int k) { return run.witness_value(t, y, k); }
-  void slopes(double t, const FlightStateVector& y, const FlightStateVector&, std::array<double, kWitnessCount>& gdot) {
-    run.witness_slopes(t, y, gdot);
+  void slopes(double t, const FlightStateVector& y, const FlightStateVector&, std::array<double, K>& gdot) {
+    run.witness_slopes<K>(t, y, gdot);
   }
 };
 
-bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
+template <int K>
+ode::SegmentResult<K> FlightRun::fly_segment(double t_target, bool pause_after_step) {
   Rhs rhs{*this};
-  Witnesses witness_fn{*this};
+  Witnesses<K> witness_fn{*this};
   auto on_step_fn = [this](const ode::DenseStep<kStateSize>& d) { on_step(d); };
+  const auto& ec = s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_;
+  const auto knot_stop = [this, &ec](double t, double t_limit) { return mach_knot_stop(t, t_limit, ec.rtol); };
+  return ode::integrate_segment<kStateSize, K>(rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator,
+                                               ec, s_.stepper, knot_stop, pause_after_step);
+}
+
+bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
   while (!s_.done) {
-    const double t_target = std::min(events_[s_.next_event].t_s, s_.guidance.next_cycle_s);
+    // A located burnout (+infinity for none) is landed on as the time events are.
+    const double t_target =
+        std::min(std::min(events_[s_.next_event].t_s, s_.guidance.next_cycle_s), s_.burn.burnout_s);
     if (!s_.inside_segment) {
       // The integrator evaluates the start point anyway (cached): keep it where the tracker will
       // need it after the first step (whose end point then holds the cache).
@@ -574,11 +721,13 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
       }
     }
     s_.inside_segment = false;
-    const auto& ec = s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_;
-    const auto knot_stop = [this, &ec](double t, double t_limit) { return mach_knot_stop(t, t_limit, ec.rtol); };
-    const auto seg = ode::integrate_segment<kStateSize, kWitnessCount>(
-        rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator, ec, s_.stepper, knot_stop,
-        pause_after_step);
+    ode::SegmentResult<kWitnessCount> seg;
+    if (located_burnouts_) [[unlikely]] {
+      const auto throttled = fly_segment<kWitnessCountWithThrottle>(t_target, pause_after_step);
+      seg.end = throttled.end, seg.event = throttled.event;
+    } else {
+      seg = fly_segment<kWitnessCount>(t_target, pause_after_step);
+    }
     switch (seg.end) {
       case ode::SegmentEnd::NonFinite:
         s_.out.status = FlightStatus::NonFinite;
@@ -601,7 +750,7 @@ bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {
       s_.inside_segment = true;
       return true;
     }
-    if (events_[s_.next_event].t_s <= s_.t_s) {
+    if (events_[s_.next_event].t_s <= s_.t_s || s_.burn.burnout_s <= s_.t_s) {
       apply_time_events();
       engage_guidance_if_due();
     }

@@ -43,7 +43,28 @@ constexpr int throttle_change_throttle(int index) { return index / 2; }
 /// The witness functions. kPhase is the current phase's own: the pad balance (apparent weight minus
 /// thrust) before lift-off, alpha while realigning with the velocity (FlightMode::realigning), else
 /// the constant 1 (one slot for both, so a flight pays for no witness it does not need).
-enum Witness : int { kPhase = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4 };
+/// kThrottle, the located burn's armed throttle change (LocatedBurn), exists only in the flights
+/// of a vehicle with a state-triggered throttle event: they integrate with kWitnessCountWithThrottle
+/// witnesses, every other flight with kWitnessCount, so it costs them nothing.
+enum Witness : int {
+  kPhase = 0, kJettison = 1, kGroundImpact = 2, kAlphaCeiling = 3, kWitnessCount = 4,
+  kThrottle = 4, kWitnessCountWithThrottle = 5,
+};
+
+/// A core stage whose burnout the flight locates (Vehicle::burnouts_known() false): a
+/// state-throttled stage, or stage 2 after a state-throttled stage 1 (its ignition is stage 1's
+/// burnout). Its mass flow is constant between throttle changes (thesis Eq. 4.6: the back-pressure
+/// loss is in the thrust only), so the instant its propellant is spent follows in closed form from
+/// the last change and is landed on as a time event is, exactly: the propellant spent is
+/// the sum of each throttle's mass flow times the time it ran.
+struct LocatedBurn {
+  int stage = 0;                 ///< the burning core stage (1, 2) whose burnout is located; 0: none
+  double since_s = 0.0;          ///< its ignition or last throttle change [s]
+  double propellant_kg = 0.0;    ///< its propellant left at since_s [kg]
+  double burnout_s = std::numeric_limits<double>::infinity();  ///< when that is spent at the flow now [s]
+  std::size_t next_event = 0;    ///< its state-triggered throttle event armed now (the count: none)
+  bool inside = false;           ///< event next_event holds (its end is armed), else its start is
+};
 
 /// The quantities whose maxima the flight reports, in StepMaxima order.
 enum Extreme : int { kMaxQ = 0, kMaxAlpha = 1, kMaxQAlpha = 2, kMaxHeating = 3, kExtremeCount = 4 };
@@ -115,6 +136,7 @@ struct FlightRunState {
   bool below_alpha_ceiling = true;  ///< the alpha limit applies (changed only at the located crossing)
   MachTrack mach_track;
   GuidanceRun guidance;
+  LocatedBurn burn;  ///< the stage burning now if its burnout is located (a state-throttled vehicle)
   /// Start of the current integration segment [s] and its full point, kept where the tracker
   /// evaluates that start afresh (after an event instant); NaN otherwise.
   double segment_start_t_s = std::numeric_limits<double>::quiet_NaN();
@@ -174,7 +196,12 @@ class FlightRun {
   FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
             bool with_pitch_program);
   struct Rhs;  ///< the right-hand side the integrator calls (flight.cpp)
-  struct Witnesses;  ///< the witness functions and their slopes the integrator calls (flight.cpp)
+  /// The K witness functions and their slopes the integrator calls (flight.cpp).
+  template <int K>
+  struct Witnesses;
+  /// One integration segment from the current state to `t_target` with K witnesses (fly_on).
+  template <int K>
+  ode::SegmentResult<K> fly_segment(double t_target, bool pause_after_step);
   /// The point at (t, y), cached: the integrator asks for each point several times (right-hand
   /// side, witnesses, extremes).
   const FlightPoint& point(double t, const FlightStateVector& y) {
@@ -262,8 +289,34 @@ class FlightRun {
   double axial_inside(const ode::DenseStep<kStateSize>& d, const FlightMode& mode, FlightCursors cursors, double t);
   /// The flight's own step: history rows and extremes.
   void on_step(const ode::DenseStep<kStateSize>& d);
-  /// The witness functions at (t, y) (Witness order).
-  void witness(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& g);
+  /// The witness functions at (t, y) (Witness order; kThrottle where K has it).
+  template <int K>
+  void witness(double t, const FlightStateVector& y, std::array<double, K>& g);
+  /// kThrottle at a point with Mach number `mach` and dynamic pressure `q_pa` [Pa]: the armed
+  /// change's level minus the quantity (start) or the quantity minus it (a q window's end), signed
+  /// to fall through 0 as the change comes due; the constant 1 with none armed.
+  double throttle_witness(double mach, double q_pa) const;
+  /// Its rate at a full point [1/s in its units] (0 with none armed).
+  double throttle_witness_rate(const FlightPoint& p);
+  /// The located burn's throttle event armed now (nullptr: none).
+  const ThrottleEvent* armed_throttle_event() const;
+  /// Core stage `stage`'s burnout is located in flight (LocatedBurn), not a time event.
+  bool burnout_located(int stage) const;
+  /// Starts locating core stage `stage`'s burnout at its ignition now, and arms its throttle events.
+  void begin_located_burn(int stage);
+  /// The located burn's armed throttle change happens now: its event's level at a start, the
+  /// stage's own throttle at an end (then the next event is armed); the burnout follows the flow.
+  void apply_throttle_change();
+  /// Applies the armed changes already due at an instant with Mach number `mach` and q `q_pa`
+  /// [Pa] where a start is armed: a start already reached starts at once, and ends at once too if
+  /// its end is reached as well (an event armed after the one before it ended, or at ignition).
+  void apply_due_throttle_changes(double mach, double q_pa);
+  /// The located burn's stage burns out now (and stage 2 ignites after stage 1); NaN pitch angles:
+  /// apply() needs none for these events.
+  void apply_located_burnout();
+  /// At a located final burnout: ends the `until_burnout` pitch event if it flies (its end is the
+  /// burnout, unknown when the events were laid out).
+  void end_until_burnout_pitch();
   /// Witness k after lift-off from the altitude [m], the heating [W/m^2] and alpha [rad] it reads
   /// (the one formula of each, for `witness` and `witness_value`).
   double witness_in_flight(int k, double altitude_m, double heating_w_m2, double alpha_rad) const;
@@ -281,7 +334,8 @@ class FlightRun {
   /// the jettison threshold, an apogee just above the alpha ceiling). The altitude's rate for the
   /// altitude witnesses and the heating's for the jettison come from the full point at (t, y):
   /// the cached one at every step end (the step's last evaluation), so they cost no evaluation.
-  void witness_slopes(double t, const FlightStateVector& y, std::array<double, kWitnessCount>& gdot);
+  template <int K>
+  void witness_slopes(double t, const FlightStateVector& y, std::array<double, K>& gdot);
   /// Applies the state event `event` located at the current state; false if it ends the flight.
   void apply_state_event(int event);
   /// Applies every time event at the current instant, in kind order, and ends the flight at final burnout.
@@ -329,6 +383,8 @@ class FlightRun {
   /// Primary first, in time order; an `until_burnout` event ends at this vehicle's final burnout.
   const std::vector<PitchEvent> pitch_events_;
   const std::vector<TimeEvent> events_;  ///< sorted by time, then kind, then index
+  /// Some core stage's burnout is located (a state-triggered throttle event): kThrottle is a witness.
+  const bool located_burnouts_;
   const ode::ErrorControl<kStateSize, idx::fed_back> ec_;  ///< the budget quadratures ride along uncontrolled
   /// From booster separation on (IntegratorOptions::relative_tolerance_after_boosters).
   const ode::ErrorControl<kStateSize, idx::fed_back> ec_after_boosters_;

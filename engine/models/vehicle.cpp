@@ -19,8 +19,22 @@ void CoreStage::set_propellant_mass(double propellant_kg) {
 }
 
 std::optional<FieldViolation> ThrottleEvent::violation() const {
-  if (auto v = range_violation("start_s", start_s, kStart)) return v;
-  if (auto v = range_violation("duration_s", duration_s, kDuration)) return v;
+  switch (trigger) {
+    case ThrottleTrigger::Time:
+      if (auto v = range_violation("start_s", start_s, kStart)) return v;
+      if (auto v = range_violation("duration_s", duration_s, kDuration)) return v;
+      break;
+    case ThrottleTrigger::Mach:
+      if (auto v = range_violation("start_mach", start_mach, kMach)) return v;
+      if (auto v = range_violation("end_mach", end_mach, kMach)) return v;
+      if (!(end_mach > start_mach)) {
+        return FieldViolation{"end_mach", end_mach, "> start_mach (" + number_text(start_mach) + "): the window ends above its start"};
+      }
+      break;
+    case ThrottleTrigger::DynamicPressure:
+      if (auto v = range_violation("above_dynamic_pressure_pa", above_dynamic_pressure_pa, kDynamicPressure)) return v;
+      break;
+  }
   return range_violation("level", level, kLevel);
 }
 
@@ -34,7 +48,16 @@ std::optional<FieldViolation> CoreStage::violation() const {
   for (std::size_t k = 0; k < throttle_events.size(); ++k) {
     const std::string name = "throttle_events[" + std::to_string(k) + "]";
     if (auto v = throttle_events[k].violation()) return prefixed(name, std::move(v));
-    if (k > 0 && throttle_events[k].start_s < throttle_events[k - 1].end_s()) {
+    if (const ThrottleEvent& e = throttle_events[k]; e.state_triggered() != state_throttled()) {
+      const bool mach = e.trigger == ThrottleTrigger::Mach;
+      const std::string key = !e.state_triggered() ? "start_s" : mach ? "start_mach" : "above_dynamic_pressure_pa";
+      return FieldViolation{name + "." + key, !e.state_triggered() ? e.start_s : mach ? e.start_mach : e.above_dynamic_pressure_pa,
+                            std::string("absent: throttle_events[0] is ") +
+                                (state_throttled() ? "state-triggered" : "a time window") +
+                                ", and a stage's throttle events are all time windows (start_s, duration_s) or all "
+                                "state-triggered (Mach or dynamic-pressure windows)"};
+    }
+    if (k > 0 && !state_throttled() && throttle_events[k].start_s < throttle_events[k - 1].end_s()) {
       return FieldViolation{name + ".start_s", throttle_events[k].start_s,
                             ">= the end of throttle_events[" + std::to_string(k - 1) + "] (ends at " +
                                 number_text(throttle_events[k - 1].end_s()) + " s): throttle events may not overlap"};
@@ -44,6 +67,7 @@ std::optional<FieldViolation> CoreStage::violation() const {
 }
 
 double CoreStage::burn_time_s(double ignition_s) const {
+  if (state_throttled()) return std::numeric_limits<double>::quiet_NaN();
   const double nominal_kg_s = engines.mass_flow_kg_s();
   if (throttle_events.empty()) return propellant_mass_kg / nominal_kg_s;
   // Through the events in time order: at the throttle until the next event starts, at its level
@@ -73,6 +97,12 @@ std::optional<FieldViolation> Vehicle::violation() const {
   }
   if (stage2) {
     if (auto v = prefixed("stage2", stage2->violation())) return v;
+    if (stage1 && stage1->state_throttled() && !stage2->throttle_events.empty() && !stage2->state_throttled()) {
+      return FieldViolation{"stage2.throttle_events[0].start_s", stage2->throttle_events[0].start_s,
+                            "a Mach or dynamic-pressure window: stage 2 ignites at stage 1's burnout, which stage 1's "
+                            "state-triggered throttle events make known only in flight, so a time window on stage 2 "
+                            "cannot be placed in its burn"};
+    }
   }
   if (auto v = range_violation("payload_mass_kg", payload_mass_kg, kPayloadMass)) return v;
   if (auto v = range_violation("shroud_mass_kg", shroud_mass_kg, kShroudMass)) return v;
@@ -104,12 +134,13 @@ double Vehicle::booster_reference_area_m2() const {
 }
 
 double Vehicle::stage2_ignition_s() const {
-  if (!stage2) return std::numeric_limits<double>::quiet_NaN();
+  if (!stage2 || (stage1 && stage1->state_throttled())) return std::numeric_limits<double>::quiet_NaN();
   if (stage1) return stage1->burn_time_s();
   return boosters ? boosters->burn_time_s() : 0.0;
 }
 
 double Vehicle::final_burnout_s() const {
+  if (!burnouts_known()) return std::numeric_limits<double>::quiet_NaN();
   double t = 0.0;
   if (boosters) t = std::max(t, boosters->burn_time_s());
   if (stage1) t = std::max(t, stage1->burn_time_s());

@@ -47,6 +47,7 @@ constexpr KeyRename kEdgeKeys[] = {
     {"shroud.jettison_heating_w_m2", "shroud.jettison_heating_btu_ft2_s"},
     {"pitch.realignment_rate_rad_s", "pitch.realignment_rate_deg_s"},
     {"*.rate_rad_s", "*.rate_deg_s"},
+    {"*.above_dynamic_pressure_pa", "*.above_dynamic_pressure_psf"},
 };
 /// An unpowered body states its mass and reference area (read_unpowered_body).
 constexpr KeyRename kUnpoweredKeys[] = {
@@ -274,6 +275,51 @@ LiquidEngineSpec engine_with_overrides(const TomlSection& s, const Catalog& cat)
   return e;
 }
 
+/// One throttle event in exactly one form: a time window (start_s, duration_s), a Mach window
+/// (start_mach, end_mach) or a dynamic-pressure window (above_dynamic_pressure_psf, psf at this
+/// edge, Pa in the type); a key of a second form is refused, naming the first form's.
+ThrottleEvent read_throttle_event(const TomlSection& e) {
+  struct Form {
+    ThrottleTrigger trigger;
+    const char* keys[2];
+    const char* text;
+  };
+  static constexpr Form kForms[] = {
+      {ThrottleTrigger::Time, {"start_s", "duration_s"}, "a time window (start_s, duration_s)"},
+      {ThrottleTrigger::Mach, {"start_mach", "end_mach"}, "a Mach window (start_mach, end_mach)"},
+      {ThrottleTrigger::DynamicPressure, {"above_dynamic_pressure_psf", nullptr}, "a dynamic-pressure window (above_dynamic_pressure_psf)"},
+  };
+  const Form* form = nullptr;
+  for (const Form& f : kForms) {
+    for (const char* key : f.keys) {
+      if (!key || !e.has(key)) continue;
+      if (form && form != &f) {
+        e.fail(key, std::string("a throttle event has exactly one form: this one is ") + form->text +
+                        ", so it takes no " + key + " (give " + f.text + " as an event of its own)");
+      }
+      form = &f;
+    }
+  }
+  ThrottleEvent ev;
+  ev.trigger = form ? form->trigger : ThrottleTrigger::Time;  // none given: start_s is reported missing
+  switch (ev.trigger) {
+    case ThrottleTrigger::Time:
+      ev.start_s = e.number("start_s");
+      ev.duration_s = e.number("duration_s");
+      break;
+    case ThrottleTrigger::Mach:
+      ev.start_mach = e.number("start_mach");
+      ev.end_mach = e.number("end_mach");
+      break;
+    case ThrottleTrigger::DynamicPressure:
+      ev.above_dynamic_pressure_pa = e.number("above_dynamic_pressure_psf") * units::kPascalPerPsf;
+      break;
+  }
+  ev.level = e.number("level");
+  e.finish();
+  return ev;
+}
+
 CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
   CoreStage st;
   st.engines.engine = engine_with_overrides(s, cat);
@@ -292,14 +338,7 @@ CoreStage read_stage(const TomlSection& s, const Catalog& cat) {
     st.inert_mass_kg = s.number("inert_mass_kg");
   }
   st.set_propellant_mass(propellant);
-  for (const TomlSection& e : s.section_array("throttle_events")) {
-    ThrottleEvent ev;
-    ev.start_s = e.number("start_s");
-    ev.duration_s = e.number("duration_s");
-    ev.level = e.number("level");
-    e.finish();
-    st.throttle_events.push_back(ev);
-  }
+  for (const TomlSection& e : s.section_array("throttle_events")) st.throttle_events.push_back(read_throttle_event(e));
   s.finish();
   return st;
 }
