@@ -292,7 +292,9 @@ ThrottleEvent read_throttle_event(const TomlSection& e) {
   const Form* form = nullptr;
   for (const Form& f : kForms) {
     for (const char* key : f.keys) {
-      if (!key || !e.has(key)) continue;
+      if (!key) continue;
+      e.ignore(key);  // known in every form: one of another form given is refused here
+      if (!e.has(key)) continue;
       if (form && form != &f) {
         e.fail(key, std::string("a throttle event has exactly one form: this one is ") + form->text +
                         ", so it takes no " + key + " (give " + f.text + " as an event of its own)");
