@@ -27,7 +27,8 @@ theo_engine_layer(theo_guidance DEPENDS theo_core SOURCES
 # flight/: the equations of motion, one trajectory, its record and history.
 theo_engine_layer(theo_flight DEPENDS theo_models theo_integrators theo_guidance SOURCES
   flight/flight.cpp flight/flight_config.cpp flight/flight_dynamics.cpp flight/flight_guidance.cpp flight/flight_history.cpp
-  flight/flight_result.cpp flight/flight_result_columns.cpp flight/shared_rise.cpp flight/target_check.cpp)
+  flight/flight_result.cpp flight/flight_result_columns.cpp flight/flight_throttle.cpp flight/shared_rise.cpp
+  flight/target_check.cpp)
 # design/: the design-parameter registry, design points and spaces, grids.
 theo_engine_layer(theo_design DEPENDS theo_flight SOURCES
   design/design_parameters.cpp design/design_space.cpp design/dispersion.cpp design/sample_stream.cpp

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/core/first_positive_root.hpp"
-#include "engine/flight/flight_run.hpp"
+#include "engine/flight/flight_segment.hpp"
 #include "engine/flight/target_check.hpp"
 #include "engine/models/orbit_elements.hpp"
 
@@ -52,13 +52,6 @@ FlightRun::FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> ve
                         : c.pitch.events(c.vehicle.burnouts_known() ? c.vehicle.final_burnout_s() : kInf)),
       events_(time_events()), located_burnouts_(!c.vehicle.burnouts_known()), ec_(error_control(false)),
       ec_after_boosters_(error_control(true)) {}
-
-bool FlightRun::burnout_located(int stage) const {
-  const Vehicle& veh = c_.vehicle;
-  const bool stage1_located = veh.stage1 && veh.stage1->state_throttled();
-  if (stage == 1) return stage1_located;
-  return veh.stage2 && (veh.stage2->state_throttled() || stage1_located);
-}
 
 std::vector<TimeEvent> FlightRun::time_events() const {
   const Vehicle& veh = c_.vehicle;
@@ -206,20 +199,6 @@ void FlightRun::track_axial_acceleration(const ode::DenseStep<kStateSize>& d, co
   s_.axial_slopes.advance(b, q_end);
 }
 
-// Inline into the integrator as the lambdas they replace were (out of line: +0.9 % instructions).
-[[gnu::always_inline]] inline void FlightRun::on_step(const ode::DenseStep<kStateSize>& d) {
-  if (history_) {
-    while (s_.next_sample_t_s <= d.t_end) {
-      if (s_.next_sample_t_s > d.t_begin) sample(s_.next_sample_t_s, d.at(s_.next_sample_t_s));
-      s_.next_sample_t_s += history_->interval_s;
-    }
-  }
-  const bool whole_step = d.t_end == d.t0 + d.h;
-  const FlightStateVector& y_end = whole_step ? d.y1 : d.at(d.t_end);
-  track_extremes(d, y_end);
-  track_axial_acceleration(d, y_end);
-}
-
 double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m2, double alpha_rad) const {
   switch (k) {
     case kPhase: return s_.mode.realigning ? realignment_witness(alpha_rad) : 1.0;
@@ -230,21 +209,6 @@ double FlightRun::witness_in_flight(int k, double altitude_m, double heating_w_m
       const double above_ceiling_m = altitude_m - c_.limits.angle_of_attack_ceiling_m;
       return s_.below_alpha_ceiling ? -above_ceiling_m : above_ceiling_m;
     }
-  }
-}
-
-template <int K>
-[[gnu::always_inline]] inline void FlightRun::witness(double t, const FlightStateVector& y, std::array<double, K>& g) {
-  // Before lift-off the pad balance needs thrust and gravity; after it, every witness reads
-  // kinematic quantities only (heating, altitude, Mach number, q), so event location costs no forces.
-  const bool lifted_off = s_.mode.lifted_off;
-  const FlightPoint& p = lifted_off ? kinematic_point(t, y) : point(t, y);
-  for (int k = 0; k < kWitnessCount; ++k) g[k] = witness_in_flight(k, p.altitude_m, p.heating_w_m2, p.alpha_rad);
-  if constexpr (K > kThrottle) g[kThrottle] = throttle_witness(p.mach, p.dynamic_pressure_pa);
-  if (s_.mode.attitude == Attitude::Guided) [[unlikely]] g[kPhase] = cutoff_witness(y);
-  if (!lifted_off) {
-    g[kPhase] = dyn_.pad_weight_minus_thrust_n(p);
-    g[kJettison] = g[kGroundImpact] = 1.0;  // no heating or fall on the pad
   }
 }
 
@@ -265,110 +229,6 @@ double FlightRun::witness_value(double t, const FlightStateVector& y, int k) {
   const bool reads_altitude = k == kGroundImpact || k == kAlphaCeiling;
   return witness_in_flight(k, reads_altitude ? dyn_.altitude_m(y) : kNaN,
                            reads_heating ? dyn_.heating_w_m2(y, s_.mode, s_.cursors) : kNaN, kNaN);
-}
-
-template <int K>
-void FlightRun::witness_slopes(double t, const FlightStateVector& y, std::array<double, K>& gdot) {
-  if (!s_.mode.lifted_off) {
-    gdot.fill(kNaN);
-    return;
-  }
-  const FlightPoint& p = point(t, y);
-  const double altitude_rate_m_s = dyn_.altitude_rate_m_s(p);
-  // Alpha while realigning (d|alpha|/dt signed as alpha), else the constant 1.
-  gdot[kPhase] = s_.mode.realigning ? realignment_witness(std::copysign(cache_rates().abs_alpha_rad_s, p.alpha_rad))
-                 : s_.mode.attitude == Attitude::Guided ? cutoff_witness_rate(p)
-                                                         : 0.0;
-  gdot[kJettison] = s_.mode.shroud_attached ? cache_rates().heating_w_m2_s : 0.0;
-  gdot[kGroundImpact] = altitude_rate_m_s;
-  gdot[kAlphaCeiling] = s_.below_alpha_ceiling ? -altitude_rate_m_s : altitude_rate_m_s;
-  if constexpr (K > kThrottle) gdot[kThrottle] = throttle_witness_rate(p);
-}
-
-const ThrottleEvent* FlightRun::armed_throttle_event() const {
-  const LocatedBurn& b = s_.burn;
-  if (b.stage == 0) return nullptr;
-  const std::vector<ThrottleEvent>& events = (b.stage == 1 ? c_.vehicle.stage1 : c_.vehicle.stage2)->throttle_events;
-  return b.next_event < events.size() ? &events[b.next_event] : nullptr;
-}
-
-double FlightRun::throttle_witness(double mach, double q_pa) const {
-  const ThrottleEvent* e = armed_throttle_event();
-  if (!e) return 1.0;
-  const bool inside = s_.burn.inside;
-  if (e->trigger == ThrottleTrigger::Mach) return (inside ? e->end_mach : e->start_mach) - mach;
-  return inside ? q_pa - e->above_dynamic_pressure_pa : e->above_dynamic_pressure_pa - q_pa;
-}
-
-double FlightRun::throttle_witness_rate(const FlightPoint& p) {
-  const ThrottleEvent* e = armed_throttle_event();
-  if (!e) return 0.0;
-  if (e->trigger == ThrottleTrigger::Mach) return -dyn_.mach_rate_1_s(p, s_.cursors);
-  const double q_rate_pa_s = cache_rates().dynamic_pressure_pa_s;
-  return s_.burn.inside ? q_rate_pa_s : -q_rate_pa_s;
-}
-
-void FlightRun::begin_located_burn(int stage) {
-  const CoreStage& st = *(stage == 1 ? c_.vehicle.stage1 : c_.vehicle.stage2);
-  const int throttle = stage == 1 ? s_.mode.stage1_throttle : s_.mode.stage2_throttle;
-  LocatedBurn& b = s_.burn;
-  b = LocatedBurn{};
-  b.stage = stage;
-  b.since_s = s_.t_s;
-  b.propellant_kg = st.propellant_mass_kg;
-  b.burnout_s = s_.t_s + st.propellant_mass_kg / dyn_.stage_engines(stage).mass_flows_kg_s[std::size_t(throttle)];
-  const FlightPoint& p = point(s_.t_s, s_.y);
-  apply_due_throttle_changes(p.mach, p.dynamic_pressure_pa);
-}
-
-void FlightRun::apply_throttle_change() {
-  LocatedBurn& b = s_.burn;
-  const std::vector<double>& flows_kg_s = dyn_.stage_engines(b.stage).mass_flows_kg_s;
-  int& throttle = b.stage == 1 ? s_.mode.stage1_throttle : s_.mode.stage2_throttle;
-  const double t = s_.t_s;
-  b.propellant_kg -= flows_kg_s[std::size_t(throttle)] * (t - b.since_s);
-  b.since_s = t;
-  throttle = b.inside ? 0 : int(b.next_event) + 1;
-  b.burnout_s = t + b.propellant_kg / flows_kg_s[std::size_t(throttle)];
-  if (b.inside) ++b.next_event;
-  b.inside = !b.inside;
-  if (history_) s_.history_events |= kEventThrottleChange;
-}
-
-void FlightRun::apply_due_throttle_changes(double mach, double q_pa) {
-  while (!s_.burn.inside && armed_throttle_event() && !(throttle_witness(mach, q_pa) > 0.0)) {
-    apply_throttle_change();                                                  // starts at once
-    if (!(throttle_witness(mach, q_pa) > 0.0)) apply_throttle_change();  // and is over at once
-  }
-}
-
-void FlightRun::apply_located_burnout() {
-  const Vehicle& veh = c_.vehicle;
-  const double t = s_.t_s;
-  const int stage = s_.burn.stage;
-  s_.burn = LocatedBurn{};
-  const auto apply_now = [&](TimeEventKind kind) {
-    const TimeEvent e{t, kind, 0};
-    apply(e, kNaN, kNaN);
-    if (history_) s_.history_events |= history_event(e);
-  };
-  if (stage == 2) return apply_now(TimeEventKind::Stage2Burnout);
-  // The flag the time event's flights take from the burn times before they fly.
-  if (veh.boosters) s_.out.stage1_dry_before_boosters = t < veh.boosters->burn_time_s();
-  apply_now(TimeEventKind::Stage1Burnout);
-  if (veh.stage2) apply_now(TimeEventKind::Stage2Ignition);  // begins stage 2's located burn
-}
-
-void FlightRun::end_until_burnout_pitch() {
-  for (int i = 0; i < static_cast<int>(pitch_events_.size()); ++i) {
-    const PitchEvent& e = pitch_events_[std::size_t(i)];
-    if (!(e.end_s() == kInf && e.start_s <= s_.t_s)) continue;  // none, or not started before the burnout
-    const double pitch_now = pitch_angle_rad(point(s_.t_s, s_.y));
-    const double alpha_after = pitch_now - air_path_angle_rad(point(s_.t_s, s_.y));
-    const TimeEvent end{s_.t_s, TimeEventKind::PitchEnd, i};
-    apply(end, pitch_now, alpha_after);
-    if (history_) s_.history_events |= history_event(end);
-  }
 }
 
 void FlightRun::apply(const TimeEvent& e, double pitch_now_rad, double alpha_after_rad) {
@@ -673,37 +533,6 @@ double FlightRun::mach_knot_stop(double t, double t_limit, double rtol) {
   scan(aero.drag_knots(), 1.0);
   if (lift_knots) scan(aero.lift_slope_knots(), track.abs_alpha_deg);
   return stop;
-}
-
-/// The right-hand side the integrator calls: dy/dt, and the step its stages belong to.
-struct FlightRun::Rhs {
-  FlightRun& run;
-  void operator()(double t, const FlightStateVector& y, FlightStateVector& dydt) {
-    run.dyn_.derivative(run.point(t, y), run.s_.mode, dydt);
-  }
-  bool begin_step(double t0_s, double h_s) { return run.begin_step(t0_s, h_s); }
-};
-
-/// The witness functions the integrator calls, and their slopes (ode::integrate_segment).
-template <int K>
-struct FlightRun::Witnesses {
-  FlightRun& run;
-  void operator()(double t, const FlightStateVector& y, std::array<double, K>& g) { run.witness<K>(t, y, g); }
-  double value(double t, const FlightStateVector& y, int k) { return run.witness_value(t, y, k); }
-  void slopes(double t, const FlightStateVector& y, const FlightStateVector&, std::array<double, K>& gdot) {
-    run.witness_slopes<K>(t, y, gdot);
-  }
-};
-
-template <int K>
-ode::SegmentResult<K> FlightRun::fly_segment(double t_target, bool pause_after_step) {
-  Rhs rhs{*this};
-  Witnesses<K> witness_fn{*this};
-  auto on_step_fn = [this](const ode::DenseStep<kStateSize>& d) { on_step(d); };
-  const auto& ec = s_.out.booster_separation_s <= s_.t_s ? ec_after_boosters_ : ec_;
-  const auto knot_stop = [this, &ec](double t, double t_limit) { return mach_knot_stop(t, t_limit, ec.rtol); };
-  return ode::integrate_segment<kStateSize, K>(rhs, witness_fn, on_step_fn, s_.t_s, s_.y, t_target, c_.integrator,
-                                               ec, s_.stepper, knot_stop, pause_after_step);
 }
 
 bool FlightRun::fly_on(bool pause_after_step, double pause_before_events_at_s) {

@@ -195,8 +195,8 @@ class FlightRun {
  private:
   FlightRun(const FlightConfig& c, std::shared_ptr<const VehicleRun> vehicle, FlightHistory* history,
             bool with_pitch_program);
-  struct Rhs;  ///< the right-hand side the integrator calls (flight.cpp)
-  /// The K witness functions and their slopes the integrator calls (flight.cpp).
+  struct Rhs;  ///< the right-hand side the integrator calls (flight_segment.hpp)
+  /// The K witness functions and their slopes the integrator calls (flight_segment.hpp).
   template <int K>
   struct Witnesses;
   /// One integration segment from the current state to `t_target` with K witnesses (fly_on).

@@ -122,8 +122,10 @@ concept WitnessWithValue = requires(Witness& w, double t, const Vec<N>& y, int k
 /// Where witness k, positive at both ends of the step [t0, t1] (values g0, g1, slopes gd0, gd1
 /// [1/s]), dips to zero or below inside it: the time of its lowest point (searched by
 /// interior_peak on -g, evaluated on the dense output by `g_at(t)`) and g there, or nullopt.
+/// Inline into the integrator (called once per step and witness; when the compiler chose to call
+/// it, a flight cost +1.6 % instructions, bench/README.md issue 26).
 template <class GAt>
-std::optional<BrentMaximum> witness_dip(double t0, double t1, double g0, double gd0, double g1, double gd1,
+[[gnu::always_inline]] inline std::optional<BrentMaximum> witness_dip(double t0, double t1, double g0, double gd0, double g1, double gd1,
                                         GAt&& g_at) {
   const auto minus_g = [&](double t) { return -g_at(t); };
   std::optional<BrentMaximum> lowest = interior_peak(t0, t1, -g0, -gd0, -g1, -gd1, 0.0, minus_g);
