@@ -1,6 +1,6 @@
 """The layers' dependencies point one way (README "Layout"): engine -> io -> tools/run (the
-application layer) -> {tools/mpi, tools/cli}, and inside engine core -> models, integrators ->
-flight -> design -> sweep -> optimize, core -> analysis; inside io files -> study, hdf5 -> results.
+application layer) -> {tools/mpi, tools/cli}, and inside engine core -> models, integrators, guidance
+-> flight -> design -> sweep -> optimize, core -> analysis; inside io files -> study, hdf5 -> results.
 Read from every #include of the project's sources: a file may include its own folder and the
 folders its layer is allowed to see, nothing else. Run by ctest under /usr/bin/python3 with
 THEO_SOURCE_DIR."""
@@ -9,7 +9,7 @@ import re
 import sys
 
 SRC = os.environ["THEO_SOURCE_DIR"]
-ENGINE = ["engine/core", "engine/models", "engine/integrators", "engine/flight", "engine/design", "engine/sweep",
+ENGINE = ["engine/core", "engine/models", "engine/integrators", "engine/guidance", "engine/flight", "engine/design", "engine/sweep",
           "engine/optimize", "engine/analysis"]
 IO = ["io/files", "io/study", "io/hdf5", "io/results"]
 # Each folder and what it may include besides itself.
@@ -17,11 +17,13 @@ ALLOWED = {
     "engine/core": [],
     "engine/models": ["engine/core"],
     "engine/integrators": ["engine/core"],
-    "engine/flight": ["engine/core", "engine/models", "engine/integrators"],
-    "engine/design": ["engine/core", "engine/models", "engine/integrators", "engine/flight"],
-    "engine/sweep": ["engine/core", "engine/models", "engine/integrators", "engine/flight", "engine/design"],
-    "engine/optimize": ["engine/core", "engine/models", "engine/integrators", "engine/flight", "engine/design",
-                        "engine/sweep"],
+    "engine/guidance": ["engine/core"],
+    "engine/flight": ["engine/core", "engine/models", "engine/integrators", "engine/guidance"],
+    "engine/design": ["engine/core", "engine/models", "engine/integrators", "engine/guidance", "engine/flight"],
+    "engine/sweep": ["engine/core", "engine/models", "engine/integrators", "engine/guidance", "engine/flight",
+                     "engine/design"],
+    "engine/optimize": ["engine/core", "engine/models", "engine/integrators", "engine/guidance", "engine/flight",
+                        "engine/design", "engine/sweep"],
     "engine/analysis": ["engine/core"],
     "io/files": ENGINE,
     "io/study": ENGINE + ["io/files"],

@@ -593,8 +593,9 @@ Study build_study(toml::table table, const std::filesystem::path& file) {
                                             : GuidanceStart::ShroudJettison;
     if (g.start == GuidanceStart::Time) {
       g.start_s = gs->number("start_s");
-    } else if (gs->has("start_s")) {
-      gs->fail("start_s", "only with start = \"time\" (start is \"" + start + "\")");
+    } else {
+      gs->ignore("start_s");
+      if (gs->has("start_s")) gs->fail("start_s", "only with start = \"time\" (start is \"" + start + "\")");
     }
     g.cycle_s = gs->number("cycle_s", g.cycle_s);
     g.terminal_s = gs->number("terminal_s", g.terminal_s);
