@@ -250,4 +250,10 @@ TEST_CASE("throttle state event: forms, ranges and design keys", "[throttle][des
   const DesignParameter end = find_design_parameter("vehicle.stage1.throttle_events[0].end_mach", c, "t");
   DesignSpace({{start, Interval{0.5, 1.0}}, {end, Interval{1.2, 2.0}}}).configure(c, std::vector<double>{0.9, 1.4});
   CHECK((c.vehicle.stage1->throttle_events[0].start_mach == 0.9 && c.vehicle.stage1->throttle_events[0].end_mach == 1.4));
+  // A space in which the window could end below its start is refused before the first flight,
+  // naming its worst point: the latest start against the earliest end.
+  CHECK_FALSE(DesignSpace({{start, Interval{0.5, 1.0}}, {end, Interval{1.2, 2.0}}}).throttle_overlap(c));
+  const auto why = DesignSpace({{start, Interval{0.5, 1.3}}, {end, Interval{1.2, 2.0}}}).throttle_overlap(c);
+  REQUIRE(why);
+  CHECK_THAT(*why, Catch::Contains("vehicle.stage1.throttle_events[0].end_mach = 1.2 must be > its start_mach (1.3)"));
 }

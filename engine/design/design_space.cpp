@@ -149,19 +149,36 @@ std::optional<std::string> DesignSpace::throttle_overlap(const FlightConfig& bas
     const std::optional<CoreStage>& stage = n == 1 ? base.vehicle.stage1 : base.vehicle.stage2;
     if (!stage) continue;
     const std::vector<ThrottleEvent>& events = stage->throttle_events;
+    std::string values;  // the extremes `worst` took, named
+    // `field` of event e at its space's extreme (the largest or smallest), or `fallback` where fixed.
+    const auto worst = [&](std::size_t e, const char* field, bool largest, double fallback) {
+      const std::string key = "vehicle.stage" + std::to_string(n) + ".throttle_events[" + std::to_string(e) + "]." + field;
+      const auto d = index_of(key);
+      if (!d) return fallback;
+      const double v = extreme(dims_[*d], largest);
+      values += " " + key + " = " + number_text(v);
+      return v;
+    };
+    if (stage->state_throttled()) {
+      // Armed one after another in flight: no times to overlap, but a Mach window must end above
+      // its start everywhere (its latest start against its earliest end).
+      for (std::size_t k = 0; k < events.size(); ++k) {
+        if (events[k].trigger != ThrottleTrigger::Mach) continue;
+        values.clear();
+        const double start = worst(k, "start_mach", true, events[k].start_mach);
+        const double end = worst(k, "end_mach", false, events[k].end_mach);
+        if (!(end > start)) {
+          return "a Mach window ends at or below its start for" + values + ": vehicle.stage" + std::to_string(n) +
+                 ".throttle_events[" + std::to_string(k) + "].end_mach = " + number_text(end) +
+                 " must be > its start_mach (" + number_text(start) + ")";
+        }
+      }
+      continue;
+    }
     // Each pair's worst case: the latest end of the one before (its latest start, longest
     // duration) against the earliest start of the next; separate dimensions, so a point of the space.
     for (std::size_t k = 1; k < events.size(); ++k) {
-      if (stage->state_throttled()) break;  // armed one after another in flight: no times to overlap
-      std::string values;
-      const auto worst = [&](std::size_t e, const char* field, bool largest, double fallback) {
-        const std::string key = "vehicle.stage" + std::to_string(n) + ".throttle_events[" + std::to_string(e) + "]." + field;
-        const auto d = index_of(key);
-        if (!d) return fallback;
-        const double v = extreme(dims_[*d], largest);
-        values += " " + key + " = " + number_text(v);
-        return v;
-      };
+      values.clear();
       const double end_before_s = worst(k - 1, "start_s", true, events[k - 1].start_s) +
                                   worst(k - 1, "duration_s", true, events[k - 1].duration_s);
       const double start_s = worst(k, "start_s", false, events[k].start_s);

@@ -98,8 +98,9 @@ class DesignSpace {
   /// are separate dimensions (or fixed), so the worst case of each pair is a point of the space
   /// (an interval's worst end, or the axis value that overlaps most).
   std::optional<std::string> pitch_overlap(const FlightConfig& base) const;
-  /// The same for each core stage's throttle events (in time order and disjoint): "throttle events
-  /// overlap for KEY = V ...: ..." or nothing.
+  /// The same for each core stage's throttle events (time windows in time order and disjoint:
+  /// "throttle events overlap for KEY = V ...: ..."; a Mach window's end above its start: "a Mach
+  /// window ends at or below its start for KEY = V ...: ..."), or nothing.
   std::optional<std::string> throttle_overlap(const FlightConfig& base) const;
 
  private:
