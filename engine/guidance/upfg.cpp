@@ -1,10 +1,9 @@
 #include "engine/guidance/upfg.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <limits>
 
+#include "engine/core/units.hpp"
 #include "engine/guidance/conic_propagation.hpp"
 
 namespace theo {
@@ -13,7 +12,6 @@ namespace {
 
 /// Phases the law models at most (a core stage and the one after it, with margin).
 constexpr std::size_t kMaxBurns = 4;
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& w) {
   const double n = w.norm();
@@ -79,7 +77,7 @@ std::optional<Eigen::Vector3d> plane_normal_of_inclination(const Eigen::Vector3d
   const double s = -r.z() * ci / (rho * si);
   if (!(std::abs(s) <= 1.0)) return std::nullopt;
   std::optional<Eigen::Vector3d> best;
-  for (const double node : {psi + std::asin(s), psi + kPi - std::asin(s)}) {
+  for (const double node : {psi + std::asin(s), psi + units::kPi - std::asin(s)}) {
     const Eigen::Vector3d h(si * std::sin(node), -si * std::cos(node), ci);
     if (!best || -best->dot(h_now) < h.dot(h_now)) best = -h;
   }
