@@ -16,8 +16,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// The first guess of the cutoff point, this far downrange in the plane [rad]: an upper stage
-/// from staging to a low orbit flies 15-30 deg of range (configuration A: about 20); the
-/// engagement iterations move it to the law's own.
+/// from staging to a low orbit flies some 10-25 deg of range (configuration A from shroud
+/// jettison: 11 deg); the engagement iterations move it to the law's own.
 constexpr double kFirstRangeAngle_rad = 20.0 * units::kRadPerDeg;
 /// Engagement: the law is iterated at the engagement instant until its time to go changes by less
 /// than this fraction of itself from one iteration to the next, in at most kMaxSettleCycles (a
