@@ -62,7 +62,6 @@ struct FlightMode {
   bool boosters_attached = false;
   bool stage1_burning = false;
   bool stage2_burning = false;
-  double stage2_ignition_s = 0.0;
   /// The throttle each core stage runs at: 0 its own, k + 1 its throttle_events[k] (StageEngines).
   int stage1_throttle = 0, stage2_throttle = 0;
   bool shroud_attached = true;
