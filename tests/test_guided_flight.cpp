@@ -136,6 +136,18 @@ TEST_CASE("guided flight: every failure ends with its status", "[guidance][fligh
     CHECK(r.guidance_status == GuidanceStatus::BoostersAttached);
     CHECK(r.guidance_start_s == 100.0);
   }
+  SECTION("already past the target speed at engagement: cut off at once") {
+    FlightConfig c = config_a(GuidanceStart::ShroudJettison);
+    c.target.altitude_m = 1e8;  // circular speed there ~1.9 km/s, below the speed at shroud jettison
+    const FlightResult r = fly(c);
+    CHECK(r.status == FlightStatus::Burnout);
+    CHECK(r.guidance_status == GuidanceStatus::Cutoff);
+    CHECK(r.guidance_start_s == r.shroud_jettison_s);
+    CHECK(r.guidance_cutoff_s == r.guidance_start_s);
+    CHECK(r.time_s == r.guidance_cutoff_s);
+    CHECK(r.speed_miss_m_s > 0.0);
+    CHECK(r.guidance_cycles == 0);
+  }
   SECTION("the open loop burns its propellant to the end") {
     FlightConfig c = config_a(GuidanceStart::ShroudJettison);
     c.guidance.mode = GuidanceMode::OpenLoop;

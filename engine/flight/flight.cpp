@@ -385,12 +385,8 @@ void FlightRun::apply_state_event(int event) {
     // An end already passed at the located start: a window narrower than the location's tolerance.
     if (started && throttle_witness(mach, q_pa) < 0.0) apply_throttle_change();
     apply_due_throttle_changes(mach, q_pa);
-  } else if (event == kPhase && s_.mode.attitude == Attitude::Guided) {  // the target speed: cutoff
-    s_.mode.stage1_burning = s_.mode.stage2_burning = false;
-    s_.out.guidance_cutoff_s = s_.t_s;
-    s_.out.guidance_status = GuidanceStatus::Cutoff;
-    s_.history_events |= kEventGuidanceCutoff;
-    s_.done = true;
+  } else if (event == kPhase && s_.mode.attitude == Attitude::Guided) {  // the target speed
+    cut_off();
   } else if (event == kPhase && !s_.mode.lifted_off) {
     s_.mode.lifted_off = true;
     s_.out.liftoff_time_s = s_.t_s;
@@ -662,7 +658,7 @@ FlightResult FlightRun::finish() {
   out.axial_acceleration_ok = out.axial_acceleration_margin_g >= 0;
 
   // Target (thesis §2.5.1): altitude, circular speed at the target altitude, zero inertial FPA.
-  const double r_target = c_.planet.surface_radius_m(p.r, p.r.norm()) + c_.target.altitude_m;
+  const double r_target = target_radius_m(p.r);
   out.target_altitude_m = c_.target.altitude_m;
   out.target_speed_m_s = circular_speed_m_s(gm, r_target);
   out.altitude_miss_m = out.altitude_m - out.target_altitude_m;

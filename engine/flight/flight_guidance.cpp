@@ -69,7 +69,7 @@ std::size_t FlightRun::guidance_burns(std::array<GuidedBurn, 2>& burns) {
 
 void FlightRun::aim_guidance_target(const Eigen::Vector3d& r_m) {
   UpfgTarget& target = s_.guidance.target;
-  target.radius_m = c_.planet.surface_radius_m(r_m, r_m.norm()) + c_.target.altitude_m;
+  target.radius_m = target_radius_m(r_m);
   target.speed_m_s = circular_speed_m_s(c_.planet.gm_m3_s2(), target.radius_m);
   target.flight_path_angle_rad = 0.0;
 }
@@ -109,7 +109,9 @@ void FlightRun::engage_guidance() {
   aim_guidance_target(r);
   sample(t, s_.y);
   if (!(cutoff_witness(s_.y) > 0.0)) {  // already at the target speed: cut off at once
-    apply_state_event(kPhase);
+    cut_off();
+    set_mode_changed();
+    sample(t, s_.y);
     return;
   }
   g.memory = upfg_first_guess(g.target, t, r, v, kFirstRangeAngle_rad);
@@ -147,10 +149,16 @@ void FlightRun::guidance_cycle() {
   sample(t, s_.y);
 }
 
+void FlightRun::cut_off() {
+  s_.mode.stage1_burning = s_.mode.stage2_burning = false;
+  s_.out.guidance_cutoff_s = s_.t_s;
+  s_.out.guidance_status = GuidanceStatus::Cutoff;
+  s_.history_events |= kEventGuidanceCutoff;
+  s_.done = true;
+}
+
 double FlightRun::cutoff_witness(const FlightStateVector& y) const {
-  const Eigen::Vector3d r = y.segment<3>(idx::r);
-  const double target_radius_m = c_.planet.surface_radius_m(r, r.norm()) + c_.target.altitude_m;
-  return circular_speed_m_s(c_.planet.gm_m3_s2(), target_radius_m) - y.segment<3>(idx::v).norm();
+  return circular_speed_m_s(c_.planet.gm_m3_s2(), target_radius_m(y.segment<3>(idx::r))) - y.segment<3>(idx::v).norm();
 }
 
 double FlightRun::guidance_shortfall_kg(const FlightPoint& p) const {

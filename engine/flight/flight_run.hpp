@@ -351,9 +351,17 @@ class FlightRun {
   /// The burn phases from now as the law models them (into `burns`; the count returned): the
   /// burning core stage at its throttle, with the propellant it has left, then stage 2 if it follows.
   std::size_t guidance_burns(std::array<GuidedBurn, 2>& burns);
-  /// Aims the target at the ellipsoid radius under `r_m` (the predicted cutoff point) plus the
-  /// target altitude, at the circular speed there, flight-path angle 0 (TargetOrbit's success).
+  /// The target's radius over ECI position r [m]: the ellipsoid radius under r plus the target
+  /// altitude (thesis §2.5.1: the burnout record's target, guidance's aim and its cutoff alike).
+  double target_radius_m(const Eigen::Vector3d& r_m) const {
+    return c_.planet.surface_radius_m(r_m, r_m.norm()) + c_.target.altitude_m;
+  }
+  /// Aims the target at target_radius_m(r_m) (the predicted cutoff point), at the circular speed
+  /// there, flight-path angle 0 (TargetOrbit's success).
   void aim_guidance_target(const Eigen::Vector3d& r_m);
+  /// The engine cuts off on the target speed: no core stage burns on, the flight ends here with
+  /// guidance's cutoff recorded (the callers sample and mark the mode change).
+  void cut_off();
   /// Flies the law's solution from now: the Guided attitude, a discontinuity of the right-hand side.
   void steer(const UpfgSteering& steering);
   /// Ends the flight: guidance failed for `why`.
