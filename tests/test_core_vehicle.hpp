@@ -17,6 +17,19 @@ inline void set_core_vehicle(FlightConfig& cfg) {
   cfg.vehicle.core_diameter_m = 8.0;
 }
 
+/// An upper stage for two-stage tests: one engine of 1 MN vacuum thrust, Isp 450 s, 1 m^2 exit
+/// area; 100 t of propellant, 10 t inert (round numbers, as the core vehicle's).
+inline CoreStage upper_stage() {
+  CoreStage s2;
+  s2.engines.engine = {"upper", 1.0e6, 450.0, 1.0};
+  s2.engines.engine_count = 1;
+  s2.propellant_mass_kg = 1e5;
+  s2.inert_mass_kg = 1e4;
+  return s2;
+}
+/// Its mass flow T / (Isp g0) [kg/s].
+inline constexpr double kUpperStageFlow_kg_s = 1.0e6 / (450.0 * units::kStandardGravity_m_s2);
+
 /// The dynamics tests' configuration: WGS-84 with J2, US76, the core vehicle, a drag and a CL_alpha
 /// table with knots inside the Mach range flown (round numbers), launch azimuth 70 deg.
 inline FlightConfig core_vehicle_config() {

@@ -26,6 +26,13 @@ FlightConfig config_a(GuidanceStart start) {
   return c;
 }
 
+/// Altitude and flight-path angle at the cutoff within 1 % of their success bands (20 m and
+/// 0.005 deg at 400 km; the speed is the cutoff's own witness, checked where it is exact).
+void check_on_target(const FlightConfig& c, const FlightResult& r) {
+  CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
+  CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+}
+
 }  // namespace
 
 TEST_CASE("guided flight: cut off on the target speed, on target, the propellant left as the mass flow says",
@@ -44,8 +51,7 @@ TEST_CASE("guided flight: cut off on the target speed, on target, the propellant
     const double acceleration_m_s2 = r.max_axial_acceleration_g * units::kStandardGravity_m_s2;
     CHECK(std::abs(r.speed_miss_m_s) <= acceleration_m_s2 * ode::kEventTimeTolerance * r.time_s + 1e-9);
     // On target within 1 % of each success band (20 m, 0.38 m/s, 0.005 deg at 400 km).
-    CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
-    CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+    check_on_target(c, r);
     // Stage 2 burns at one throttle: what is left is its mass flow times the time it would still
     // have burned to its open-loop burnout (to the event's time tolerance and rounding).
     const LiquidCluster& engines = c.vehicle.stage2->engines;
@@ -89,8 +95,7 @@ TEST_CASE("guided flight: from perturbed vehicles and starts, the same target", 
     const FlightResult r = fly(c);
     INFO("thrust x" << d.thrust_factor << ", Isp x" << d.isp_factor << ", primary rate x" << d.primary_rate_factor);
     REQUIRE(r.guidance_status == GuidanceStatus::Cutoff);
-    CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
-    CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+    check_on_target(c, r);
     CHECK(std::abs(r.speed_miss_m_s) <= 1e-4);
   }
 }
@@ -102,8 +107,7 @@ TEST_CASE("guided flight: into a target plane of given inclination", "[guidance]
   c.guidance.inclination_rad = 28.7 * units::kRadPerDeg;
   const FlightResult r = fly(c);
   REQUIRE(r.guidance_status == GuidanceStatus::Cutoff);
-  CHECK(std::abs(r.altitude_miss_m) <= 0.01 * c.tolerances.altitude_fraction * c.target.altitude_m);
-  CHECK(std::abs(r.fpa_miss_rad) <= 0.01 * c.tolerances.flight_path_angle_rad);
+  check_on_target(c, r);
   // The osculating inclination at cutoff, to 1e-3 deg (the law's conic leaves J2 out: 2.5e-4 deg).
   CHECK(std::abs(r.inclination_rad - *c.guidance.inclination_rad) <= 1e-3 * units::kRadPerDeg);
   // Below the latitude no plane of that inclination passes through the vehicle.

@@ -103,14 +103,10 @@ TEST_CASE("throttle event: an event after burnout changes nothing, one cut short
 TEST_CASE("throttle event: a stage-2 event counts from the stage's ignition in mission time", "[throttle]") {
   FlightConfig c = test::core_vehicle_config();
   set_primary(c);
-  CoreStage s2;
-  s2.engines.engine = {"upper", 1.0e6, 450.0, 1.0};
-  s2.engines.engine_count = 1;
-  s2.propellant_mass_kg = 1e5;
-  s2.inert_mass_kg = 1e4;
+  CoreStage s2 = test::upper_stage();
   c.vehicle.stage1->propellant_mass_kg = 5e5;
   const double s1_burn_s = 5e5 / kNominalFlow_kg_s;
-  const double s2_flow_kg_s = 1.0e6 / (450.0 * units::kStandardGravity_m_s2);
+  const double s2_flow_kg_s = test::kUpperStageFlow_kg_s;
   // The event starts before stage 2 ignites: its level holds from ignition to its end.
   s2.throttle_events = {{s1_burn_s - 5.0, 25.0, 0.7}};
   c.vehicle.stage2 = s2;

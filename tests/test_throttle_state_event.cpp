@@ -66,6 +66,23 @@ std::vector<Change> throttle_changes(const FlightHistory& h) {
   return out;
 }
 
+/// A flight to burnout with its 1 s history and the throttle changes it holds, of which there
+/// must be `changes`.
+struct ThrottledFlight {
+  FlightResult result;
+  FlightHistory history;
+  std::vector<Change> changes;
+};
+ThrottledFlight fly_throttled(const FlightConfig& c, std::size_t changes) {
+  ThrottledFlight f;
+  f.history.interval_s = 1.0;
+  f.result = fly(c, &f.history);
+  REQUIRE(f.result.status == FlightStatus::Burnout);
+  f.changes = throttle_changes(f.history);
+  REQUIRE(f.changes.size() == changes);
+  return f;
+}
+
 /// d(member)/dt at time t from the history's rows one interval either side (a central difference).
 double rate_at(const FlightHistory& h, double FlightSample::*member, double t) {
   const FlightSample *before = nullptr, *after = nullptr;
@@ -118,12 +135,10 @@ double hand_burnout_s(double t0, double t1, double level) {
 TEST_CASE("throttle state event: a Mach window changes where the Mach number crosses its edges", "[throttle]") {
   const double level = 0.65;
   const FlightConfig c = throttled_config(mach_window(0.8, 1.6, level));
-  FlightHistory h;
-  h.interval_s = 1.0;
-  const FlightResult r = fly(c, &h);
-  REQUIRE(r.status == FlightStatus::Burnout);
-  const std::vector<Change> changes = throttle_changes(h);
-  REQUIRE(changes.size() == 2);
+  const ThrottledFlight f = fly_throttled(c, 2);
+  const FlightResult& r = f.result;
+  const FlightHistory& h = f.history;
+  const std::vector<Change>& changes = f.changes;
   check_edge(h, changes[0], &FlightSample::mach, 0.8, true);
   check_edge(h, changes[1], &FlightSample::mach, 1.6, true);
   const double t0 = changes[0].after.time_s, t1 = changes[1].after.time_s;
@@ -142,12 +157,10 @@ TEST_CASE("throttle state event: a dynamic-pressure window holds while q exceeds
   const FlightResult full = fly(plain);
   const double above_pa = 0.6 * full.max_dynamic_pressure_pa, level = 0.7;
   const FlightConfig c = throttled_config(pressure_window(above_pa, level));
-  FlightHistory h;
-  h.interval_s = 1.0;
-  const FlightResult r = fly(c, &h);
-  REQUIRE(r.status == FlightStatus::Burnout);
-  const std::vector<Change> changes = throttle_changes(h);
-  REQUIRE(changes.size() == 2);
+  const ThrottledFlight f = fly_throttled(c, 2);
+  const FlightResult& r = f.result;
+  const FlightHistory& h = f.history;
+  const std::vector<Change>& changes = f.changes;
   check_edge(h, changes[0], &FlightSample::dynamic_pressure_pa, above_pa, true);
   check_edge(h, changes[1], &FlightSample::dynamic_pressure_pa, above_pa, false);
   const double t0 = changes[0].after.time_s, t1 = changes[1].after.time_s;
@@ -177,22 +190,16 @@ TEST_CASE("throttle state event: a window never reached flies as the stage witho
 TEST_CASE("throttle state event: stage 2 ignites at a located stage-1 burnout and burns out when spent", "[throttle]") {
   const double level = 0.6;
   FlightConfig c = throttled_config(mach_window(0.9, 1.5, level));
-  CoreStage s2;
-  s2.engines.engine = {"upper", 1.0e6, 450.0, 1.0};
-  s2.engines.engine_count = 1;
-  s2.propellant_mass_kg = 1e5;
-  s2.inert_mass_kg = 1e4;
+  CoreStage s2 = test::upper_stage();
   c.vehicle.stage1->propellant_mass_kg = 5e5;
   c.vehicle.stage2 = s2;
-  FlightHistory h;
-  h.interval_s = 1.0;
-  const FlightResult r = fly(c, &h);
-  REQUIRE(r.status == FlightStatus::Burnout);
-  const std::vector<Change> changes = throttle_changes(h);
-  REQUIRE(changes.size() == 2);
+  const ThrottledFlight f = fly_throttled(c, 2);
+  const FlightResult& r = f.result;
+  const FlightHistory& h = f.history;
+  const std::vector<Change>& changes = f.changes;
   const double t0 = changes[0].after.time_s, t1 = changes[1].after.time_s;
   const double s1_burnout_s = t1 + (5e5 - kNominalFlow_kg_s * (t0 + level * (t1 - t0))) / kNominalFlow_kg_s;
-  const double s2_flow_kg_s = 1.0e6 / (450.0 * units::kStandardGravity_m_s2);
+  const double s2_flow_kg_s = test::kUpperStageFlow_kg_s;
   CHECK(r.stage_separation_s == Approx(s1_burnout_s).epsilon(1e-14));
   CHECK(r.time_s == Approx(s1_burnout_s + 1e5 / s2_flow_kg_s).epsilon(1e-14));
   CHECK(r.mass_kg == Approx(1e4).margin(1e-6));  // stage 1 dropped, stage 2's inert mass kept
@@ -206,12 +213,10 @@ TEST_CASE("throttle state event: a later window's start already passed when arme
   // Mach 0.8-1.0 at 0.7, then 0.9-2.0 at 0.8: armed at Mach 1.0, the second starts there at once.
   FlightConfig c = throttled_config(mach_window(0.8, 1.0, 0.7));
   c.vehicle.stage1->throttle_events.push_back(mach_window(0.9, 2.0, 0.8));
-  FlightHistory h;
-  h.interval_s = 1.0;
-  const FlightResult r = fly(c, &h);
-  REQUIRE(r.status == FlightStatus::Burnout);
-  const std::vector<Change> changes = throttle_changes(h);
-  REQUIRE(changes.size() == 3);
+  const ThrottledFlight f = fly_throttled(c, 3);
+  const FlightResult& r = f.result;
+  const FlightHistory& h = f.history;
+  const std::vector<Change>& changes = f.changes;
   check_edge(h, changes[1], &FlightSample::mach, 1.0, true);
   const LiquidCluster second = c.vehicle.stage1->engines_at(0.8);
   CHECK(changes[1].after.mass_flow_kg_s == Approx(second.mass_flow_kg_s()).epsilon(1e-14));
