@@ -8,10 +8,11 @@ Usage: /usr/bin/python3 bench/guidance_library.py build/theo [--start shroud_jet
    --start: the cutoff's misses as fractions of 1 % of each success band (20 m, 0.38 m/s, 0.005 deg
    at 400 km: <= 1 is the target), and the final stage's propellant the guided flight needs against
    the open-loop optimum's (which burns it all): extra = -(propellant left) / (loaded) where the
-   guided flight cuts off; where it runs dry first (short of the target speed by dv), the propellant
-   that would close dv at its burnout mass m_f: extra = m_f (exp(dv / v_e) - 1) / loaded, v_e the
-   stage's exhaust velocity (adding propellant at ignition would change the flight before it: a heavier
-   stage flies a different rise). Target: extra <= 0.5 %.
+   guided flight cuts off; where it runs dry first (short of the target speed by dv), the record's
+   propellant_remaining_kg is minus the propellant that would close dv at its burnout mass m_f,
+   m_f (exp(dv / v_e) - 1) with v_e the stage's exhaust velocity, so extra = -(that) / loaded alike
+   (adding propellant at ignition would change the flight before it: a heavier stage flies a
+   different rise). Target: extra <= 0.5 %.
 2. Cost: configuration A's vehicle over a 21 x 21 grid of stage propellants (441 cases) on one thread,
    `theo sweep`, open loop against guided, in the same run: trajectories/s, right-hand-side
    evaluations and steps per trajectory. Target: guided <= 1.5x open loop."""
@@ -30,16 +31,13 @@ def fly(theo, study, sets):
     return json.loads(run.stdout)
 
 
-def exhaust_velocity(theo, study, sets):
-    """The final stage's vacuum exhaust velocity [m/s]: thrust over mass flow at burnout (its history)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        csv = os.path.join(tmp, "h.csv")
-        subprocess.run([theo, "fly", study, "--csv", csv] + sum((["--set", s] for s in sets), []),
-                       capture_output=True, text=True, check=True)
-        import pandas
-        h = pandas.read_csv(csv, comment="#")
-        burning = h[h["mass_flow_kg_s"] > 0]
-        return float(burning["thrust_n"].iloc[-1] / burning["mass_flow_kg_s"].iloc[-1])
+def misses(record):
+    """|altitude, speed, flight-path angle miss| in units of 1 % of each success band (the library's
+    default tolerances: 0.5 % of the target altitude and speed, 0.5 deg)."""
+    tol = (record["target_altitude_m"] * 0.005 * 0.01, record["target_speed_m_s"] * 0.005 * 0.01,
+           np.radians(0.5) * 0.01)
+    return (abs(record["altitude_miss_m"]) / tol[0], abs(record["speed_miss_m_s"]) / tol[1],
+            abs(record["fpa_miss_rad"]) / tol[2])
 
 
 def best_design(theo, study, out, seed=1):
@@ -98,9 +96,7 @@ def guided_optimum(theo, study, resolved, start, tmp):
     spread = (max(others + [glow]) - min(others + [glow])) / glow
     run = subprocess.run([theo, "fly", "--from", out, "--json"], capture_output=True, text=True, check=True)
     g = json.loads(run.stdout)
-    tol = g["target_altitude_m"] * 0.005 * 0.01, g["target_speed_m_s"] * 0.005 * 0.01, np.radians(0.5) * 0.01
-    misses = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1], abs(g["fpa_miss_rad"]) / tol[2])
-    return feasible, glow, g["guidance_status"], misses, len(design), spread
+    return feasible, glow, g["guidance_status"], misses(g), len(design), spread
 
 
 def library(theo, start):
@@ -119,16 +115,9 @@ def library(theo, start):
             loaded = design.get(key, study_value(study, key))  # a variable, or the study's fixed value
             row = {"study": name[:-5], "feasible": feasible, "glow": glow, "status": g["guidance_status"],
                    "misses": None, "extra": None}
-            tol = g["target_altitude_m"] * 0.005 * 0.01, g["target_speed_m_s"] * 0.005 * 0.01, np.radians(0.5) * 0.01
-            if g["guidance_status"] == 2:
-                row["misses"] = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1],
-                                 abs(g["fpa_miss_rad"]) / tol[2])
+            if g["guidance_status"] in (2, 3):  # cut off, or run dry (the record's shortfall, negative)
+                row["misses"] = misses(g)
                 row["extra"] = -g["propellant_remaining_kg"] / loaded
-            elif g["guidance_status"] == 3:  # depleted: the propellant that closes the speed at burnout
-                ve = exhaust_velocity(theo, study, sets + guided)
-                row["extra"] = g["mass_kg"] * np.expm1(-g["speed_miss_m_s"] / ve) / loaded
-                row["misses"] = (abs(g["altitude_miss_m"]) / tol[0], abs(g["speed_miss_m_s"]) / tol[1],
-                                 abs(g["fpa_miss_rad"]) / tol[2])
             row["open_class"] = open_loop["target_class_name"]
             row["guided_optimum"] = guided_optimum(theo, study, resolved, start, tmp)
             rows.append(row)
